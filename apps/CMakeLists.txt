@@ -1,0 +1,14 @@
+# The `pbs` command: one executable, one file per subcommand.
+add_executable(pbs
+  pbs/main.cpp
+  pbs/cmd_plugins.cpp
+  pbs/cmd_eval.cpp
+  pbs/cmd_match.cpp
+  pbs/cmd_station.cpp
+  pbs/cmd_sim.cpp
+  pbs/cmd_refbox.cpp
+  pbs/cmd_replay.cpp
+)
+target_link_libraries(pbs PRIVATE pbs::core)
+add_dependencies(pbs pbs_all_plugins)
+install(TARGETS pbs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

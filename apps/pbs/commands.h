@@ -1,0 +1,20 @@
+// The subcommands of `pbs`. Each lives in its own cmd_<name>.cpp, takes the arguments after its
+// name, and returns the exit status; errors are thrown (pbs::UsageError exits 2, pbs::Error 1).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace pbs::app {
+
+using Args = std::vector<std::string>;
+
+int RunPlugins(const Args& args);
+int RunEval(const Args& args);
+int RunMatch(const Args& args);
+int RunStation(const Args& args);
+int RunSim(const Args& args);
+int RunRefbox(const Args& args);
+int RunReplay(const Args& args);
+
+}  // namespace pbs::app

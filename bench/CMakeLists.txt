@@ -1,0 +1,10 @@
+# Google Benchmark programs, one per bench_*.cpp; figures go to docs/benchmarks.md.
+find_package(benchmark REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src IN LISTS bench_sources)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE pbs::core pbs::plugins pbs::maps benchmark::benchmark)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE PBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()

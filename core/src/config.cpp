@@ -1,0 +1,118 @@
+#include "pbs/core/config.h"
+
+#include <filesystem>
+
+#include "pbs/core/error.h"
+#include "pbs/core/json.h"
+#include "pbs/core/world_json.h"
+
+namespace fs = std::filesystem;
+
+namespace pbs {
+namespace {
+
+std::string Resolve(const std::string& base_dir, const std::string& path) {
+  fs::path p(path);
+  if (p.is_relative()) p = fs::path(base_dir) / p;
+  return p.lexically_normal().string();
+}
+
+}  // namespace
+
+const std::vector<ParamOverride>& StrategyConfig::OverridesFor(const std::string& plugin) const {
+  static const std::vector<ParamOverride> kNone;
+  auto it = plugin_params.find(plugin);
+  return it == plugin_params.end() ? kNone : it->second;
+}
+
+StrategyConfig LoadStrategyConfig(const std::string& path) {
+  const Json doc = LoadJsonFile(path);
+  JsonObject o(doc, path, "");
+  StrategyConfig c;
+  c.file = path;
+  const std::string base = fs::path(path).parent_path().string();
+
+  if (const Json* paths = o.Find("plugin_paths")) {
+    if (!paths->is_array()) o.Fail("plugin_paths", "expected an array of folders, got " + JsonTypeName(*paths));
+    for (std::size_t i = 0; i < paths->size(); ++i) {
+      const Json& p = (*paths)[i];
+      if (!p.is_string())
+        JsonFail(path, JoinPointer("/plugin_paths", i), "expected a folder name, got " + JsonTypeName(p));
+      c.plugin_paths.push_back(Resolve(base, p.get<std::string>()));
+    }
+  }
+  if (const Json* f = o.Find("formulas")) {
+    JsonObject fo(*f, path, "/formulas");
+    c.pass_formula = fo.String("pass", c.pass_formula);
+    c.goal_formula = fo.String("goal", c.goal_formula);
+    fo.Finish();
+  }
+  if (const Json* p = o.Find("plugins")) {
+    JsonObject po(*p, path, "/plugins");
+    for (const auto& name : po.Keys()) {
+      JsonObject params = po.Object(name);
+      std::vector<ParamOverride> list;
+      for (const auto& key : params.Keys()) {
+        const Json& v = params.Get(key);
+        ParamOverride ov;
+        ov.name = key;
+        ov.file = path;
+        ov.pointer = params.PointerTo(key);
+        if (v.is_boolean()) {
+          ov.value = v.get<bool>() ? 1 : 0;
+          ov.is_boolean = true;
+        } else {
+          ov.value = ExpectNumber(v, path, ov.pointer);
+          ov.is_integer = v.is_number_integer();
+        }
+        list.push_back(std::move(ov));
+      }
+      c.plugin_params[name] = std::move(list);
+    }
+  }
+  if (const Json* f = o.Find("field")) c.field = FieldFromJson(JsonObject(*f, path, "/field"));
+  if (const Json* g = o.Find("grid")) {
+    JsonObject go(*g, path, "/grid");
+    c.cell_m = go.Number("cell_m", c.cell_m, 0.02, 1.0);
+    c.target_tolerance = go.Number("target_tolerance", c.target_tolerance, 0.0, 1.0);
+    go.Finish();
+  }
+  if (const Json* t = o.Find("trees")) {
+    JsonObject to(*t, path, "/trees");
+    if (to.Has("game")) c.game_tree = Resolve(base, to.String("game"));
+    if (to.Has("player")) c.player_tree = Resolve(base, to.String("player"));
+    to.Finish();
+  }
+  if (o.Has("formations")) c.formations = Resolve(base, o.String("formations"));
+  o.Finish();
+  return c;
+}
+
+StrategyConfig LoadStrategyConfigOrDefault(const std::string& path) {
+  if (!path.empty()) return LoadStrategyConfig(path);
+  const std::string def = DefaultConfigPath();
+  std::error_code ec;
+  if (fs::exists(def, ec)) return LoadStrategyConfig(def);
+  return StrategyConfig{};
+}
+
+std::string ShareDir() {
+  return (fs::path(ExecutableDir()) / ".." / "share" / "pbs").lexically_normal().string();
+}
+
+std::string DefaultConfigPath() { return ShareDir() + "/config/strategy.json"; }
+
+void PreparePluginHost(PluginHost& host, const StrategyConfig& config) {
+  host.ScanDefaultDirs();
+  for (const auto& dir : config.plugin_paths) host.ScanDir(dir, /*must_exist=*/true);
+  std::vector<std::string> all;
+  for (const auto& p : host.plugins()) all.push_back(p->manifest.name);
+  for (const auto& [name, overrides] : config.plugin_params) {
+    if (!host.Find(name))
+      JsonFail(config.file, JoinPointer("/plugins", name),
+               "no plugin '" + name + "'" + DidYouMean(name, all));
+    host.ResolveParams(name, overrides);
+  }
+}
+
+}  // namespace pbs

@@ -1,0 +1,34 @@
+# GoogleTest suites. tests/<part>/ mirrors the source tree; every test_*.cpp under core/, plugins/,
+# maps/ and trees/ goes into one executable (one link, fast to build) that links the built-in
+# plugins statically. Suites that need Qt or Simbody live in their own executables.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(plugins)
+
+file(GLOB_RECURSE unit_sources CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plugins/test_*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/maps/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/trees/*.cpp)
+add_executable(pbs_unit_tests ${unit_sources})
+target_link_libraries(pbs_unit_tests PRIVATE pbs::core pbs::plugins pbs::maps pbs::trees
+  GTest::gtest GTest::gmock GTest::gtest_main)
+target_include_directories(pbs_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
+target_compile_definitions(pbs_unit_tests PRIVATE
+  PBS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PBS_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins"
+  PBS_BUILD_PLUGIN_DIR="${PBS_PLUGIN_BUILD_DIR}"
+  PBS_BUILD_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+  PBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(pbs_unit_tests pbs_all_plugins pbs_test_plugins pbs)
+gtest_discover_tests(pbs_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# The SDK as a plugin author gets it: install PBS into a scratch prefix, build the tutorial base
+# map in examples/ as a separate CMake project against it, and have the installed pbs list it.
+add_test(NAME out_of_tree_plugin
+  COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_SOURCE_DIR}/scripts/test_out_of_tree_plugin.sh
+    ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/examples/base_map_tutorial ${CMAKE_BINARY_DIR}/out_of_tree)
+set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)
+
+# The command line, end to end.
+add_test(NAME cli_unknown_command COMMAND pbs frobnicate)
+set_tests_properties(cli_unknown_command PROPERTIES WILL_FAIL TRUE)
