@@ -53,8 +53,8 @@ bool ArgParser::Parse(const std::vector<std::string>& args) {
       for (const auto& f : flags_)
         if (f.name == a) flag = &f;
       if (!flag)
-        throw UsageError(command_ + ": unknown flag '" + a + "'" + DidYouMean(a, names) +
-                         " (see " + command_ + " --help)");
+        throw UsageError(command_ + ": unknown flag '" + a + "'" + DidYouMean(a, names) + " (see " +
+                         command_ + " --help)");
       if (flag->takes_value) {
         if (!inline_value) {
           if (i + 1 >= args.size())
@@ -64,7 +64,7 @@ bool ArgParser::Parse(const std::vector<std::string>& args) {
         values_[a] = value;
       } else {
         if (inline_value) throw UsageError(command_ + ": " + a + " takes no value");
-        values_[a] = "1";
+        values_[a].assign(1, '1');  // not = "1": GCC 12 warns falsely (-Wrestrict)
       }
     } else {
       positionals_.push_back(a);
@@ -111,8 +111,10 @@ std::string ArgParser::Help() const {
     s += "\nflags:\n";
     for (const auto& f : flags_) {
       std::string left = "  " + f.name + (f.takes_value ? " " + f.value_name : "");
-      if (left.size() < 26) left.resize(26, ' ');
-      else left += "  ";
+      if (left.size() < 26)
+        left.resize(26, ' ');
+      else
+        left += "  ";
       s += left + f.help + "\n";
     }
     s += "  --help                  this text\n";

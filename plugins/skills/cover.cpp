@@ -1,0 +1,41 @@
+// Cover (skill 5, seed 7.3 and 7.10.2): stand on the line between two points, facing the second.
+// The base station sends (X1, Y1) = our goal, (X2, Y2) = the opponent the Hungarian algorithm
+// assigned, and A = the aggressiveness: the fraction of the way from the goal to the opponent
+// (1 presses the opponent, 0 stays on the goal). The robot keeps `gap_m` off the opponent.
+#include "motion.h"
+
+namespace pbs::skills {
+
+class Cover : public sdk::Skill {
+ public:
+  enum Param { kAggressiveness, kGap, kSpeed };
+  std::vector<sdk::ParamDecl> Parameters() const override {
+    return {sdk::Number("aggressiveness", 0.75, 0, 1, "1",
+                        "default fraction of the way to the opponent"),
+            sdk::Number("gap_m", 0.7, 0.3, 3, "m", "closest approach to the covered opponent"),
+            sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "speed")};
+  }
+  int Id() const override { return sdk::kSkillCover; }
+  void Arguments(const sdk::SkillContext& ctx, const sdk::Params& p,
+                 sdk::SkillCommand& cmd) const override {
+    const sdk::Vec2 a = ctx.has_cover ? ctx.cover_a : ctx.field->our_goal();
+    const sdk::Vec2 b = ctx.has_cover ? ctx.cover_b : ctx.world->ball.position;
+    const double agg = ctx.has_cover ? ctx.aggressiveness : p[kAggressiveness];
+    cmd.args = {a.x, a.y, b.x, b.y, agg, 0, 0};
+  }
+  void Step(const sdk::RobotView& me, const sdk::SkillCommand& cmd, const sdk::Params& p,
+            sdk::SkillMemory&, sdk::Actuation& out) const override {
+    out = sdk::Actuation{};
+    const sdk::Vec2 a{cmd.args[0], cmd.args[1]}, b{cmd.args[2], cmd.args[3]};
+    const double len = sdk::Distance(a, b);
+    double t = std::clamp(cmd.args[4], 0.0, 1.0);
+    if (len > 1e-6) t = std::min(t, std::max(0.0, 1.0 - p[kGap] / len));
+    const sdk::Vec2 spot = a + (b - a) * t;
+    out.velocity_m_s = DriveTo(me, spot, p[kSpeed]);
+    out.angular_velocity_rad_s = TurnTo(me, Heading(me.pose.position(), b));
+  }
+};
+
+}  // namespace pbs::skills
+
+PBS_REGISTER_PLUGIN(pbs::skills::Cover, "cover")
