@@ -12,11 +12,16 @@ class Skills : public ::testing::Test {
  protected:
   void SetUp() override {
     host_.AddStaticPlugins();
-    world_.team = {{.id = 1, .pose = {-10, 0, 0}},
-                   {.id = 2, .pose = {-2, 1, 0}},
-                   {.id = 3, .pose = {3, 2, 0}}};
-    world_.ball.position = {-1.7, 1.0};
-    world_.opponents = {{.position = {1, -1}}};
+    for (auto [id, pose] : {std::pair{1, sdk::Pose{-10, 0, 0}}, std::pair{2, sdk::Pose{-2, 1, 0}},
+                            std::pair{3, sdk::Pose{3, 2, 0}}}) {
+      sdk::TeamRobot r;
+      r.id = id;
+      r.pose = pose;
+      world_.team.push_back(r);
+    }
+    sdk::Opponent o;
+    o.position = {1, -1};
+    world_.opponents.push_back(o);
     play_.team_size = 3;
     play_.holder = 1;
     play_.path = {1, 2, sdk::kGoalNode};
