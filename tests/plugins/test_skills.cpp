@@ -22,6 +22,7 @@ class Skills : public ::testing::Test {
     sdk::Opponent o;
     o.position = {1, -1};
     world_.opponents.push_back(o);
+    world_.ball.position = {-1.7, 1.0};
     play_.team_size = 3;
     play_.holder = 1;
     play_.path = {1, 2, sdk::kGoalNode};
