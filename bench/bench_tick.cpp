@@ -1,0 +1,72 @@
+// The full strategy tick (fusion, play, trees, heat maps and targets for every field robot,
+// assignment, skill arguments) on fixed seeded situations, one core.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "pbs/core/config.h"
+#include "pbs/core/plugin_host.h"
+#include "pbs/core/strategy.h"
+
+namespace {
+
+std::vector<pbs::TickInput> Ticks(int team, int opponents, int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> x(-10, 10), y(-6.5, 6.5), jitter(-0.05, 0.05);
+  std::vector<pbs::sdk::Pose> poses;
+  poses.push_back({-10.4, 0, 0});
+  for (int i = 1; i < team; ++i) poses.push_back({x(rng), y(rng), 0});
+  std::vector<pbs::sdk::Vec2> opps;
+  for (int i = 0; i < opponents; ++i) opps.push_back({x(rng), y(rng)});
+  pbs::sdk::Vec2 ball{x(rng), y(rng)};
+  std::vector<pbs::TickInput> ticks;
+  for (int k = 0; k < count; ++k) {
+    pbs::TickInput in;
+    in.time_s = 0.04 * k;
+    for (int i = 0; i < team; ++i) {
+      pbs::RobotReport r;
+      r.robot_id = i + 1;
+      r.time_s = in.time_s;
+      poses[static_cast<std::size_t>(i)].x += jitter(rng);
+      r.pose = poses[static_cast<std::size_t>(i)];
+      r.ball.seen = true;
+      r.ball.confidence = 0.8;
+      r.ball.relative = ball - r.pose.position();
+      r.ball.held = (i == 2 && k % 50 < 25);  // possession changes every second
+      for (const auto& o : opps) r.opponents.push_back({o - r.pose.position(), 0.9});
+      in.reports.push_back(r);
+    }
+    ball.x += jitter(rng);
+    ticks.push_back(std::move(in));
+  }
+  return ticks;
+}
+
+void BM_Tick(benchmark::State& state) {
+  const int team = static_cast<int>(state.range(0));
+  const int opps = static_cast<int>(state.range(1));
+  pbs::StrategyConfig config =
+      pbs::LoadStrategyConfig(std::string(PBS_SOURCE_DIR) + "/config/strategy.json");
+  config.cell_m = static_cast<double>(state.range(2)) / 100.0;
+  pbs::PluginHost host;
+  host.AddStaticPlugins();
+  pbs::Strategy strategy(config, host);
+  const auto ticks = Ticks(team, opps, 200, 11);
+  std::vector<double> times;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& d = strategy.Tick(ticks[k++ % ticks.size()]);
+    times.push_back(d.timing.total);
+    benchmark::DoNotOptimize(d.robots.data());
+  }
+  std::sort(times.begin(), times.end());
+  state.counters["p50_us"] = times[times.size() / 2];
+  state.counters["p99_us"] = times[std::min(times.size() - 1, times.size() * 99 / 100)];
+}
+BENCHMARK(BM_Tick)->Args({5, 5, 10})->Args({11, 11, 10})->Args({5, 5, 5})->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

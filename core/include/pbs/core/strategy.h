@@ -1,0 +1,151 @@
+// The strategy tick (seed chapter 7): one function from what the robots report, the RefBox
+// commands and the time, to a command for every robot and a decision record holding every
+// intermediate result (fused world, play, tree paths, heat-map targets, assignments, stage
+// timings). Deterministic for the same inputs. `pbs eval`, `pbs station`, the simulator's teams
+// and the GUI all run this one object.
+//
+// The stages, in order:
+//  1. fusion (7.4) — skipped by Decide(), which takes an already fused world (a situation);
+//  2. the game-state machine fed by the RefBox (7.11);
+//  3. the play generator (7.5-7.7);
+//  4. the game tree and each robot's player tree (7.8);
+//  5. zones by the Hungarian algorithm (7.9.1) and each field robot's heat map and target (7.9);
+//  6. skills handed out by role (7.10): the goalkeeper Defends; the holder Kicks along the play and
+//     the next robot of the play Receives; the field robot nearest the ball Attacks (also when
+//     the opponent has it, 7.10.2); Covers go to opponents by the Hungarian algorithm; the rest
+//     Move; then each skill plugin computes its arguments (7.10.3);
+//  7. RefBox situations: Stop for everyone when stopped; at a set piece nobody Attacks, kicks or
+//     receives before START, robots keep their distance at the opponent's restart and the
+//     taker waits behind the ball at ours, whose first Attack after START is slow.
+// Not for I/O: reports come in and commands go out as plain messages (robot link, simulator).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pbs/core/config.h"
+#include "pbs/core/formation.h"
+#include "pbs/core/fusion.h"
+#include "pbs/core/game_state.h"
+#include "pbs/core/json.h"
+#include "pbs/core/messages.h"
+#include "pbs/sdk/play.h"
+#include "pbs/sdk/world.h"
+
+namespace pbs {
+
+class PlayGenerator;
+class HeatMapEngine;
+class TreeSource;
+class PluginHost;
+
+/// One RefBox command as the tick consumes it.
+struct RefboxInput {
+  sdk::RefboxCommand command = sdk::RefboxCommand::kStart;
+  sdk::TeamSide team = sdk::TeamSide::kBoth;
+  int robot_id = -1;
+};
+
+/// Everything one tick consumes.
+struct TickInput {
+  double time_s = 0;
+  std::vector<RobotReport> reports;  ///< what arrived since the last tick (newest wins)
+  std::vector<RefboxInput> refbox;   ///< commands since the last tick, in order
+};
+
+/// What the tick decided for one robot.
+struct RobotDecision {
+  int id = 0;
+  std::string player_state;               ///< the player tree's leaf ("" for the goalkeeper)
+  std::vector<std::string> player_path;   ///< branch labels taken
+  std::string skill;                      ///< "Kick", ...
+  sdk::SkillCommand command;
+  bool has_target = false;
+  sdk::Vec2 target;                       ///< the heat map's target
+  std::string zone;                       ///< formation zone assigned ("" for none)
+  int cover_opponent = -1;                ///< index into world.opponents when covering
+  bool ball_outlier = false;              ///< its ball detection disagreed with the fusion
+  bool slow_approach = false;
+};
+
+/// Microseconds per stage of the last tick.
+struct StageTimes {
+  double fusion = 0, play = 0, trees = 0, maps = 0, assignment = 0, total = 0;
+};
+
+/// The decision record of one tick.
+struct Decision {
+  double time_s = 0;
+  GamePhase phase = GamePhase::kPlaying;
+  sdk::World world;
+  sdk::PlaySummary play;
+  std::string game_leaf;
+  std::vector<std::string> game_path;
+  std::vector<std::string> game_skills;
+  std::vector<RobotDecision> robots;  ///< in world.team order
+  std::vector<int> ball_outliers;     ///< robot ids
+  StageTimes timing;
+};
+
+/// Tick behaviour that is not a plugin's parameter (from the strategy config's "tick" section).
+struct TickParams {
+  double cover_aggressiveness = 0.75;  ///< Cover's A argument
+  double taker_distance_m = 0.5;       ///< our set piece: the taker waits this far behind the ball
+  double park_margin_m = 0.5;          ///< PARK: this far outside the side line
+};
+
+class Strategy {
+ public:
+  /// Loads everything the config names: formulae, base maps, trees, formations, skills.
+  /// Throws pbs::Error naming the file and JSON pointer of the first problem.
+  Strategy(const StrategyConfig& config, PluginHost& host);
+  ~Strategy();
+  Strategy(const Strategy&) = delete;
+  Strategy& operator=(const Strategy&) = delete;
+
+  /// One tick from raw reports: fusion, then Decide().
+  const Decision& Tick(const TickInput& input);
+  /// One tick from a fused world (a situation): `world.game` is applied as the RefBox state when
+  /// `apply_world_refbox` is true.
+  const Decision& Decide(const sdk::World& world, bool apply_world_refbox = true);
+  /// The commands of the last decision, one per robot.
+  std::vector<RobotCommand> Commands() const;
+  const Decision& last() const { return decision_; }
+
+  /// Reloads the trees if their files changed (for a running base station and the GUI). Returns
+  /// "" or the refusal of a file (the old tree is kept).
+  std::string ReloadTreesIfChanged();
+
+  const StrategyConfig& config() const { return config_; }
+  PlayGenerator& play_generator() { return *play_; }
+  HeatMapEngine& heat_maps() { return *maps_; }
+  TreeSource& game_tree() { return *game_tree_; }
+  TreeSource& player_tree() { return *player_tree_; }
+  const GameStateMachine& game_state() const { return game_; }
+  Fusion& fusion() { return fusion_; }
+
+ private:
+  struct Impl;
+  void DecideFused(const sdk::World& world, const sdk::BallHistory& history);
+
+  StrategyConfig config_;
+  PluginHost& host_;
+  std::unique_ptr<PlayGenerator> play_;
+  std::unique_ptr<HeatMapEngine> maps_;
+  std::unique_ptr<TreeSource> game_tree_, player_tree_;
+  Formations formations_;
+  Fusion fusion_;
+  GameStateMachine game_;
+  GameStateParams game_params_;
+  TickParams tick_;
+  std::unique_ptr<Impl> impl_;
+  Decision decision_;
+};
+
+/// The decision record as JSON, with the key names of SPEC.md ("play", "edges", "game_tree",
+/// "robots", "cover", "parameters", "timing_us", ...). `explain` adds per-edge influences.
+Json DecisionToJson(const Decision& decision, Strategy& strategy, bool explain = false);
+
+}  // namespace pbs
