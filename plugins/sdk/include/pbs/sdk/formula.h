@@ -2,6 +2,10 @@
 // at the goal), the edge weights of the play generator (seed 7.5, eq 7.2-7.3).
 // Not for choosing the play: the play generator in core turns these into the graph and searches it.
 //
+// A formula is called once per edge every strategy tick (tens of times per tick), so it must not
+// allocate when `explain` is null. The helpers below (the normal curve of eq 7.2 and the opponent
+// influence of eq 7.3) are what the built-in formulae are made of; a new formula may reuse them.
+//
 // @code
 //   class Precise : public pbs::sdk::Formula {
 //    public:
@@ -9,14 +13,17 @@
 //       return {pbs::sdk::Number("deviation_m", 4, 0.1, 50, "m", "spread of the curve")};
 //     }
 //     double Probability(const pbs::sdk::ActionQuery& q, const pbs::sdk::Params& p,
-//                        std::vector<pbs::sdk::Influence>*) const override {
-//       return std::exp(-pbs::sdk::Distance(q.from, q.to) / p[0]);
+//                        std::vector<pbs::sdk::Influence>* explain) const override {
+//       return pbs::sdk::IdealDistanceCurve(pbs::sdk::Distance(q.from, q.to), 5.0, p[0]) *
+//              pbs::sdk::LineInfluence(q, 0.5, 2.0, explain);
 //     }
+//     bool IsSymmetric() const override { return true; }
 //   };
 //   PBS_REGISTER_PLUGIN(Precise, "precise")
 // @endcode
 #pragma once
 
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -31,14 +38,15 @@ struct ActionQuery {
   Vec2 to;
   std::span<const Vec2> opponents;
   const Field* field = nullptr;  ///< the field geometry (goal mouth for shot formulae)
-  bool shot = false;             ///< true when `to` is the goal node
+  bool shot = false;             ///< true when `to` is the goal node (the opponent goal's centre)
 };
 
 /// How one opponent changed an action's probability (for `pbs eval --explain` and the GUI).
 struct Influence {
-  int opponent = -1;        ///< index into ActionQuery::opponents
-  double distance_m = 0;    ///< its distance to the line of action
-  double factor = 1;        ///< what it multiplied the probability by (0 = blocked)
+  int opponent = -1;      ///< index into ActionQuery::opponents
+  double distance_m = 0;  ///< its distance to the line of action (eq 7.3), or the distance the
+                          ///< formula's documentation names
+  double factor = 1;      ///< what it multiplied the probability by (0 = blocked)
 };
 
 class PBS_SDK_API Formula : public Plugin {
@@ -48,6 +56,51 @@ class PBS_SDK_API Formula : public Plugin {
   /// opponent that changed the result.
   virtual double Probability(const ActionQuery& query, const Params& params,
                              std::vector<Influence>* explain) const = 0;
+  /// True when the probability of from -> to always equals that of to -> from (a pass formula
+  /// that depends only on the segment). The play generator then evaluates each pair of robots
+  /// once, from the robot listed first to the one listed later.
+  virtual bool IsSymmetric() const { return false; }
 };
+
+/// The normal curve of eq 7.2 with p = d * sqrt(2 pi), so that it peaks at 1 at the best
+/// distance to action: exp(-(distance - best)^2 / (2 deviation^2)).
+inline double IdealDistanceCurve(double distance_m, double best_distance_m, double deviation_m) {
+  const double e = distance_m - best_distance_m;
+  return std::exp(-(e * e) / (2 * deviation_m * deviation_m));
+}
+
+/// The opponent influence of eq 7.3 on the segment query.from -> query.to, as SPEC.md settles
+/// it: an opponent counts only when its projection on the line falls strictly between the two
+/// ends and its distance delta to the line is below the influence radius
+/// robot_size_m * influence_factor; it then multiplies by delta / (robot_size_m *
+/// influence_factor), and delta < robot_size_m blocks the line (the product is 0). Returns the
+/// product over all opponents (1 when none counts). Without `explain` it stops at the first block.
+inline double LineInfluence(const ActionQuery& query, double robot_size_m, double influence_factor,
+                            std::vector<Influence>* explain) {
+  const Vec2 d = query.to - query.from;
+  const double length2 = d.SquaredNorm();
+  if (!(length2 > 0)) return 1;  // no segment, nothing lies between its ends
+  const double length = std::sqrt(length2);
+  const double radius_m = robot_size_m * influence_factor;
+  // Compare |cross| with radius * length instead of dividing for every opponent.
+  const double radius_cross = radius_m * length;
+  double product = 1;
+  for (std::size_t i = 0; i < query.opponents.size(); ++i) {
+    const Vec2 v = query.opponents[i] - query.from;
+    const double t = v.Dot(d);
+    if (!(t > 0 && t < length2)) continue;
+    const double cross = std::abs(d.Cross(v));
+    if (!(cross < radius_cross)) continue;
+    const double delta_m = cross / length;
+    const double factor = delta_m < robot_size_m ? 0.0 : delta_m / radius_m;
+    product *= factor;
+    if (explain) {
+      explain->push_back({static_cast<int>(i), delta_m, factor});
+    } else if (factor == 0) {
+      return 0;
+    }
+  }
+  return product;
+}
 
 }  // namespace pbs::sdk
