@@ -1,0 +1,334 @@
+// The play generator (seed 7.5-7.7): edge weights (eq 7.4), the A* search and its tie-break, the
+// best play and the alternative against an exhaustive search over every simple path.
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "pbs/core/config.h"
+#include "pbs/core/play.h"
+#include "pbs/core/plugin_host.h"
+#include "test_util.h"
+
+namespace pbs {
+namespace {
+
+using sdk::kGoalNode;
+
+// The exhaustive reference: every simple path from `start` to `goal`, ordered by (total weight
+// summed in path order, number of actions, lexicographic node sequence). `skip_first` >= 0
+// only admits paths whose first action goes elsewhere.
+struct Best {
+  std::vector<int> path;
+  double cost = std::numeric_limits<double>::infinity();
+};
+
+void Enumerate(const std::vector<double>& w, int n, int goal, std::vector<int>& path,
+               std::vector<char>& used, double cost, int skip_first, Best& best) {
+  const int u = path.back();
+  for (int v = 0; v < n; ++v) {
+    if (v == u || used[static_cast<std::size_t>(v)]) continue;
+    if (path.size() == 1 && v == skip_first) continue;
+    const double c = cost + w[static_cast<std::size_t>(u * n + v)];
+    path.push_back(v);
+    if (v == goal) {
+      const bool better =
+          c < best.cost ||
+          (c == best.cost && (path.size() < best.path.size() ||
+                              (path.size() == best.path.size() && path < best.path)));
+      if (better) {
+        best.cost = c;
+        best.path = path;
+      }
+    } else {
+      used[static_cast<std::size_t>(v)] = 1;
+      Enumerate(w, n, goal, path, used, c, skip_first, best);
+      used[static_cast<std::size_t>(v)] = 0;
+    }
+    path.pop_back();
+  }
+}
+
+Best Exhaustive(const std::vector<double>& w, int n, int start, int goal, int skip_first = -1) {
+  Best best;
+  std::vector<int> path{start};
+  std::vector<char> used(static_cast<std::size_t>(n), 0);
+  used[static_cast<std::size_t>(start)] = 1;
+  Enumerate(w, n, goal, path, used, 0, skip_first, best);
+  return best;
+}
+
+std::vector<int> ToNodes(const std::vector<int>& summary_path, int team_size) {
+  std::vector<int> out;
+  for (int v : summary_path) out.push_back(v == kGoalNode ? team_size : v);
+  return out;
+}
+
+PlayFormulas DefaultFormulas() {
+  static PluginHost* host = [] {
+    auto* h = new PluginHost;
+    h->AddStaticPlugins();
+    return h;
+  }();
+  return CreatePlayFormulas(*host, StrategyConfig{});
+}
+
+sdk::World RandomWorld(std::mt19937& rng, int team, int opponents, bool holder = true) {
+  const sdk::Field field;
+  std::uniform_real_distribution<double> x(-field.half_length(), field.half_length());
+  std::uniform_real_distribution<double> y(-field.half_width(), field.half_width());
+  sdk::World w;
+  for (int i = 0; i < team; ++i) {
+    sdk::TeamRobot r;
+    r.id = i + 1;
+    r.goalkeeper = i == 0;
+    r.pose = {x(rng), y(rng), 0};
+    w.team.push_back(r);
+  }
+  for (int i = 0; i < opponents; ++i) {
+    sdk::Opponent o;
+    o.position = {x(rng), y(rng)};
+    w.opponents.push_back(o);
+  }
+  if (holder) {
+    w.ball.owner = sdk::BallOwner::kOurs;
+    w.ball.owner_id = std::uniform_int_distribution<int>(1, team)(rng);
+  }
+  return w;
+}
+
+TEST(EdgeWeight, IsMinusLog10ClampedToZeroAndOneHundred) {
+  EXPECT_EQ(EdgeWeight(1.0), 0.0);
+  EXPECT_FALSE(std::signbit(EdgeWeight(1.0)));  // no "-0" in the JSON
+  EXPECT_DOUBLE_EQ(EdgeWeight(0.1), 1.0);
+  EXPECT_DOUBLE_EQ(EdgeWeight(0.5), -std::log10(0.5));
+  EXPECT_DOUBLE_EQ(EdgeWeight(1e-100), 100.0);
+  EXPECT_EQ(EdgeWeight(1e-120), kMaxEdgeWeight);
+  EXPECT_EQ(EdgeWeight(0.0), kMaxEdgeWeight);
+  EXPECT_EQ(EdgeWeight(std::nan("")), kMaxEdgeWeight);
+  EXPECT_EQ(EdgeWeight(1.5), 0.0);
+}
+
+TEST(PlaySearch, EqualWeightsPreferFewerActionsThenLowerIndices) {
+  // Nodes 0, 1, 2 are robots, 3 the goal; start at 2. Exact binary fractions so sums tie exactly.
+  constexpr double X = kMaxEdgeWeight;
+  PlaySearch search;
+  std::vector<int> path;
+  // 2->0->goal and 2->1->goal both weigh 2 and the shot is blocked: the lower index wins.
+  std::vector<double> w = {0, X, X, 1,  //
+                           X, 0, X, 1,  //
+                           1, 1, 0, X,  //
+                           X, X, X, 0};
+  EXPECT_EQ(search.Run(w, 4, 2, 3, path), 2.0);
+  EXPECT_EQ(path, (std::vector<int>{2, 0, 3}));
+  // 2->0->1->goal weighs 0.5 + 0.5 + 0.5 like 2->1->goal (1 + 0.5): fewer actions win.
+  w = {0,   0.5, X, X,    //
+       X,   0,   X, 0.5,  //
+       0.5, 1,   0, X,    //
+       X,   X,   X, 0};
+  EXPECT_EQ(search.Run(w, 4, 2, 3, path), 1.5);
+  EXPECT_EQ(path, (std::vector<int>{2, 1, 3}));
+  // All edges free (probability 1 everywhere): the direct shot.
+  w.assign(16, 0.0);
+  EXPECT_EQ(search.Run(w, 4, 2, 3, path), 0.0);
+  EXPECT_EQ(path, (std::vector<int>{2, 3}));
+  // Everything blocked: the shot at 100 beats every longer path.
+  w.assign(16, X);
+  EXPECT_EQ(search.Run(w, 4, 0, 3, path), X);
+  EXPECT_EQ(path, (std::vector<int>{0, 3}));
+}
+
+TEST(PlaySearch, MatchesExhaustiveSearchOnRandomMatricesWithTies) {
+  // Weights drawn from a few exact values make ties common, so the tie-break is exercised.
+  std::mt19937 rng(7);
+  const double values[] = {0, 0.25, 0.5, 1, 2, kMaxEdgeWeight};
+  std::uniform_int_distribution<int> pick(0, 5);
+  PlaySearch search;
+  std::vector<int> path;
+  for (int round = 0; round < 2000; ++round) {
+    const int n = 2 + round % 7;  // 1..7 robots plus the goal
+    std::vector<double> w(static_cast<std::size_t>(n * n));
+    for (auto& x : w) x = values[pick(rng)];
+    // The goal anywhere in the matrix, not only last, so no rule depends on the index order.
+    const int goal = (round / 7) % n;
+    const int start = (goal + 1 + round % (n - 1)) % n;
+    const double cost = search.Run(w, n, start, goal, path);
+    const Best ref = Exhaustive(w, n, start, goal);
+    ASSERT_EQ(path, ref.path) << "round " << round;
+    ASSERT_EQ(cost, ref.cost) << "round " << round;
+  }
+}
+
+class PlayRandom : public ::testing::TestWithParam<int> {};
+
+TEST_P(PlayRandom, BestAndAlternativeEqualExhaustiveSearch) {
+  const int team = GetParam();
+  // Exhaustive search grows like (team - 1)!: fewer situations for the big teams.
+  const int situations = team <= 8 ? 60 : (team == 9 ? 12 : (team == 10 ? 4 : 2));
+  std::mt19937 rng(static_cast<unsigned>(1000 + team));
+  PlayGenerator generator(DefaultFormulas());
+  int alternatives_checked = 0;
+  for (int s = 0; s < situations; ++s) {
+    const int opponents = std::uniform_int_distribution<int>(0, 12)(rng);
+    const sdk::World world = RandomWorld(rng, team, opponents);
+    const sdk::PlaySummary& play = generator.Generate(world, sdk::Field{});
+    const int n1 = team + 1;
+    ASSERT_TRUE(play.has_play());
+    ASSERT_EQ(play.holder, world.IndexOf(world.ball.owner_id));
+    std::vector<double> w = play.edge_weight;
+    auto probability = [&](const std::vector<int>& nodes) {
+      double p = 1;
+      for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
+        p *= play.edge_probability[static_cast<std::size_t>(nodes[i] * n1 + nodes[i + 1])];
+      return p;
+    };
+
+    const Best best = Exhaustive(w, n1, play.holder, team);
+    ASSERT_EQ(ToNodes(play.path, team), best.path) << "team " << team << " situation " << s;
+    EXPECT_DOUBLE_EQ(play.weight, best.cost);
+    EXPECT_DOUBLE_EQ(play.probability, probability(best.path));
+    if (best.cost < kMaxEdgeWeight) {
+      EXPECT_NEAR(play.probability, std::pow(10.0, -best.cost), 1e-12);
+    }
+
+    // The alternative, by its definition: the best path with the best play's first action at 100.
+    std::vector<double> w_alt = w;
+    w_alt[static_cast<std::size_t>(best.path[0] * n1 + best.path[1])] = kMaxEdgeWeight;
+    const Best alt = Exhaustive(w_alt, n1, play.holder, team);
+    ASSERT_EQ(ToNodes(play.alternative, team), alt.path) << "team " << team << " situation " << s;
+    EXPECT_DOUBLE_EQ(play.alternative_weight, alt.cost);
+    EXPECT_DOUBLE_EQ(play.alternative_probability, probability(alt.path));
+
+    // Whenever some play that starts differently is worth more than a blocked first action,
+    // the alternative starts differently.
+    const Best other = Exhaustive(w, n1, play.holder, team, best.path[1]);
+    if (other.cost < kMaxEdgeWeight) {
+      ++alternatives_checked;
+      EXPECT_NE(play.alternative[1], play.path[1]) << "team " << team << " situation " << s;
+      EXPECT_EQ(ToNodes(play.alternative, team), other.path);
+    }
+  }
+  EXPECT_GT(alternatives_checked, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(TeamSizes, PlayRandom, ::testing::Range(2, 12));
+
+// A formula that is not symmetric: passes forward (+x) are easy, backward ones hard. The graph
+// must be directed and searched from the holder outwards.
+class ForwardPass : public sdk::Formula {
+ public:
+  double Probability(const sdk::ActionQuery& q, const sdk::Params&,
+                     std::vector<sdk::Influence>*) const override {
+    return q.to.x > q.from.x ? 0.9 : 0.01;
+  }
+};
+
+TEST(PlayGenerator, AsymmetricPassFormulaIsScoredInBothDirections) {
+  PlayFormulas f = DefaultFormulas();
+  f.pass.name = "forward_pass";
+  f.pass.formula = std::make_shared<ForwardPass>();
+  f.pass.params = sdk::Params();
+  PlayGenerator generator(std::move(f));
+  EXPECT_FALSE(generator.pass_symmetric());
+  std::mt19937 rng(99);
+  for (int s = 0; s < 50; ++s) {
+    const sdk::World world = RandomWorld(rng, 6, 5);
+    const sdk::PlaySummary& play = generator.Generate(world, sdk::Field{});
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        if (i == j) continue;
+        const bool forward = world.team[static_cast<std::size_t>(j)].pose.x >
+                             world.team[static_cast<std::size_t>(i)].pose.x;
+        EXPECT_EQ(play.Edge(i, j), forward ? 0.9 : 0.01);
+      }
+    }
+    const Best best = Exhaustive(play.edge_weight, 7, play.holder, 6);
+    EXPECT_EQ(ToNodes(play.path, 6), best.path);
+  }
+}
+
+sdk::World Situation(std::vector<sdk::Vec2> team, std::vector<sdk::Vec2> opponents, int holder_id) {
+  sdk::World w;
+  for (std::size_t i = 0; i < team.size(); ++i) {
+    sdk::TeamRobot r;
+    r.id = static_cast<int>(i) + 1;
+    r.goalkeeper = i == 0;
+    r.pose = {team[i].x, team[i].y, 0};
+    w.team.push_back(r);
+  }
+  for (auto p : opponents) w.opponents.push_back({p, {}, 1});
+  if (holder_id > 0) {
+    w.ball.owner = sdk::BallOwner::kOurs;
+    w.ball.owner_id = holder_id;
+  }
+  return w;
+}
+
+TEST(PlayGenerator, NoHolderGivesNoPlayButStillTheEdges) {
+  PlayGenerator generator(DefaultFormulas());
+  sdk::World w = Situation({{-10, 0}, {0, 0}, {5, 1}}, {{2, -3}}, 0);
+  const sdk::PlaySummary& none = generator.Generate(w, sdk::Field{});
+  EXPECT_FALSE(none.has_play());
+  EXPECT_EQ(none.holder, -1);
+  EXPECT_TRUE(none.alternative.empty());
+  EXPECT_EQ(none.edge_probability.size(), 16u);
+  EXPECT_DOUBLE_EQ(none.Edge(1, 2),
+                   std::exp(-(std::hypot(5, 1) - 5) * (std::hypot(5, 1) - 5) / 128));
+  w.ball.owner = sdk::BallOwner::kOpponent;
+  EXPECT_FALSE(generator.Generate(w, sdk::Field{}).has_play());
+  // An empty team is a valid world too.
+  EXPECT_FALSE(generator.Generate(sdk::World{}, sdk::Field{}).has_play());
+}
+
+TEST(PlayGenerator, LoneRobotShootsAndItsAlternativeIsTheSameShot) {
+  PlayGenerator generator(DefaultFormulas());
+  const sdk::PlaySummary& play = generator.Generate(Situation({{6, 0}}, {}, 1), sdk::Field{});
+  EXPECT_EQ(play.path, (std::vector<int>{0, kGoalNode}));
+  EXPECT_DOUBLE_EQ(play.probability, 1.0);
+  EXPECT_EQ(play.alternative, (std::vector<int>{0, kGoalNode}));
+  EXPECT_DOUBLE_EQ(play.alternative_probability, 1.0);  // the real probability of the path
+  EXPECT_DOUBLE_EQ(play.alternative_weight, kMaxEdgeWeight);
+}
+
+TEST(PlayGenerator, PassesThroughTheGoalkeeperWhenThatIsTheBestPlay) {
+  PlayGenerator generator(DefaultFormulas());
+  // Robot 2 deep in our half, its direct passes forward blocked, the keeper free 5 m away.
+  const sdk::World w = Situation({{-8, 4}, {-8, -1}, {-3, -1}, {1, -1}, {6, 0}},
+                                 {{-5.5, -1}, {-2, -1.2}, {-6, 1.5}, {-2, 3}, {2, 2}, {8, 1}}, 2);
+  const sdk::PlaySummary& play = generator.Generate(w, sdk::Field{});
+  ASSERT_TRUE(play.has_play());
+  EXPECT_EQ(play.path.front(), 1);
+  const Best best = Exhaustive(play.edge_weight, 6, 1, 5);
+  EXPECT_EQ(ToNodes(play.path, 5), best.path);
+  EXPECT_EQ(play.path[1], 0) << "the goalkeeper is a pass target like any robot";
+}
+
+TEST(PlayGenerator, BigTeamsAndCrowdsWork) {
+  PlayGenerator generator(DefaultFormulas());
+  std::mt19937 rng(5);
+  for (int team : {1, 11, 16}) {
+    const sdk::World w = RandomWorld(rng, team, 30);
+    const sdk::PlaySummary& play = generator.Generate(w, sdk::Field{});
+    ASSERT_TRUE(play.has_play());
+    EXPECT_EQ(play.path.back(), kGoalNode);
+    EXPECT_EQ(play.team_size, team);
+    EXPECT_EQ(play.edge_weight.size(), static_cast<std::size_t>((team + 1) * (team + 1)));
+  }
+}
+
+TEST(PlayGenerator, ExplainReportsTheOpponentsOfOneEdge) {
+  PlayGenerator generator(DefaultFormulas());
+  generator.Generate(Situation({{0, 0}, {5, 0}}, {{2, 0.7}, {-3, 0}, {9, 0.2}}, 1), sdk::Field{});
+  std::vector<sdk::Influence> why;
+  EXPECT_DOUBLE_EQ(generator.Explain(0, 1, &why), 0.7);
+  ASSERT_EQ(why.size(), 1u);
+  EXPECT_EQ(why[0].opponent, 0);
+  why.clear();
+  // Robot 2 at (5, 0) shoots at (11, 0): the opponent at (9, 0.2) blocks.
+  EXPECT_EQ(generator.Explain(1, kGoalNode, &why), 0.0);
+  ASSERT_EQ(why.size(), 1u);
+  EXPECT_EQ(why[0].opponent, 2);
+  EXPECT_EQ(why[0].factor, 0.0);
+}
+
+}  // namespace
+}  // namespace pbs
