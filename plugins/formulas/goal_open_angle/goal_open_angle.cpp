@@ -69,7 +69,7 @@ double GoalOpenAngle::OpenFraction(const sdk::ActionQuery& q, double r,
     if (!(o.x < q.to.x)) continue;
     const sdk::Vec2 v = o - q.from;
     if (!(v.Dot(to_goal) > 0)) continue;
-    const double dist = v.Norm();
+    const double dist = std::sqrt(v.SquaredNorm());
     Interval s{mouth_lo, mouth_hi};
     if (dist > r) {
       const double phi = std::atan2(v.y, v.x);
@@ -86,8 +86,7 @@ double GoalOpenAngle::OpenFraction(const sdk::ActionQuery& q, double r,
 
 double GoalOpenAngle::Probability(const sdk::ActionQuery& q, const sdk::Params& p,
                                   std::vector<sdk::Influence>* explain) const {
-  const double tp =
-      sdk::IdealDistanceCurve(sdk::Distance(q.from, q.to), p[kBestDistance], p[kDeviation]);
+  const double tp = sdk::IdealDistanceCurve(sdk::ActionLength(q), p[kBestDistance], p[kDeviation]);
   return tp * OpenFraction(q, p[kRobotSize], explain);
 }
 

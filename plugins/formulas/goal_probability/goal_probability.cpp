@@ -15,8 +15,7 @@ std::vector<sdk::ParamDecl> GoalProbability::Parameters() const {
 
 double GoalProbability::Probability(const sdk::ActionQuery& q, const sdk::Params& p,
                                     std::vector<sdk::Influence>* explain) const {
-  const double tp =
-      sdk::IdealDistanceCurve(sdk::Distance(q.from, q.to), p[kBestDistance], p[kDeviation]);
+  const double tp = sdk::IdealDistanceCurve(sdk::ActionLength(q), p[kBestDistance], p[kDeviation]);
   return tp * sdk::LineInfluence(q, p[kRobotSize], p[kInfluenceFactor], explain);
 }
 

@@ -14,7 +14,7 @@
 //     }
 //     double Probability(const pbs::sdk::ActionQuery& q, const pbs::sdk::Params& p,
 //                        std::vector<pbs::sdk::Influence>* explain) const override {
-//       return pbs::sdk::IdealDistanceCurve(pbs::sdk::Distance(q.from, q.to), 5.0, p[0]) *
+//       return pbs::sdk::IdealDistanceCurve(pbs::sdk::ActionLength(q), 5.0, p[0]) *
 //              pbs::sdk::LineInfluence(q, 0.5, 2.0, explain);
 //     }
 //     bool IsSymmetric() const override { return true; }
@@ -61,6 +61,12 @@ class PBS_SDK_API Formula : public Plugin {
   /// once, from the robot listed first to the one listed later.
   virtual bool IsSymmetric() const { return false; }
 };
+
+/// Length of the action from -> to. A plain sqrt, not std::hypot: field-scale values cannot
+/// overflow, and hypot's care costs more than the rest of a formula.
+inline double ActionLength(const ActionQuery& query) {
+  return std::sqrt((query.to - query.from).SquaredNorm());
+}
 
 /// The normal curve of eq 7.2 with p = d * sqrt(2 pi), so that it peaks at 1 at the best
 /// distance to action: exp(-(distance - best)^2 / (2 deviation^2)).
