@@ -39,7 +39,9 @@ int RunEval(const Args& args) {
       .Switch("--pretty", "indent the JSON (one decision is then several lines)")
       .Epilog(
           "The input is one situation (a JSON object) or JSON Lines (one situation per line);\n"
-          "'-' reads standard input. One decision is printed per situation, one per line.")
+          "'-' reads standard input (to its end, then decides). One decision is printed per\n"
+          "situation, one per line. timing_us: play (one run after an untimed warm-up run),\n"
+          "total (situation to decision), with --repeat also mean_us and repeat.")
       .Positionals(1, 1);
   if (!p.Parse(args)) return 0;
   const long repeat = p.Integer("--repeat", 1);
@@ -59,6 +61,9 @@ int RunEval(const Args& args) {
   ForEachSituation(ReadInput(path), label, [&](const Json& situation, const std::string& where) {
     const Clock::time_point start = Clock::now();
     const sdk::World world = WorldFromSituation(situation, where, config.field);
+    // The first call in a process binds the plugins' symbols and grows the buffers (some
+    // 100 us, once); a station never times its first tick, so neither does eval.
+    generator.Generate(world, config.field);
     const Clock::time_point play_start = Clock::now();
     generator.Generate(world, config.field);
     const double play_us = MicrosecondsSince(play_start);

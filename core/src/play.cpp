@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "pbs/core/config.h"
+#include "pbs/core/error.h"
 #include "pbs/core/plugin_host.h"
 
 namespace pbs {
@@ -141,6 +142,9 @@ int PlaySearch::ComparePaths(int a, int b) const {
 PlayGenerator::PlayGenerator(PlayFormulas formulas) : formulas_(std::move(formulas)) {
   pass_ = formulas_.pass.formula.get();
   goal_ = formulas_.goal.formula.get();
+  if (!pass_ || !goal_)
+    throw Error(std::string("play generator: no ") + (pass_ ? "goal" : "pass") +
+                " formula was given");
   pass_symmetric_ = pass_ && pass_->IsSymmetric();
 }
 

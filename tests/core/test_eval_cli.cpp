@@ -99,6 +99,13 @@ TEST(EvalCli, JsonLinesInGiveOneDecisionPerLineAndNoHolderGivesNoPlay) {
   EXPECT_EQ(third["edges"][0]["to"], 7);
 }
 
+TEST(EvalCli, PrettyIndentsTheSameDecision) {
+  const CliRun r = Pbs("eval --pretty " + DataPath("situations/one.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_GT(r.out_lines().size(), 10u);
+  EXPECT_EQ(Json::parse(r.out)["play"]["path"].front(), 2);
+}
+
 TEST(EvalCli, ReadsStandardInput) {
   const CliRun r = Pbs("eval - < " + DataPath("situations/several.jsonl"));
   ASSERT_EQ(r.status, 0) << r.err;

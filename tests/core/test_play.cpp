@@ -5,6 +5,7 @@
 #include <random>
 
 #include "pbs/core/config.h"
+#include "pbs/core/error.h"
 #include "pbs/core/play.h"
 #include "pbs/core/plugin_host.h"
 #include "test_util.h"
@@ -261,6 +262,15 @@ sdk::World Situation(std::vector<sdk::Vec2> team, std::vector<sdk::Vec2> opponen
     w.ball.owner_id = holder_id;
   }
   return w;
+}
+
+TEST(PlayGenerator, RefusesMissingFormulae) {
+  PlayFormulas f = DefaultFormulas();
+  f.goal.formula.reset();
+  EXPECT_THROW_MSG(PlayGenerator{f}, Error, "play generator: no goal formula was given");
+  f = DefaultFormulas();
+  f.pass.formula.reset();
+  EXPECT_THROW_MSG(PlayGenerator{f}, Error, "play generator: no pass formula was given");
 }
 
 TEST(PlayGenerator, NoHolderGivesNoPlayButStillTheEdges) {
