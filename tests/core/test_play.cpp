@@ -7,6 +7,7 @@
 #include "pbs/core/config.h"
 #include "pbs/core/error.h"
 #include "pbs/core/play.h"
+#include "pbs/core/play_json.h"
 #include "pbs/core/plugin_host.h"
 #include "test_util.h"
 
@@ -176,6 +177,9 @@ TEST_P(PlayRandom, BestAndAlternativeEqualExhaustiveSearch) {
     ASSERT_TRUE(play.has_play());
     ASSERT_EQ(play.holder, world.IndexOf(world.ball.owner_id));
     std::vector<double> w = play.edge_weight;
+    // The default pass formula is symmetric: each pair scored once and mirrored.
+    for (int i = 0; i < team; ++i)
+      for (int j = 0; j < team; ++j) ASSERT_EQ(play.Edge(i, j), play.Edge(j, i));
     auto probability = [&](const std::vector<int>& nodes) {
       double p = 1;
       for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
@@ -213,6 +217,8 @@ TEST_P(PlayRandom, BestAndAlternativeEqualExhaustiveSearch) {
 
 INSTANTIATE_TEST_SUITE_P(TeamSizes, PlayRandom, ::testing::Range(2, 12));
 
+sdk::World Situation(std::vector<sdk::Vec2> team, std::vector<sdk::Vec2> opponents, int holder_id);
+
 // A formula that is not symmetric: passes forward (+x) are easy, backward ones hard. The graph
 // must be directed and searched from the holder outwards.
 class ForwardPass : public sdk::Formula {
@@ -245,6 +251,16 @@ TEST(PlayGenerator, AsymmetricPassFormulaIsScoredInBothDirections) {
     const Best best = Exhaustive(play.edge_weight, 7, play.holder, 6);
     EXPECT_EQ(ToNodes(play.path, 6), best.path);
   }
+  // The decision lists each pair once, with the reverse direction alongside.
+  const sdk::World world = Situation({{0, 0}, {5, 0}}, {}, 1);
+  generator.Generate(world, sdk::Field{});
+  const Json edges = EdgesToJson(generator, world, false);
+  ASSERT_EQ(edges.size(), 3u);
+  EXPECT_EQ(edges[0]["from"], 1);
+  EXPECT_EQ(edges[0]["probability"], 0.9);
+  EXPECT_EQ(edges[0]["reverse_probability"], 0.01);
+  EXPECT_EQ(edges[0]["reverse_weight"], 2.0);
+  EXPECT_FALSE(edges[2].contains("reverse_probability"));  // shots have one direction
 }
 
 sdk::World Situation(std::vector<sdk::Vec2> team, std::vector<sdk::Vec2> opponents, int holder_id) {
