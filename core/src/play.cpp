@@ -45,7 +45,9 @@ double EdgeWeight(double probability) {
 // u -> v between robots h(u) = h(v) <= w(u, v) + h(v) since w >= 0, and for u -> goal h(u) =
 // min <= w(u, goal) + 0. (h(n) = w(n, goal) alone would not be admissible: a pass first can be
 // cheaper than n's own shot.) With a consistent h a node's label is final once it is expanded,
-// so each node is expanded at most once and every path found is simple. The graph is complete
+// so each node is expanded at most once and every path found is simple. What h buys over
+// Dijkstra: the goal is taken as soon as no open robot could still reach it for less (its g plus
+// the cheapest shot), instead of after every cheaper robot was expanded. The graph is complete
 // and tiny (n_r + 1 nodes), so the open set is a scan over a dense array, not a heap: O(V^2)
 // with no allocation.
 double PlaySearch::Run(std::span<const double> w, int n, int start, int goal,
