@@ -39,7 +39,9 @@ TEST(ArgParser, BadCommandLinesAreOneClearLine) {
 
 // The real executable: an unknown command or flag is one line on stderr and exit status 2.
 int RunPbs(const std::string& args, std::string* err) {
-  const std::string file = ::testing::TempDir() + "/pbs_stderr.txt";
+  // One file per test: ctest runs tests of this executable in parallel processes.
+  const std::string file = ::testing::TempDir() + "/pbs_stderr_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
   const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs " + args + " >/dev/null 2>" + file;
   const int status = std::system(cmd.c_str());
   FILE* f = std::fopen(file.c_str(), "r");
@@ -73,7 +75,7 @@ TEST(PbsCommand, EveryCommandExplainsItself) {
 }
 
 TEST(PbsCommand, PluginsListsBuiltInsAsJson) {
-  const std::string file = ::testing::TempDir() + "/plugins.json";
+  const std::string file = ::testing::TempDir() + "/plugins_list.json";
   const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs plugins --json --kind base_map > " + file;
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   FILE* f = std::fopen(file.c_str(), "r");
