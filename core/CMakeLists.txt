@@ -7,6 +7,7 @@ add_library(pbs_core STATIC
   src/config.cpp
   src/plugin_host.cpp
   src/plugin_library.cpp
+  src/trees.cpp
 )
 add_library(pbs::core ALIAS pbs_core)
 target_include_directories(pbs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
