@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <set>
 
 #include "pbs/core/error.h"
@@ -90,24 +91,29 @@ class TreeBuilder {
     return static_cast<int>(t_.nodes_.size()) - 1;
   }
 
+  /// The node key `k` is a misspelling of, or "". Labels are CamelCase by convention, so only
+  /// a lower-case key sharing its first letter with a node key counts as a typo.
+  static std::string Typo(const std::string& k) {
+    if (k.empty() || !std::islower(static_cast<unsigned char>(k[0]))) return std::string();
+    const std::string near = NearMiss(k, kNodeKeys);
+    return !near.empty() && near[0] == k[0] ? near : std::string();
+  }
+
   /// Refuses keys that look like misspelt node keys before they are taken for branch labels.
   void CheckTypos(const JsonObject& o, const std::vector<std::string>& keys,
                   const std::vector<std::string>& allowed) {
     for (const auto& k : keys) {
-      const std::string near = NearMiss(k, kNodeKeys);
-      if (!near.empty() && !k.empty() && k[0] != '!' &&
-          std::islower(static_cast<unsigned char>(k[0])))
+      const std::string near = Typo(k);
+      if (!near.empty())
         o.Fail(k, "unknown key '" + k + "' (did you mean '" + near +
                       "'?); expected one of: " + Join(allowed, ", ") + " and the branch labels");
     }
   }
 
   void CheckLabel(const JsonObject& o, const std::string& label) {
-    if (label.empty() || label.find('/') != std::string::npos || label[0] == '!')
+    if (label.empty() || label.find('/') != std::string::npos)
       o.Fail(label,
-             "a branch label must be non-empty, must not contain '/' and must not start "
-             "with '!' (got '" +
-                 label + "')");
+             "a branch label must be non-empty and must not contain '/' (got '" + label + "')");
   }
 
   int AddTest(const JsonObject& o) {
@@ -163,15 +169,16 @@ class TreeBuilder {
     if (leaf) return ParseLeaf(o, pointer, label, parent, path, nodes);
     if (v.contains("cases")) return ParseCases(o, pointer, label, parent, path, nodes);
     if (v.contains("condition")) return ParseTest(o, pointer, label, parent, path, nodes);
-    CheckTypos(o, o.Keys(), {"condition", "cases", kind_leaf_keys()});
+    std::vector<std::string> found;
+    for (const auto& k : o.Keys()) {
+      const std::string near = Typo(k);
+      found.push_back("'" + k + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    }
     JsonFail(t_.file_, pointer,
              std::string("expected a node: an object with \"condition\" (a test), \"cases\" (the "
                          "first case that holds) or, for a leaf, ") +
-                 (t_.kind_ == TreeKind::kGame ? "\"skills\"" : "\"skill\" and \"weights\""));
-  }
-
-  const char* kind_leaf_keys() const {
-    return t_.kind_ == TreeKind::kGame ? "skills" : "skill, weights";
+                 (t_.kind_ == TreeKind::kGame ? "\"skills\"" : "\"skill\" and \"weights\"") +
+                 (found.empty() ? "" : "; found " + Join(found, ", ")));
   }
 
   /// A test node: "condition", optional "params"/"description", branches 'L' and '!L'.
@@ -283,6 +290,7 @@ class TreeBuilder {
                "a \"cases\" node has no branch for when no case holds (expected a key "
                "\"otherwise\" holding one label and its node)");
     if (pointer.empty() && o.Has("$schema")) o.String("$schema");
+    o.Allow("otherwise");
     o.Finish();
 
     nodes.push_back(index);
