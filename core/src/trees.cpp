@@ -428,6 +428,7 @@ void Tree::Adopt(TreeMemory& memory) const {
 }
 
 const TreeLeaf& Tree::Evaluate(const sdk::ConditionContext& ctx, TreeMemory& memory) const {
+  if (nodes_.empty()) throw Error("evaluating an empty decision tree (load one with Tree::Load)");
   if (memory.tree_serial != serial_) Adopt(memory);
   const std::uint64_t now = ++memory.evaluations;
   const TreeNode* node = &nodes_[0];

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "pbs/core/error.h"
+#include "pbs/core/json.h"
 #include "test_util.h"
 #include "trees/tree_test_util.h"
 
@@ -129,6 +130,22 @@ TEST(TreeValidation, ShippedTreesLoad) {
                 ->leaves()
                 .size(),
             12u);
+}
+
+TEST(TreeSchema, IsJsonAndNamesTheSkillsTheEngineKnows) {
+  const Json schema = LoadJsonFile(test::SourceTree("schema.json"));
+  EXPECT_EQ(schema.at("$schema"), "https://json-schema.org/draft/2020-12/schema");
+  EXPECT_EQ(schema.at("$defs").at("skill").at("enum").get<std::vector<std::string>>(),
+            SkillNames());
+  for (const char* def : {"test", "cases", "case", "game_leaf", "player_leaf"})
+    EXPECT_TRUE(schema.at("$defs").contains(def)) << def;
+}
+
+TEST(TreeEvaluation, AnEmptyTreeIsAnError) {
+  Tree empty;
+  TreeMemory memory;
+  test::Scene s;
+  EXPECT_THROW_MSG(empty.Evaluate(s.Ctx(), memory), Error, "empty decision tree");
 }
 
 }  // namespace

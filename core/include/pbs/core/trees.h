@@ -164,6 +164,7 @@ struct TreeReload {
 class TreeSource {
  public:
   /// Loads `path`; throws pbs::Error when it is refused (there is no old tree to keep).
+  /// `options.host` and `options.plugin_params` must outlive the source (reloads use them).
   TreeSource(std::string path, TreeKind kind, TreeOptions options);
 
   std::shared_ptr<const Tree> tree() const;
