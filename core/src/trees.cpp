@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <filesystem>
 #include <set>
 
 #include "pbs/core/error.h"
@@ -468,8 +469,9 @@ std::string TreeSource::last_error() const {
 TreeSource::Stamp TreeSource::StampOf() const {
   std::error_code ec;
   Stamp s;
-  s.time = std::filesystem::last_write_time(path_, ec);
+  const auto time = std::filesystem::last_write_time(path_, ec);
   if (ec) return Stamp{};
+  s.time_ns = static_cast<std::int64_t>(time.time_since_epoch().count());
   s.size = std::filesystem::file_size(path_, ec);
   return s;
 }

@@ -20,7 +20,6 @@
 #pragma once
 
 #include <cstdint>
-#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -178,7 +177,7 @@ class TreeSource {
 
  private:
   struct Stamp {
-    std::filesystem::file_time_type time{};
+    std::int64_t time_ns = 0;  ///< modification time, in the file clock's ticks
     std::uintmax_t size = 0;
     friend bool operator==(const Stamp&, const Stamp&) = default;
   };
