@@ -41,7 +41,7 @@ struct NodeMemory {
 /// Facts about the ball's history that the fusion stage keeps (kick detection, possession age).
 /// The tick fills every field; conditions only read them.
 struct BallHistory {
-  double last_owned_s = -1e9;               ///< last time anybody held the ball
+  double last_owned_s = -1e9;               ///< last time anybody (either team) held it
   BallOwner last_owner = BallOwner::kNone;  ///< who held it then (kNone: nobody yet)
   double last_kick_s = -1e9;                ///< last time one of ours kicked it
   Vec2 kick_from;                           ///< where the ball was when that kick was made
