@@ -1,17 +1,7 @@
-# pbs::core: the runtime. Neither Qt nor Simbody may appear here.
-add_library(pbs_core STATIC
-  src/error.cpp
-  src/json.cpp
-  src/cli.cpp
-  src/world_json.cpp
-  src/config.cpp
-  src/plugin_host.cpp
-  src/plugin_library.cpp
-  src/fusion.cpp
-  src/hungarian.cpp
-  src/formation.cpp
-  src/game_state.cpp
-)
+# pbs::core: the runtime. Neither Qt nor Simbody may appear here. Every .cpp under src/ is part
+# of it; the few that include Boost.Asio or Boost.DLL keep those headers to themselves.
+file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(pbs_core STATIC ${core_sources})
 add_library(pbs::core ALIAS pbs_core)
 target_include_directories(pbs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
