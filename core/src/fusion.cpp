@@ -167,7 +167,10 @@ void Fusion::FuseBall(double time_s) {
 
   // Ball history: possession and kicks (a holder that lets a fast ball go has kicked it).
   sdk::BallHistory& h = fused_.history;
-  if (holder >= 0) h.last_owned_s = time_s;
+  if (holder >= 0) {
+    h.last_owned_s = time_s;
+    h.last_owner = sdk::BallOwner::kOurs;
+  }
   if (holder < 0 && last_holder_id_ >= 0 && ball.known &&
       ball.velocity.Norm() >= params_.kick_speed_m_s) {
     h.last_kick_s = time_s;
@@ -281,6 +284,7 @@ void Fusion::FuseOpponents(double time_s) {
       if (sdk::Distance(o.position, w.ball.position) < params_.opponent_owner_radius_m) {
         w.ball.owner = sdk::BallOwner::kOpponent;
         fused_.history.last_owned_s = time_s;
+        fused_.history.last_owner = sdk::BallOwner::kOpponent;
         break;
       }
   }

@@ -168,7 +168,9 @@ TEST(Fusion, OpponentNextToSlowBallOwnsIt) {
   auto a = Report(2, 0, {0, 0, 0});
   SeeBall(a, {3, 0}, 0.9);
   SeeOpponent(a, {3.3, 0});
-  EXPECT_EQ(f.Update({a}, 0).world.ball.owner, sdk::BallOwner::kOpponent);
+  EXPECT_EQ(f.Update({a}, 0.5).world.ball.owner, sdk::BallOwner::kOpponent);
+  EXPECT_EQ(f.last().history.last_owner, sdk::BallOwner::kOpponent);
+  EXPECT_DOUBLE_EQ(f.last().history.last_owned_s, 0.5);
 }
 
 }  // namespace
