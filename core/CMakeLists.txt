@@ -7,6 +7,12 @@ add_library(pbs_core STATIC
   src/config.cpp
   src/plugin_host.cpp
   src/plugin_library.cpp
+  src/heat_map.cpp
+  src/positioning.cpp
+  src/png.cpp
+  src/map_export.cpp
+  src/map_weights.cpp
+  src/eval_maps.cpp
 )
 add_library(pbs::core ALIAS pbs_core)
 target_include_directories(pbs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

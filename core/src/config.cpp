@@ -5,6 +5,7 @@
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
 #include "pbs/core/world_json.h"
+#include "pbs/sdk/base_map.h"
 
 namespace fs = std::filesystem;
 
@@ -74,6 +75,11 @@ StrategyConfig LoadStrategyConfig(const std::string& path) {
   if (const Json* g = o.Find("grid")) {
     JsonObject go(*g, path, "/grid");
     c.cell_m = go.Number("cell_m", c.cell_m, 0.02, 1.0);
+    if (!sdk::GridSpec::Fits(c.field, c.cell_m))
+      go.Fail("cell_m", FormatNumber(c.cell_m) + " m does not divide the field plus its border (" +
+                            FormatNumber(c.field.length_m + 2 * c.field.border_m) + " x " +
+                            FormatNumber(c.field.width_m + 2 * c.field.border_m) +
+                            " m) into whole cells");
     c.target_tolerance = go.Number("target_tolerance", c.target_tolerance, 0.0, 1.0);
     go.Finish();
   }
@@ -84,6 +90,7 @@ StrategyConfig LoadStrategyConfig(const std::string& path) {
     to.Finish();
   }
   if (o.Has("formations")) c.formations = Resolve(base, o.String("formations"));
+  if (o.Has("weights")) c.weights = Resolve(base, o.String("weights"));
   o.Finish();
   return c;
 }

@@ -1,0 +1,145 @@
+// The heat-map engine (seed 7.9.2-7.9.5): composes each robot's positioning map from base-map
+// plugins and finds its target.
+//
+// Per robot, M = clip(sum_i w_i * A_i, -1, 1) over the influence maps (eq 7.11), times the rule
+// maps (eq 7.12), each rule applied as 1 - w * (1 - R) so that weight 0 leaves the map alone and
+// weight 1 applies the rule fully. A cell whose rule product is 0 is *excluded*: it reads -1
+// (the coldest value, the seed team's border) and is never chosen as a target, whatever the
+// other cells hold. The target is the centre of mass of the largest 8-connected region of cells
+// at the maximum (pbs/core/positioning.h).
+//
+// Cost: static whole-field maps and stamps are precomputed once per parameter change (SetParams
+// invalidates one map); the weighted sum of the static maps is cached per distinct weight vector;
+// team maps are placed once per tick per distinct weight vector; robot maps only over their
+// footprint; a map whose weight is 0 costs nothing; no allocation per tick once warm.
+// Not for choosing weights (the player tree does) or drawing (map_export.h, the GUI).
+//
+// @code
+//   HeatMapEngine engine(config.field, config.cell_m, config.target_tolerance);
+//   LoadBaseMaps(host, config, engine);
+//   MapWeights w = engine.MakeWeights({{"forward_field", 0.5, "/Pass/forward_field"}}, file);
+//   std::vector<RobotMapInput> in = {{world.IndexOf(2), &w, &anchors}};
+//   engine.Compute(world, in);
+//   sdk::Vec2 go = engine.target(0).target;
+// @endcode
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "pbs/core/positioning.h"
+#include "pbs/sdk/base_map.h"
+
+namespace pbs {
+
+class PluginHost;
+struct StrategyConfig;
+
+/// The weights of one player state over an engine's maps (index = the engine's map index).
+/// Build them with HeatMapEngine::MakeWeights once, when the player states are read.
+class MapWeights {
+ public:
+  MapWeights() = default;
+  explicit MapWeights(std::vector<float> values) : values_(std::move(values)) {}
+  /// Weight of map `index` (0 for maps added after these weights were made).
+  float operator[](std::size_t index) const {
+    return index < values_.size() ? values_[index] : 0.0f;
+  }
+  void Set(std::size_t index, float weight) {
+    if (index >= values_.size()) values_.resize(index + 1, 0.0f);
+    values_[index] = weight;
+  }
+  const std::vector<float>& values() const { return values_; }
+  friend bool operator==(const MapWeights&, const MapWeights&) = default;
+
+ private:
+  std::vector<float> values_;
+};
+
+/// One weight as read from a file, kept with where it was for error messages.
+struct WeightEntry {
+  std::string map;
+  double weight = 0;
+  std::string pointer;
+};
+
+/// One robot to compose a map for.
+struct RobotMapInput {
+  int robot_index = -1;                        ///< into world.team
+  const MapWeights* weights = nullptr;         ///< its player state's weights
+  const sdk::RobotAnchors* anchors = nullptr;  ///< null: no anchors set
+};
+
+class HeatMapEngine {
+ public:
+  /// A grid of `cell_m` over `field` plus its border; throws pbs::Error when `cell_m` does not
+  /// divide it into whole cells.
+  HeatMapEngine(const sdk::Field& field, double cell_m, double target_tolerance);
+  ~HeatMapEngine();
+  HeatMapEngine(const HeatMapEngine&) = delete;
+  HeatMapEngine& operator=(const HeatMapEngine&) = delete;
+
+  const sdk::GridSpec& grid() const { return grid_; }
+  const sdk::Field& field() const { return field_; }
+  float target_tolerance() const { return tolerance_; }
+
+  /// Adds a base map under `name` with resolved `params`; returns its index.
+  int AddMap(std::string name, std::shared_ptr<const sdk::BaseMap> map, sdk::Params params);
+  int map_count() const { return static_cast<int>(slots_.size()); }
+  /// Index of the map called `name`, or -1.
+  int IndexOf(std::string_view name) const;
+  const std::string& name(int index) const;
+  const sdk::BaseMap& map(int index) const;
+  const sdk::Params& params(int index) const;
+  /// Replaces a map's parameters (live tuning); its precomputed stamps or field are redone
+  /// on the next use, other maps keep theirs.
+  void SetParams(int index, sdk::Params params);
+
+  /// Dense weights from named entries; throws "FILE: POINTER: no base map 'x' (did you mean
+  /// 'y'?)" for an unknown name and "FILE: POINTER: weight W is out of [0, 1]" for a bad value.
+  MapWeights MakeWeights(const std::vector<WeightEntry>& entries, const std::string& file) const;
+
+  /// Composes the final map and finds the target of every robot in `robots`; the results are
+  /// read with final_map(k), excluded(k) and target(k), k the position in `robots`.
+  void Compute(const sdk::World& world, std::span<const RobotMapInput> robots);
+  const float* final_map(int k) const;
+  /// Per cell 1 when a rule excluded it, or null when no rule applied to robot k.
+  const std::uint8_t* excluded(int k) const;
+  const TargetResult& target(int k) const;
+
+  /// The weighted contribution of one map to one robot's map, before the clip: w * A for an
+  /// influence, 1 - w * (1 - R) for a rule (for `pbs eval --maps-detail` and the GUI; slow).
+  void Contribution(const sdk::World& world, const RobotMapInput& robot, int map,
+                    std::vector<float>& out);
+
+  /// How many times stamps or static fields were precomputed (tests check the caching).
+  int precompute_count() const { return precompute_count_; }
+
+ private:
+  struct Slot;
+  struct Group;
+  void Prepare(Slot& slot);
+  const float* StaticInfluenceSum(const MapWeights& w);
+  const float* StaticRuleProduct(const MapWeights& w);
+  void AddStamps(const Slot& slot, const std::vector<sdk::Placement>& placements, float weight,
+                 float* dst) const;
+  void RuleLayer(const Slot& slot, const sdk::MapContext& ctx, float* dst);
+
+  sdk::Field field_;
+  sdk::GridSpec grid_;
+  float tolerance_;
+  std::vector<std::unique_ptr<Slot>> slots_;
+  int precompute_count_ = 0;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Adds every base map `host` knows (built-ins, plugin folders, the config's) to `engine`, with
+/// the config's parameter overrides, in name order.
+void LoadBaseMaps(PluginHost& host, const StrategyConfig& config, HeatMapEngine& engine);
+
+}  // namespace pbs

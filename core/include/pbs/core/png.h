@@ -1,0 +1,21 @@
+// A minimal PNG writer for heat-map images: 8-bit RGB, no filtering, deflate "stored" blocks
+// (no compression), so core needs no zlib. Files are about 3 bytes per pixel. Not for reading
+// PNGs or for large photographs.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pbs {
+
+/// CRC-32 (ISO 3309, as PNG chunks use it) of `size` bytes.
+std::uint32_t Crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc = 0);
+/// Adler-32 (RFC 1950, as the zlib stream uses it) of `size` bytes.
+std::uint32_t Adler32(const std::uint8_t* data, std::size_t size);
+
+/// The bytes of a PNG of `width` x `height` pixels from `rgb` (3 bytes per pixel, rows top to
+/// bottom).
+std::string EncodePngRgb(int width, int height, const std::vector<std::uint8_t>& rgb);
+
+}  // namespace pbs

@@ -1,0 +1,37 @@
+// Position calculation from a heat map (seed 7.9.5): the cells at the map's maximum (within a
+// tolerance) form a binary map; its 8-connected regions are found; the target is the centre of
+// mass of the largest region, ties going to the region whose centre is nearest the robot.
+// Written here (no OpenCV). Not for composing maps: pbs/core/heat_map.h does that.
+#pragma once
+
+#include <vector>
+
+#include "pbs/sdk/base_map.h"
+
+namespace pbs {
+
+/// Where a robot should go, and how that was found.
+struct TargetResult {
+  bool found = false;    ///< false when no cell may be chosen (every cell excluded by a rule)
+  sdk::Vec2 target;      ///< centre of mass of the chosen region, world m
+  float max_value = 0;   ///< the map's maximum over the cells that may be chosen
+  int region_cells = 0;  ///< size of the chosen region
+  int regions = 0;       ///< how many regions were at the maximum
+};
+
+/// Buffers FindTarget() reuses between calls, so a tick allocates nothing once warm.
+struct PositioningScratch {
+  std::vector<int> label;       // per cell: 0 untouched, -1 candidate, > 0 region id
+  std::vector<int> candidates;  // indices of candidate cells
+  std::vector<int> stack;
+};
+
+/// Finds the target on `values` (grid.size() floats, row-major). A cell may be chosen when
+/// `excluded` is null or excluded[cell] is 0. `row_max`, when given, holds each row's maximum
+/// over the cells that may be chosen (the engine computes it while composing), so only rows that
+/// reach the maximum are searched. Ties between equal regions go to the one nearest `robot`.
+TargetResult FindTarget(const float* values, const std::uint8_t* excluded,
+                        const sdk::GridSpec& grid, float tolerance, sdk::Vec2 robot,
+                        PositioningScratch& scratch, const float* row_max = nullptr);
+
+}  // namespace pbs

@@ -1,0 +1,32 @@
+// Distance (seed 7.9.2, eq 7.6-7.7, Figure 51): a robot stamp centred on the robot that favours
+// short moves. Robot scope, influence, stamp of radius_m.
+//
+// d = |cell - robot|;  value = 1 - beta * d / r  for d <= r,  0 outside
+//
+// Parameters: radius_m (m, default 5), beta (1, default 1: the value falls from 1 at the robot to
+// 0 at the edge; beta > 1 makes the rim negative).
+#pragma once
+
+#include "pbs/sdk/base_map.h"
+
+namespace pbs::maps {
+
+class Distance : public sdk::BaseMap {
+ public:
+  enum Param { kRadius, kBeta };
+  std::vector<sdk::ParamDecl> Parameters() const override;
+  sdk::MapScope Scope() const override { return sdk::MapScope::kRobot; }
+  sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
+  double StampRadius(const sdk::Params& p) const override { return p[kRadius]; }
+  float StampValue(double dx, double dy, int, const sdk::Params& p) const override {
+    return Value(std::hypot(dx, dy), p[kRadius], p[kBeta]);
+  }
+  void Placements(const sdk::MapContext& ctx, const sdk::Params& p,
+                  std::vector<sdk::Placement>& out) const override;
+  /// eq 7.7 at distance d_m from the centre (shared with `zone`).
+  static float Value(double d_m, double radius_m, double beta) {
+    return d_m <= radius_m + 1e-9 ? static_cast<float>(1.0 - beta * d_m / radius_m) : 0.0f;
+  }
+};
+
+}  // namespace pbs::maps

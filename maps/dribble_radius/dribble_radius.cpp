@@ -1,0 +1,18 @@
+#include "dribble_radius.h"
+
+namespace pbs::maps {
+
+std::vector<sdk::ParamDecl> DribbleRadius::Parameters() const {
+  return {sdk::Number("radius_m", 3.0, 0.5, 10.0, "m", "how far the robot may move with the ball")};
+}
+
+void DribbleRadius::Placements(const sdk::MapContext& ctx, const sdk::Params&,
+                               std::vector<sdk::Placement>& out) const {
+  if (!ctx.SelfHoldsBall()) return;
+  out.push_back({ctx.anchors && ctx.anchors->has_grab_point ? ctx.anchors->grab_point
+                                                            : ctx.self().pose.position()});
+}
+
+}  // namespace pbs::maps
+
+PBS_REGISTER_PLUGIN(pbs::maps::DribbleRadius, "dribble_radius")

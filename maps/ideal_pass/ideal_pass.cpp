@@ -1,0 +1,25 @@
+#include "ideal_pass.h"
+
+#include <cmath>
+
+namespace pbs::maps {
+
+std::vector<sdk::ParamDecl> IdealPass::Parameters() const {
+  return {sdk::Number("best_distance_m", 5.0, 0.5, 15.0, "m", "radius of the warmest ring (BDTA)"),
+          sdk::Number("sigma_m", 0.8, 0.05, 5.0, "m", "width sigma of the ring")};
+}
+
+float IdealPass::StampValue(double dx, double dy, int, const sdk::Params& p) const {
+  const double d = std::hypot(dx, dy), off = d - p[kBest], s = p[kSigma];
+  if (d > p[kBest] + 4 * s + 1e-9) return 0.0f;
+  return static_cast<float>(std::exp(-off * off / (2 * s * s)));
+}
+
+void IdealPass::Placements(const sdk::MapContext& ctx, const sdk::Params&,
+                           std::vector<sdk::Placement>& out) const {
+  if (ctx.anchors && ctx.anchors->has_pass_partner) out.push_back({ctx.anchors->pass_partner});
+}
+
+}  // namespace pbs::maps
+
+PBS_REGISTER_PLUGIN(pbs::maps::IdealPass, "ideal_pass")

@@ -1,0 +1,35 @@
+// Opponents circle (seed 7.9.2, eq 7.9 as SPEC.md takes it, Figure 55): keeps robots away from
+// opponents. Team scope (one map for the whole team, since it does not depend on the robot),
+// influence, one stamp per opponent; stamps add where opponents are close together.
+//
+// d = |cell - opponent|;  value = (beta * d / r)^2 - 1  for d <= r,  0 outside
+// (-1 on the opponent, 0 at the rim when beta = 1)
+//
+// Parameters: radius_m (m, default 3), beta (1, default 1).
+#pragma once
+
+#include "pbs/sdk/base_map.h"
+
+namespace pbs::maps {
+
+class OpponentsCircle : public sdk::BaseMap {
+ public:
+  enum Param { kRadius, kBeta };
+  std::vector<sdk::ParamDecl> Parameters() const override;
+  sdk::MapScope Scope() const override { return sdk::MapScope::kTeam; }
+  sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
+  double StampRadius(const sdk::Params& p) const override { return p[kRadius]; }
+  float StampValue(double dx, double dy, int, const sdk::Params& p) const override {
+    return Value(std::hypot(dx, dy), p[kRadius], p[kBeta]);
+  }
+  void Placements(const sdk::MapContext& ctx, const sdk::Params& p,
+                  std::vector<sdk::Placement>& out) const override;
+  /// eq 7.9 at distance d_m (shared with `teammates`).
+  static float Value(double d_m, double radius_m, double beta) {
+    if (d_m > radius_m + 1e-9) return 0.0f;
+    const double t = beta * d_m / radius_m;
+    return static_cast<float>(t * t - 1.0);
+  }
+};
+
+}  // namespace pbs::maps
