@@ -20,3 +20,7 @@ target_include_directories(pbs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(pbs_core PUBLIC pbs::sdk nlohmann_json::nlohmann_json
   PRIVATE Boost::headers ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_definitions(pbs_core PUBLIC PBS_VERSION="${PROJECT_VERSION}")
+# The heat-map passes must vectorise: their max reductions need finite math (they hold no NaN
+# or infinity by construction; "none" is the lowest finite float).
+set_source_files_properties(src/heat_map.cpp src/positioning.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-ffinite-math-only;-fno-signed-zeros;-fno-trapping-math")

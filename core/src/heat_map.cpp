@@ -57,11 +57,11 @@ struct HeatMapEngine::Impl {
   std::vector<Group> groups;
   std::size_t group_count = 0;
   std::vector<std::vector<float>> finals;
-  std::vector<std::vector<std::uint8_t>> excluded;
-  std::vector<bool> has_excluded;
+  std::vector<std::vector<float>> robot_rules;  // per robot, when it has rules placed this tick
+  std::vector<const float*> rules;              // per robot: its rule product, or null
   std::vector<std::vector<float>> row_max;
   std::vector<TargetResult> targets;
-  std::vector<float> rule_buf, layer, fill;
+  std::vector<float> layer, fill;
   std::vector<sdk::Placement> placements;
   std::vector<float> key;
   PositioningScratch positioning;
@@ -229,7 +229,6 @@ const float* HeatMapEngine::StaticRuleProduct(const MapWeights& w) {
   if (!any) return nullptr;
   for (const auto& c : m.rule_cache)
     if (c.key == m.key) return c.values.data();
-  if (m.rule_cache.size() >= Impl::kCacheEntries) m.rule_cache.erase(m.rule_cache.begin());
   Impl::Cached c;
   c.key = m.key;
   c.values.assign(static_cast<std::size_t>(grid_.size()), 1.0f);
@@ -306,10 +305,13 @@ void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInp
   const std::size_t count = robots.size();
   if (m.finals.size() < count) {
     m.finals.resize(count);
-    m.excluded.resize(count);
+    m.robot_rules.resize(count);
     m.row_max.resize(count);
   }
-  m.has_excluded.assign(count, false);
+  m.rules.assign(count, nullptr);
+  // Cached sums are only dropped between ticks, so this tick's pointers stay valid.
+  if (m.influence_cache.size() >= Impl::kCacheEntries) m.influence_cache.clear();
+  if (m.rule_cache.size() >= Impl::kCacheEntries) m.rule_cache.clear();
   m.targets.assign(count, TargetResult{});
   for (std::size_t k = 0; k < count; ++k) {
     m.finals[k].resize(nn);
@@ -421,12 +423,13 @@ void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInp
             if (m.placements.empty()) continue;
           }
         }
+        std::vector<float>& rule_buf = m.robot_rules[k];
         if (!copied) {
-          m.rule_buf.resize(nn);
+          rule_buf.resize(nn);
           if (rules)
-            std::memcpy(m.rule_buf.data(), rules, sizeof(float) * nn);
+            std::memcpy(rule_buf.data(), rules, sizeof(float) * nn);
           else
-            std::fill(m.rule_buf.begin(), m.rule_buf.end(), 1.0f);
+            std::fill(rule_buf.begin(), rule_buf.end(), 1.0f);
           copied = true;
         }
         m.layer.resize(nn);
@@ -434,50 +437,41 @@ void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInp
           std::memcpy(m.layer.data(), s.team_field.data(), sizeof(float) * nn);
         else
           RuleLayer(s, ctx, m.layer.data());
-        for (std::size_t c = 0; c < nn; ++c) m.rule_buf[c] *= EffectiveRule(weight, m.layer[c]);
+        for (std::size_t c = 0; c < nn; ++c) rule_buf[c] *= EffectiveRule(weight, m.layer[c]);
       }
-      if (copied) rules = m.rule_buf.data();
+      if (copied) rules = m.robot_rules[k].data();
+      m.rules[k] = rules;
 
-      // One pass: clip, rules, exclusion and each row's maximum.
-      constexpr float kNone = -std::numeric_limits<float>::infinity();
+      // One pass: clip, rules, exclusion and each row's maximum. Written branch-free so that it
+      // vectorises (this file is built with finite math, see core/CMakeLists.txt).
+      constexpr float kNone = std::numeric_limits<float>::lowest();
       float* row_max = m.row_max[k].data();
       const int cols = grid_.cols;
-      if (rules) {
-        m.excluded[k].resize(nn);
-        m.has_excluded[k] = true;
-        std::uint8_t* ex = m.excluded[k].data();
-        for (int r = 0; r < grid_.rows; ++r) {
-          float best = kNone;
-          float* __restrict v = out + r * cols;
+      for (int r = 0; r < grid_.rows; ++r) {
+        float best = kNone;
+        float* __restrict v = out + r * cols;
+        if (rules) {
           const float* __restrict q = rules + r * cols;
-          std::uint8_t* __restrict e = ex + r * cols;
           for (int c = 0; c < cols; ++c) {
             const float x = std::min(1.0f, std::max(-1.0f, v[c] + offset)) * q[c];
-            const bool out_rule = q[c] <= 0.0f;
-            v[c] = out_rule ? -1.0f : x;
-            e[c] = out_rule;
-            best = std::max(best, out_rule ? kNone : x);
+            const bool allowed = q[c] > 0.0f;
+            v[c] = allowed ? x : -1.0f;
+            best = std::max(best, allowed ? x : kNone);
           }
-          row_max[r] = best;
-        }
-      } else {
-        for (int r = 0; r < grid_.rows; ++r) {
-          float best = kNone;
-          float* __restrict v = out + r * cols;
+        } else {
           for (int c = 0; c < cols; ++c) {
             const float x = std::min(1.0f, std::max(-1.0f, v[c] + offset));
             v[c] = x;
             best = std::max(best, x);
           }
-          row_max[r] = best;
         }
+        row_max[r] = best;
       }
       const sdk::Vec2 self =
           in.robot_index >= 0 && in.robot_index < static_cast<int>(world.team.size())
               ? world.team[static_cast<std::size_t>(in.robot_index)].pose.position()
               : sdk::Vec2{};
-      m.targets[k] = FindTarget(out, m.has_excluded[k] ? m.excluded[k].data() : nullptr, grid_,
-                                tolerance_, self, m.positioning, row_max);
+      m.targets[k] = FindTarget(out, rules, grid_, tolerance_, self, m.positioning, row_max);
     }
   }
 }
@@ -486,10 +480,8 @@ const float* HeatMapEngine::final_map(int k) const {
   return impl_->finals.at(static_cast<std::size_t>(k)).data();
 }
 
-const std::uint8_t* HeatMapEngine::excluded(int k) const {
-  const std::size_t i = static_cast<std::size_t>(k);
-  return i < impl_->has_excluded.size() && impl_->has_excluded[i] ? impl_->excluded[i].data()
-                                                                  : nullptr;
+const float* HeatMapEngine::rules(int k) const {
+  return impl_->rules.at(static_cast<std::size_t>(k));
 }
 
 const TargetResult& HeatMapEngine::target(int k) const {

@@ -5,83 +5,102 @@
 
 namespace pbs {
 
-TargetResult FindTarget(const float* values, const std::uint8_t* excluded,
-                        const sdk::GridSpec& grid, float tolerance, sdk::Vec2 robot,
-                        PositioningScratch& s, const float* row_max) {
+TargetResult FindTarget(const float* values, const float* rules, const sdk::GridSpec& grid,
+                        float tolerance, sdk::Vec2 robot, PositioningScratch& s,
+                        const float* row_max) {
   TargetResult result;
   const int cols = grid.cols, rows = grid.rows, n = grid.size();
-  constexpr float kNone = -std::numeric_limits<float>::infinity();
+  constexpr float kNone = std::numeric_limits<float>::lowest();
 
   float max = kNone;
   if (row_max) {
     for (int r = 0; r < rows; ++r) max = std::max(max, row_max[r]);
   } else {
     for (int i = 0; i < n; ++i)
-      if (!excluded || !excluded[i]) max = std::max(max, values[i]);
+      if (!rules || rules[i] > 0) max = std::max(max, values[i]);
   }
   if (max == kNone) return result;
   result.max_value = max;
   const float threshold = max - tolerance;
 
-  if (static_cast<int>(s.label.size()) != n) s.label.assign(static_cast<std::size_t>(n), 0);
-  s.candidates.clear();
+  // The binary map as runs of cells at the maximum, row by row; 8-connected runs of adjacent
+  // rows are joined with union-find. Far cheaper than a flood fill over every cell on the
+  // large plateaus the clip to [-1, 1] makes.
+  auto find = [&s](int i) {
+    while (s.runs[static_cast<std::size_t>(i)].parent != i) {
+      auto& p = s.runs[static_cast<std::size_t>(i)].parent;
+      p = s.runs[static_cast<std::size_t>(p)].parent;
+      i = p;
+    }
+    return i;
+  };
+  s.runs.clear();
+  int prev_begin = 0, prev_end = 0, prev_row = -2;
   for (int r = 0; r < rows; ++r) {
     if (row_max && row_max[r] < threshold) continue;
-    const int base = r * cols;
-    for (int c = 0; c < cols; ++c) {
-      const int i = base + c;
-      if (values[i] >= threshold && (!excluded || !excluded[i])) {
-        s.candidates.push_back(i);
-        s.label[static_cast<std::size_t>(i)] = -1;
+    const float* v = values + static_cast<std::size_t>(r) * static_cast<std::size_t>(cols);
+    const float* q =
+        rules ? rules + static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) : nullptr;
+    const int begin = static_cast<int>(s.runs.size());
+    for (int c = 0; c < cols;) {
+      if (!(v[c] >= threshold && (!q || q[c] > 0))) {
+        ++c;
+        continue;
       }
+      const int c0 = c;
+      while (c < cols && v[c] >= threshold && (!q || q[c] > 0)) ++c;
+      const int id = static_cast<int>(s.runs.size());
+      s.runs.push_back({r, c0, c - 1, id});
     }
-  }
-
-  // Flood fill over the 8 neighbours; regions are numbered in scan order.
-  int best_cells = 0;
-  double best_dist2 = 0;
-  sdk::Vec2 best;
-  int region = 0;
-  for (int seed : s.candidates) {
-    if (s.label[static_cast<std::size_t>(seed)] != -1) continue;
-    ++region;
-    s.stack.clear();
-    s.stack.push_back(seed);
-    s.label[static_cast<std::size_t>(seed)] = region;
-    long long cells = 0, sum_c = 0, sum_r = 0;
-    while (!s.stack.empty()) {
-      const int i = s.stack.back();
-      s.stack.pop_back();
-      const int r = i / cols, c = i % cols;
-      ++cells;
-      sum_c += c;
-      sum_r += r;
-      for (int dr = -1; dr <= 1; ++dr) {
-        const int rr = r + dr;
-        if (rr < 0 || rr >= rows) continue;
-        for (int dc = -1; dc <= 1; ++dc) {
-          const int cc = c + dc;
-          if (cc < 0 || cc >= cols) continue;
-          int& l = s.label[static_cast<std::size_t>(rr * cols + cc)];
-          if (l == -1) {
-            l = region;
-            s.stack.push_back(rr * cols + cc);
-          }
+    const int end = static_cast<int>(s.runs.size());
+    if (prev_row == r - 1) {
+      int a = prev_begin;
+      for (int b = begin; b < end; ++b) {
+        const auto& rb = s.runs[static_cast<std::size_t>(b)];
+        while (a < prev_end && s.runs[static_cast<std::size_t>(a)].c1 + 1 < rb.c0) ++a;
+        for (int k = a; k < prev_end && s.runs[static_cast<std::size_t>(k)].c0 <= rb.c1 + 1; ++k) {
+          const int ra = find(k), rr = find(b);
+          if (ra != rr)
+            s.runs[static_cast<std::size_t>(std::max(ra, rr))].parent = std::min(ra, rr);
         }
       }
     }
-    const double mc = static_cast<double>(sum_c) / static_cast<double>(cells);
-    const double mr = static_cast<double>(sum_r) / static_cast<double>(cells);
+    if (end > begin) {
+      prev_begin = begin;
+      prev_end = end;
+      prev_row = r;
+    }
+  }
+
+  // Regions in order of their first run (scan order); sizes and centres of mass.
+  s.regions.assign(s.runs.size(), PositioningScratch::Region{});
+  int region_count = 0;
+  for (int i = 0; i < static_cast<int>(s.runs.size()); ++i) {
+    const auto& run = s.runs[static_cast<std::size_t>(i)];
+    auto& g = s.regions[static_cast<std::size_t>(find(i))];
+    if (g.cells == 0) ++region_count;
+    const long long len = run.c1 - run.c0 + 1;
+    g.cells += len;
+    g.sum_c += (static_cast<long long>(run.c0) + run.c1) * len / 2;
+    g.sum_r += static_cast<long long>(run.row) * len;
+  }
+  int best_cells = 0;
+  double best_dist2 = 0;
+  sdk::Vec2 best;
+  for (const auto& g : s.regions) {
+    if (g.cells == 0) continue;
+    const double mc = static_cast<double>(g.sum_c) / static_cast<double>(g.cells);
+    const double mr = static_cast<double>(g.sum_r) / static_cast<double>(g.cells);
     const sdk::Vec2 centre{grid.origin_x + (mc + 0.5) * grid.cell_m,
                            grid.origin_y + (mr + 0.5) * grid.cell_m};
     const double d2 = (centre - robot).SquaredNorm();
-    if (cells > best_cells || (cells == best_cells && d2 < best_dist2)) {
-      best_cells = static_cast<int>(cells);
+    if (g.cells > best_cells || (g.cells == best_cells && d2 < best_dist2)) {
+      best_cells = static_cast<int>(g.cells);
       best_dist2 = d2;
       best = centre;
     }
   }
-  for (int i : s.candidates) s.label[static_cast<std::size_t>(i)] = 0;
+  const int region = region_count;
 
   result.found = true;
   result.target = best;

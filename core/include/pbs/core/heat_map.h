@@ -104,11 +104,12 @@ class HeatMapEngine {
   MapWeights MakeWeights(const std::vector<WeightEntry>& entries, const std::string& file) const;
 
   /// Composes the final map and finds the target of every robot in `robots`; the results are
-  /// read with final_map(k), excluded(k) and target(k), k the position in `robots`.
+  /// read with final_map(k), rules(k) and target(k), k the position in `robots`.
   void Compute(const sdk::World& world, std::span<const RobotMapInput> robots);
   const float* final_map(int k) const;
-  /// Per cell 1 when a rule excluded it, or null when no rule applied to robot k.
-  const std::uint8_t* excluded(int k) const;
+  /// Robot k's rule product per cell (a cell is excluded where it is <= 0), or null when no rule
+  /// applied to it. Valid until the next Compute().
+  const float* rules(int k) const;
   const TargetResult& target(int k) const;
 
   /// The weighted contribution of one map to one robot's map, before the clip: w * A for an

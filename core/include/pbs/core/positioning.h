@@ -21,17 +21,24 @@ struct TargetResult {
 
 /// Buffers FindTarget() reuses between calls, so a tick allocates nothing once warm.
 struct PositioningScratch {
-  std::vector<int> label;       // per cell: 0 untouched, -1 candidate, > 0 region id
-  std::vector<int> candidates;  // indices of candidate cells
-  std::vector<int> stack;
+  struct Run {
+    int row, c0, c1;  // cells [c0, c1] of `row` are at the maximum
+    int parent;       // union-find over runs
+  };
+  std::vector<Run> runs;
+  struct Region {
+    long long cells = 0, sum_c = 0, sum_r = 0;
+  };
+  std::vector<Region> regions;
 };
 
 /// Finds the target on `values` (grid.size() floats, row-major). A cell may be chosen when
-/// `excluded` is null or excluded[cell] is 0. `row_max`, when given, holds each row's maximum
-/// over the cells that may be chosen (the engine computes it while composing), so only rows that
-/// reach the maximum are searched. Ties between equal regions go to the one nearest `robot`.
-TargetResult FindTarget(const float* values, const std::uint8_t* excluded,
-                        const sdk::GridSpec& grid, float tolerance, sdk::Vec2 robot,
-                        PositioningScratch& scratch, const float* row_max = nullptr);
+/// `rules` is null or rules[cell] > 0 (the rule product of the engine; 0 excludes). `row_max`, when
+/// given, holds each row's maximum over the cells that may be chosen (the engine computes it while
+/// composing), so only rows that reach the maximum are searched. Ties between equal regions go to
+/// the one nearest `robot`.
+TargetResult FindTarget(const float* values, const float* rules, const sdk::GridSpec& grid,
+                        float tolerance, sdk::Vec2 robot, PositioningScratch& scratch,
+                        const float* row_max = nullptr);
 
 }  // namespace pbs

@@ -1,0 +1,78 @@
+// Heat maps and targets for every field robot in one tick (the engine of pbs/core/heat_map.h
+// with the built-in base maps and the seed team's weights). Figures: docs/benchmarks.md.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "pbs/core/config.h"
+#include "pbs/core/eval_maps.h"
+#include "pbs/core/heat_map.h"
+#include "pbs/core/map_weights.h"
+#include "pbs/core/plugin_host.h"
+
+namespace {
+
+// `n` robots a side spread over the field; robot 1 keeps goal; `ours` says who has the ball.
+pbs::sdk::World Situation(int n, bool ours) {
+  pbs::sdk::World w;
+  for (int i = 0; i < n; ++i) {
+    pbs::sdk::TeamRobot r;
+    r.id = i + 1;
+    r.goalkeeper = i == 0;
+    const double t = i / static_cast<double>(n);
+    r.pose = i == 0 ? pbs::sdk::Pose{-10.4, 0, 0}
+                    : pbs::sdk::Pose{-8 + 16 * t, 5.5 * std::sin(7.1 * t + 0.3), 0};
+    w.team.push_back(r);
+    pbs::sdk::Opponent o;
+    o.position =
+        i == 0 ? pbs::sdk::Vec2{10.4, 0} : pbs::sdk::Vec2{8 - 15 * t, 5 * std::cos(5.3 * t)};
+    w.opponents.push_back(o);
+  }
+  w.ball.position =
+      ours ? w.team[1].pose.position() + pbs::sdk::Vec2{0.3, 0} : w.opponents[1].position;
+  w.ball.owner = ours ? pbs::sdk::BallOwner::kOurs : pbs::sdk::BallOwner::kOpponent;
+  w.ball.owner_id = ours ? 2 : -1;
+  return w;
+}
+
+void BM_Maps(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const double cell_m = state.range(1) / 100.0;
+  const bool ours = state.range(2) != 0;
+  pbs::PluginHost host;
+  host.AddStaticPlugins();
+  pbs::StrategyConfig config;
+  pbs::HeatMapEngine engine(config.field, cell_m, config.target_tolerance);
+  pbs::LoadBaseMaps(host, config, engine);
+  const auto table =
+      pbs::LoadWeightsFile(std::string(PBS_SOURCE_DIR) + "/config/weights-default.json", engine);
+  const pbs::sdk::World world = Situation(n, ours);
+  const auto states = pbs::InterimPlayerStates(world);
+  std::vector<pbs::RobotMapInput> inputs;
+  for (const auto& s : states)
+    inputs.push_back({s.robot_index, pbs::FindWeights(table, s.player_state), &s.anchors});
+  engine.Compute(world, inputs);  // warm: precomputed stamps, cached static sums, buffers
+  for (auto _ : state) {
+    engine.Compute(world, inputs);
+    benchmark::DoNotOptimize(engine.target(0));
+  }
+  state.SetLabel(std::to_string(inputs.size()) + " field robots, " +
+                 std::to_string(engine.grid().cols) + "x" + std::to_string(engine.grid().rows) +
+                 (ours ? ", our ball" : ", their ball"));
+}
+
+}  // namespace
+
+// Args: robots a side, cell size in cm, 1 when we hold the ball.
+BENCHMARK(BM_Maps)
+    ->Args({5, 10, 1})
+    ->Args({5, 10, 0})
+    ->Args({11, 10, 1})
+    ->Args({11, 10, 0})
+    ->Args({5, 5, 1})
+    ->Args({5, 5, 0})
+    ->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();
