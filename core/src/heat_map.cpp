@@ -1,6 +1,7 @@
 #include "pbs/core/heat_map.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -71,6 +72,34 @@ namespace {
 
 float EffectiveRule(float weight, float value) {
   return 1.0f - weight * (1.0f - value);
+}
+
+// The passes are built with finite math, so a NaN or infinity from a plugin must never get in
+// (tested on the bits: under -ffinite-math-only std::isfinite may fold to true); rules must stay
+// in [0, 1] for the product to mean "how much is allowed".
+bool Finite(float value) {
+  return (std::bit_cast<std::uint32_t>(value) & 0x7F800000u) != 0x7F800000u;
+}
+
+template <class Slot>
+bool IsValid(const Slot& s, float value) {
+  if (!Finite(value)) return false;
+  return !s.rule() || (value >= 0.0f && value <= 1.0f);
+}
+
+std::string ParamsText(const sdk::Params& p) {
+  std::string text;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    text += (i ? ", " : "") + p.decls()[i].name + " = " + FormatNumber(p[i]);
+  return text.empty() ? "no parameters" : text;
+}
+
+template <class Slot>
+void CheckValue(const Slot& s, float value, const std::string& where) {
+  if (IsValid(s, value)) return;
+  throw Error("base map '" + s.name + "': " + where + " = " + FormatNumber(value) + " is " +
+              (Finite(value) ? "outside [0, 1], the range of a rule" : "not a finite number") +
+              " (" + ParamsText(s.params) + ")");
 }
 
 }  // namespace
@@ -177,12 +206,20 @@ void HeatMapEngine::Prepare(Slot& s) {
     s.variants = std::max(1, s.map->StampVariants(s.params));
     const std::size_t area = static_cast<std::size_t>(s.side) * static_cast<std::size_t>(s.side);
     s.stamps.assign(area * static_cast<std::size_t>(s.variants), 0.0f);
+    CheckValue(s, s.background, "Background()");
     const float shift = s.rule() ? 0.0f : s.background;
     for (int v = 0; v < s.variants; ++v) {
       float* out = s.stamps.data() + area * static_cast<std::size_t>(v);
       for (int j = -s.half; j <= s.half; ++j)
-        for (int i = -s.half; i <= s.half; ++i)
-          *out++ = s.map->StampValue(i * grid_.cell_m, j * grid_.cell_m, v, s.params) - shift;
+        for (int i = -s.half; i <= s.half; ++i) {
+          const double dx = i * grid_.cell_m, dy = j * grid_.cell_m;
+          const float value = s.map->StampValue(dx, dy, v, s.params);
+          if (!IsValid(s, value))
+            CheckValue(s, value,
+                       "StampValue(" + FormatNumber(dx) + ", " + FormatNumber(dy) + ", " +
+                           std::to_string(v) + ")");
+          *out++ = value - shift;
+        }
     }
   } else if (s.is_static) {
     s.field.assign(static_cast<std::size_t>(grid_.size()), 0.0f);
@@ -190,6 +227,13 @@ void HeatMapEngine::Prepare(Slot& s) {
     ctx.field = &field_;
     ctx.grid = &grid_;
     s.map->FillField(ctx, s.params, sdk::MapView{s.field.data(), &grid_});
+    for (int i = 0; i < grid_.size(); ++i) {
+      const float value = s.field[static_cast<std::size_t>(i)];
+      if (IsValid(s, value)) continue;
+      const sdk::Vec2 at = grid_.CellCentre(i);
+      CheckValue(s, value,
+                 "FillField() at (" + FormatNumber(at.x) + ", " + FormatNumber(at.y) + ")");
+    }
   }
   s.ready = true;
 }

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "pbs/core/error.h"
 #include "pbs/core/map_weights.h"
@@ -238,6 +239,64 @@ TEST(HeatMapEngine, WeightFilesAreStrict) {
                    "'forward_field' is out of \\[0, 1\\]");
   EXPECT_THROW_MSG(LoadWeightsFile(test::DataPath("weights/not_number.json"), f.engine), Error,
                    "not_number.json: /Defending/forward_field: expected a number, got string");
+}
+
+}  // namespace
+}  // namespace pbs
+
+namespace pbs {
+namespace {
+
+// A base map that returns what the test asks for, to check the engine's guard on plugin values.
+class BadMap : public sdk::BaseMap {
+ public:
+  BadMap(sdk::MapKind kind, float value) : kind_(kind), value_(value) {}
+  std::vector<sdk::ParamDecl> Parameters() const override {
+    return {sdk::Number("radius_m", 0.2, 0.1, 5.0, "m", "stamp radius")};
+  }
+  sdk::MapScope Scope() const override { return sdk::MapScope::kTeam; }
+  sdk::MapKind Kind() const override { return kind_; }
+  double StampRadius(const sdk::Params& p) const override { return p[0]; }
+  float StampValue(double dx, double, int, const sdk::Params&) const override {
+    return dx > 0.15 ? value_ : 0.5f;
+  }
+  void Placements(const sdk::MapContext&, const sdk::Params&,
+                  std::vector<sdk::Placement>& out) const override {
+    out.push_back({{0, 0}});
+  }
+
+ private:
+  sdk::MapKind kind_;
+  float value_;
+};
+
+void ExpectRefused(sdk::MapKind kind, float value, const std::string& regex) {
+  test::MapFixture f;
+  auto map = std::make_shared<BadMap>(kind, value);
+  f.engine.AddMap("bad", map, sdk::Params(map->Parameters(), {0.2}));
+  f.AddRobot({0.05, 0.05});
+  f.Weights({{"bad", 1.0}});
+  EXPECT_THROW_MSG(f.Compute(), Error, regex);
+}
+
+TEST(HeatMapEngine, RefusesPluginValuesItCannotUse) {
+  ExpectRefused(sdk::MapKind::kInfluence, std::numeric_limits<float>::quiet_NaN(),
+                "^base map 'bad': StampValue\\(0.2, -0.2, 0\\) = .* is not a finite number "
+                "\\(radius_m = 0.2\\)");
+  ExpectRefused(sdk::MapKind::kInfluence, std::numeric_limits<float>::infinity(),
+                "is not a finite number");
+  ExpectRefused(sdk::MapKind::kRule, 1.5f,
+                "^base map 'bad': StampValue\\(0.2, -0.2, 0\\) = 1.5 is outside \\[0, 1\\], the "
+                "range of a rule");
+  ExpectRefused(sdk::MapKind::kRule, -0.5f, "= -0.5 is outside \\[0, 1\\]");
+  // An influence may leave [-1, 1] (the sum is clipped after weighting).
+  test::MapFixture f;
+  auto map = std::make_shared<BadMap>(sdk::MapKind::kInfluence, 3.0f);
+  f.engine.AddMap("big", map, sdk::Params(map->Parameters(), {0.2}));
+  f.AddRobot({0.05, 0.05});
+  f.Weights({{"big", 0.25}});
+  f.Compute();
+  EXPECT_NEAR(f.At(0, {0.25, 0.05}), 0.75f, 1e-6);
 }
 
 }  // namespace
