@@ -342,6 +342,57 @@ void HeatMapEngine::RuleLayer(const Slot& s, const sdk::MapContext& ctx, float* 
   }
 }
 
+// Multiplies `rules` by a stamp rule without a whole-grid layer: the cells outside the stamps'
+// bounding box all take the background (one scalar), only the box is built cell by cell. For the
+// dribble radius (background 0) that is a cleared grid and one small square.
+void HeatMapEngine::ApplyStampRule(const Slot& s, const std::vector<sdk::Placement>& placements,
+                                   float weight, float* rules) {
+  const int cols = grid_.cols, rows = grid_.rows, h = s.half, side = s.side;
+  int br0 = rows, br1 = -1, bc0 = cols, bc1 = -1;
+  for (const sdk::Placement& p : placements) {
+    const int cc = grid_.Col(p.centre.x), cr = grid_.Row(p.centre.y);
+    br0 = std::min(br0, std::max(0, cr - h));
+    br1 = std::max(br1, std::min(rows - 1, cr + h));
+    bc0 = std::min(bc0, std::max(0, cc - h));
+    bc1 = std::max(bc1, std::min(cols - 1, cc + h));
+  }
+  const float bg = s.background, outside = EffectiveRule(weight, bg);
+  if (outside != 1.0f) {
+    for (int r = 0; r < rows; ++r) {
+      float* row = rules + r * cols;
+      if (r < br0 || r > br1 || bc0 > bc1) {
+        for (int c = 0; c < cols; ++c) row[c] *= outside;
+      } else {
+        for (int c = 0; c < bc0; ++c) row[c] *= outside;
+        for (int c = bc1 + 1; c < cols; ++c) row[c] *= outside;
+      }
+    }
+  }
+  if (br0 > br1 || bc0 > bc1) return;
+  const int bw = bc1 - bc0 + 1, bh = br1 - br0 + 1;
+  std::vector<float>& box = impl_->layer;
+  box.assign(static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh), bg);
+  const std::size_t area = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
+  for (const sdk::Placement& p : placements) {
+    const int variant = ((p.variant % s.variants) + s.variants) % s.variants;
+    const float* stamp = s.stamps.data() + area * static_cast<std::size_t>(variant);
+    const int cc = grid_.Col(p.centre.x), cr = grid_.Row(p.centre.y);
+    const int r0 = std::max(0, cr - h), r1 = std::min(rows - 1, cr + h);
+    const int c0 = std::max(0, cc - h), c1 = std::min(cols - 1, cc + h);
+    for (int r = r0; r <= r1; ++r) {
+      const float* src = stamp + (r - cr + h) * side + (c0 - cc + h);
+      float* out = box.data() + (r - br0) * bw + (c0 - bc0);
+      for (int k = 0; k <= c1 - c0; ++k)
+        if (std::abs(src[k] - bg) > std::abs(out[k] - bg)) out[k] = src[k];
+    }
+  }
+  for (int r = br0; r <= br1; ++r) {
+    float* row = rules + r * cols + bc0;
+    const float* b = box.data() + (r - br0) * bw;
+    for (int k = 0; k < bw; ++k) row[k] *= EffectiveRule(weight, b[k]);
+  }
+}
+
 void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInput> robots) {
   Impl& m = *impl_;
   const int n = grid_.size();
@@ -476,8 +527,12 @@ void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInp
             std::fill(rule_buf.begin(), rule_buf.end(), 1.0f);
           copied = true;
         }
+        if (s.is_stamp) {
+          ApplyStampRule(s, s.team() ? s.team_placements : m.placements, weight, rule_buf.data());
+          continue;
+        }
         m.layer.resize(nn);
-        if (!s.is_stamp && s.team())
+        if (s.team())
           std::memcpy(m.layer.data(), s.team_field.data(), sizeof(float) * nn);
         else
           RuleLayer(s, ctx, m.layer.data());

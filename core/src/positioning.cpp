@@ -43,6 +43,15 @@ TargetResult FindTarget(const float* values, const float* rules, const sdk::Grid
         rules ? rules + static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) : nullptr;
     const int begin = static_cast<int>(s.runs.size());
     for (int c = 0; c < cols;) {
+      // Skip blocks of 16 cells below the threshold at once (the test vectorises).
+      if (c + 16 <= cols) {
+        bool any = false;
+        for (int k = 0; k < 16; ++k) any |= v[c + k] >= threshold;
+        if (!any) {
+          c += 16;
+          continue;
+        }
+      }
       if (!(v[c] >= threshold && (!q || q[c] > 0))) {
         ++c;
         continue;

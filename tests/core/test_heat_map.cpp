@@ -301,3 +301,50 @@ TEST(HeatMapEngine, RefusesPluginValuesItCannotUse) {
 
 }  // namespace
 }  // namespace pbs
+
+namespace pbs {
+namespace {
+
+// A team rule with background 1 that forbids a 1 m disc around each opponent.
+class KeepOff : public sdk::BaseMap {
+ public:
+  std::vector<sdk::ParamDecl> Parameters() const override {
+    return {sdk::Number("radius_m", 1.0, 0.1, 5.0, "m", "forbidden disc")};
+  }
+  sdk::MapScope Scope() const override { return sdk::MapScope::kTeam; }
+  sdk::MapKind Kind() const override { return sdk::MapKind::kRule; }
+  double StampRadius(const sdk::Params& p) const override { return p[0]; }
+  float StampValue(double dx, double dy, int, const sdk::Params& p) const override {
+    return std::hypot(dx, dy) <= p[0] + 1e-9 ? 0.0f : 1.0f;
+  }
+  void Placements(const sdk::MapContext& ctx, const sdk::Params&,
+                  std::vector<sdk::Placement>& out) const override {
+    for (const auto& o : ctx.world->opponents) out.push_back({o.position});
+  }
+};
+
+TEST(HeatMapEngine, ForbiddenDiscsOfOneRuleUniteAndPartialWeightsScale) {
+  test::MapFixture f;
+  auto map = std::make_shared<KeepOff>();
+  f.engine.AddMap("keep_off", map, sdk::Params(map->Parameters(), {1.0}));
+  f.AddRobot({-5.05, 0.05});
+  f.AddOpponent({0.05, 0.05});
+  f.AddOpponent({1.55, 0.05});  // the discs overlap: the overlap stays forbidden
+  f.Weights({{"centre_field", 1.0}, {"keep_off", 1.0}});
+  f.Compute();
+  const float centre = 1 - 0.05f / 7;
+  EXPECT_NEAR(f.At(0, {0.85, 0.05}), -1.0f, kEps);  // in both discs
+  EXPECT_NEAR(f.At(0, {-0.85, 0.05}), -1.0f, kEps);
+  EXPECT_NEAR(f.At(0, {2.45, 0.05}), -1.0f, kEps);
+  EXPECT_NEAR(f.At(0, {2.65, 0.05}), centre, kEps);  // 1.1 m from the second
+  EXPECT_NEAR(f.At(0, {-5.05, 0.05}), centre, kEps);
+  const TargetResult& t = f.engine.target(0);
+  EXPECT_GT(std::abs(t.target.x - 0.8), 1.0);  // the target is not inside the discs
+  f.Weights({{"centre_field", 1.0}, {"keep_off", 0.5}});
+  f.Compute();
+  EXPECT_NEAR(f.At(0, {0.85, 0.05}), 0.5 * centre, kEps);
+  EXPECT_NEAR(f.At(0, {2.65, 0.05}), centre, kEps);
+}
+
+}  // namespace
+}  // namespace pbs

@@ -129,6 +129,8 @@ class HeatMapEngine {
   void AddStamps(const Slot& slot, const std::vector<sdk::Placement>& placements, float weight,
                  float* dst) const;
   void RuleLayer(const Slot& slot, const sdk::MapContext& ctx, float* dst);
+  void ApplyStampRule(const Slot& slot, const std::vector<sdk::Placement>& placements, float weight,
+                      float* rules);
 
   sdk::Field field_;
   sdk::GridSpec grid_;
