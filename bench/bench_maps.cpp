@@ -63,6 +63,32 @@ void BM_Maps(benchmark::State& state) {
                  (ours ? ", our ball" : ", their ball"));
 }
 
+// Live tuning: one map's parameters change, so its stamps are redone before the tick.
+void BM_ParamChange(benchmark::State& state, const char* map) {
+  pbs::PluginHost host;
+  host.AddStaticPlugins();
+  pbs::StrategyConfig config;
+  pbs::HeatMapEngine engine(config.field, 0.1, config.target_tolerance);
+  pbs::LoadBaseMaps(host, config, engine);
+  const auto table =
+      pbs::LoadWeightsFile(std::string(PBS_SOURCE_DIR) + "/config/weights-default.json", engine);
+  const pbs::sdk::World world = Situation(5, true);
+  const auto states = pbs::InterimPlayerStates(world);
+  std::vector<pbs::RobotMapInput> inputs;
+  for (const auto& s : states)
+    inputs.push_back({s.robot_index, pbs::FindWeights(table, s.player_state), &s.anchors});
+  engine.Compute(world, inputs);
+  const int index = engine.IndexOf(map);
+  for (auto _ : state) {
+    engine.SetParams(index, engine.params(index));
+    engine.Compute(world, inputs);
+    benchmark::DoNotOptimize(engine.target(0));
+  }
+}
+BENCHMARK_CAPTURE(BM_ParamChange, opponents_cone, "opponents_cone")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ParamChange, ideal_pass, "ideal_pass")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ParamChange, forward_field, "forward_field")->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 // Args: robots a side, cell size in cm, 1 when we hold the ball.
