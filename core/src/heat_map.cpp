@@ -403,6 +403,10 @@ void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInp
     m.robot_rules.resize(count);
     m.row_max.resize(count);
   }
+  for (const RobotMapInput& r : robots)
+    if (r.robot_index < 0 || r.robot_index >= static_cast<int>(world.team.size()))
+      throw Error("heat maps: robot index " + std::to_string(r.robot_index) +
+                  " is not in the team (" + std::to_string(world.team.size()) + " robots)");
   m.rules.assign(count, nullptr);
   // Cached sums are only dropped between ticks, so this tick's pointers stay valid.
   if (m.influence_cache.size() >= Impl::kCacheEntries) m.influence_cache.clear();

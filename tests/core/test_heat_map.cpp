@@ -348,3 +348,52 @@ TEST(HeatMapEngine, ForbiddenDiscsOfOneRuleUniteAndPartialWeightsScale) {
 
 }  // namespace
 }  // namespace pbs
+
+namespace pbs {
+namespace {
+
+TEST(HeatMapEngine, SharedLibraryMapsGiveTheSameMapsAsTheStaticOnes) {
+  // pbs loads the built-in maps as .so files; the unit tests link them statically.
+  PluginHost so_host;
+  so_host.ScanDir(PBS_BUILD_PLUGIN_DIR, true);
+  StrategyConfig config;
+  HeatMapEngine from_so(config.field, 0.1, 1e-3);
+  LoadBaseMaps(so_host, config, from_so);
+  test::MapFixture f;
+  ASSERT_EQ(from_so.map_count(), f.engine.map_count());
+  f.AddRobot({-3.05, 1.05});
+  f.AddRobot({2.05, -2.05});
+  f.world.team[0].holds_ball = true;
+  f.AddOpponent({0.05, 0.05});
+  f.AddOpponent({4.05, 3.05});
+  f.world.ball.position = {-2.8, 1.0};
+  std::vector<std::pair<std::string, double>> all;
+  for (int i = 0; i < f.engine.map_count(); ++i) all.push_back({f.engine.name(i), 0.3});
+  f.Weights(all);
+  f.anchors[0].has_pass_partner = true;
+  f.anchors[0].pass_partner = {2.05, -2.05};
+  f.Compute();
+  std::vector<WeightEntry> entries;
+  for (const auto& [name, w] : all) entries.push_back({name, w, "/" + name});
+  const MapWeights w = from_so.MakeWeights(entries, "test");
+  std::vector<RobotMapInput> in{{0, &w, &f.anchors[0]}, {1, &w, &f.anchors[1]}};
+  from_so.Compute(f.world, in);
+  for (int k = 0; k < 2; ++k) {
+    for (int i = 0; i < f.engine.grid().size(); ++i)
+      ASSERT_EQ(from_so.final_map(k)[i], f.engine.final_map(k)[i])
+          << "robot " << k << " cell " << i;
+    EXPECT_EQ(from_so.target(k).target, f.engine.target(k).target);
+  }
+}
+
+TEST(HeatMapEngine, RefusesARobotNotInTheTeam) {
+  test::MapFixture f;
+  f.AddRobot({0.05, 0.05});
+  f.Weights({{"distance", 1.0}});
+  RobotMapInput bad{3, &f.weights[0], nullptr};
+  EXPECT_THROW_MSG(f.engine.Compute(f.world, std::span<const RobotMapInput>(&bad, 1)), Error,
+                   "heat maps: robot index 3 is not in the team \\(1 robots\\)");
+}
+
+}  // namespace
+}  // namespace pbs
