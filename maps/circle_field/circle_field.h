@@ -19,7 +19,7 @@ class CircleField : public sdk::BaseMap {
   sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
   double StampRadius(const sdk::Params& p) const override { return p[kRadius]; }
   float StampValue(double dx, double dy, int, const sdk::Params& p) const override {
-    return std::hypot(dx, dy) <= p[kRadius] + 1e-9 ? 1.0f : -1.0f;
+    return sdk::WithinRadius(std::hypot(dx, dy), p[kRadius]) ? 1.0f : -1.0f;
   }
   float Background(const sdk::Params&) const override { return -1.0f; }
   void Placements(const sdk::MapContext& ctx, const sdk::Params& p,

@@ -25,7 +25,8 @@ class Distance : public sdk::BaseMap {
                   std::vector<sdk::Placement>& out) const override;
   /// eq 7.7 at distance d_m from the centre (shared with `zone`).
   static float Value(double d_m, double radius_m, double beta) {
-    return d_m <= radius_m + 1e-9 ? static_cast<float>(1.0 - beta * d_m / radius_m) : 0.0f;
+    return sdk::WithinRadius(d_m, radius_m) ? static_cast<float>(1.0 - beta * d_m / radius_m)
+                                            : 0.0f;
   }
 };
 

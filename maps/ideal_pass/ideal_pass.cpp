@@ -11,7 +11,7 @@ std::vector<sdk::ParamDecl> IdealPass::Parameters() const {
 
 float IdealPass::StampValue(double dx, double dy, int, const sdk::Params& p) const {
   const double d = std::hypot(dx, dy), off = d - p[kBest], s = p[kSigma];
-  if (d > p[kBest] + 4 * s + 1e-9) return 0.0f;
+  if (!sdk::WithinRadius(d, p[kBest] + 4 * s)) return 0.0f;
   return static_cast<float>(std::exp(-off * off / (2 * s * s)));
 }
 

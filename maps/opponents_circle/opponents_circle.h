@@ -26,7 +26,7 @@ class OpponentsCircle : public sdk::BaseMap {
                   std::vector<sdk::Placement>& out) const override;
   /// eq 7.9 at distance d_m (shared with `teammates`).
   static float Value(double d_m, double radius_m, double beta) {
-    if (d_m > radius_m + 1e-9) return 0.0f;
+    if (!sdk::WithinRadius(d_m, radius_m)) return 0.0f;
     const double t = beta * d_m / radius_m;
     return static_cast<float>(t * t - 1.0);
   }

@@ -12,7 +12,7 @@ std::vector<sdk::ParamDecl> OpponentsCone::Parameters() const {
 
 float OpponentsCone::Value(double dx, double dy, double ball_rad, double radius_m) {
   const double d = std::hypot(dx, dy);
-  if (d < 1e-9 || d > radius_m + 1e-9) return 0.0f;
+  if (d < 1e-9 || !sdk::WithinRadius(d, radius_m)) return 0.0f;
   // cos(eps) = unit(opponent -> ball) . unit(opponent -> cell)
   const double cos_eps = (std::cos(ball_rad) * dx + std::sin(ball_rad) * dy) / d;
   return static_cast<float>(cos_eps * (radius_m - d) / radius_m);

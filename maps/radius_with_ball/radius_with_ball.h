@@ -19,7 +19,7 @@ class RadiusWithBall : public sdk::BaseMap {
   double StampRadius(const sdk::Params& p) const override { return p[kRadius]; }
   float StampValue(double dx, double dy, int, const sdk::Params& p) const override {
     const double t = std::hypot(dx, dy) / p[kRadius];
-    return t <= 1.0 + 1e-9 ? static_cast<float>(1.0 - t * t) : 0.0f;
+    return sdk::WithinRadius(t, 1.0) ? static_cast<float>(1.0 - t * t) : 0.0f;
   }
   void Placements(const sdk::MapContext& ctx, const sdk::Params& p,
                   std::vector<sdk::Placement>& out) const override;

@@ -11,7 +11,7 @@ std::vector<sdk::ParamDecl> Teammates::Parameters() const {
 
 float Teammates::StampValue(double dx, double dy, int, const sdk::Params& p) const {
   const double d = std::hypot(dx, dy), r = p[kRadius];
-  if (d > r + 1e-9) return 0.0f;
+  if (!sdk::WithinRadius(d, r)) return 0.0f;
   const double t = p[kBeta] * d / r;
   return static_cast<float>(t * t - 1.0);
 }

@@ -12,7 +12,7 @@ std::vector<sdk::ParamDecl> Zone::Parameters() const {
 
 float Zone::StampValue(double dx, double dy, int, const sdk::Params& p) const {
   const double d = std::hypot(dx, dy), r = p[kRadius];
-  return d <= r + 1e-9 ? static_cast<float>(1.0 - p[kBeta] * d / r) : 0.0f;
+  return sdk::WithinRadius(d, r) ? static_cast<float>(1.0 - p[kBeta] * d / r) : 0.0f;
 }
 
 void Zone::Placements(const sdk::MapContext& ctx, const sdk::Params&,

@@ -158,6 +158,13 @@ struct Placement {
   float scale = 1.0f;
 };
 
+/// True when `d_m` is within `radius_m`, the rim included. Use it in StampValue(): the offsets
+/// are multiples of the cell size (30 * 0.1 = 3.0000000000000004), so a plain `d <= r` would
+/// drop some rim cells and not others.
+inline bool WithinRadius(double d_m, double radius_m) {
+  return d_m <= radius_m + 1e-9;
+}
+
 /// The variant of a stamp with `variants` pre-rotated copies that points along `angle_rad`:
 /// variant k points at k * 360 / variants degrees (rounded to the nearest).
 inline int DirectionVariant(double angle_rad, int variants) {
