@@ -79,8 +79,11 @@ void BM_ParamChange(benchmark::State& state, const char* map) {
     inputs.push_back({s.robot_index, pbs::FindWeights(table, s.player_state), &s.anchors});
   engine.Compute(world, inputs);
   const int index = engine.IndexOf(map);
+  pbs::sdk::Params a = engine.params(index), b = a;
+  b.Set(0, a[0] * 0.99);  // alternate two values of the first parameter
+  bool flip = false;
   for (auto _ : state) {
-    engine.SetParams(index, engine.params(index));
+    engine.SetParams(index, (flip = !flip) ? b : a);
     engine.Compute(world, inputs);
     benchmark::DoNotOptimize(engine.target(0));
   }

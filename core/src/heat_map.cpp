@@ -156,6 +156,7 @@ const sdk::Params& HeatMapEngine::params(int index) const {
 
 void HeatMapEngine::SetParams(int index, sdk::Params params) {
   Slot& s = *slots_.at(static_cast<std::size_t>(index));
+  if (params.values() == s.params.values()) return;  // what is cached is still right
   s.params = std::move(params);
   s.ready = false;
   // A stamp map may become a whole-field map or back when its radius changes.

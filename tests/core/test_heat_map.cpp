@@ -143,7 +143,10 @@ TEST(HeatMapEngine, PrecomputesOncePerParameterChange) {
   for (int i = 0; i < 5; ++i) f.Compute();
   EXPECT_EQ(f.engine.precompute_count(), prepared);
   EXPECT_EQ(CountingMap::values, values);
-  // Changing one map's parameters redoes that map only.
+  // Setting the same values again changes nothing; changing one map's redoes that map only.
+  f.engine.SetParams(counting, f.engine.params(counting));
+  f.Compute();
+  EXPECT_EQ(f.engine.precompute_count(), prepared);
   sdk::Params p = f.engine.params(counting);
   p.Set(0, 2.0);
   f.engine.SetParams(counting, p);

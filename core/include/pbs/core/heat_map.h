@@ -96,7 +96,7 @@ class HeatMapEngine {
   const sdk::BaseMap& map(int index) const;
   const sdk::Params& params(int index) const;
   /// Replaces a map's parameters (live tuning); its precomputed stamps or field are redone
-  /// on the next use, other maps keep theirs.
+  /// on the next use, other maps keep theirs. Setting the values it already has costs nothing.
   void SetParams(int index, sdk::Params params);
 
   /// Dense weights from named entries; throws "FILE: POINTER: no base map 'x' (did you mean
