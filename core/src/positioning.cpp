@@ -100,8 +100,7 @@ TargetResult FindTarget(const float* values, const float* rules, const sdk::Grid
     if (g.cells == 0) continue;
     const double mc = static_cast<double>(g.sum_c) / static_cast<double>(g.cells);
     const double mr = static_cast<double>(g.sum_r) / static_cast<double>(g.cells);
-    const sdk::Vec2 centre{grid.origin_x + (mc + 0.5) * grid.cell_m,
-                           grid.origin_y + (mr + 0.5) * grid.cell_m};
+    const sdk::Vec2 centre = grid.Point(mc + 0.5, mr + 0.5);
     const double d2 = (centre - robot).SquaredNorm();
     if (g.cells > best_cells || (g.cells == best_cells && d2 < best_dist2)) {
       best_cells = static_cast<int>(g.cells);

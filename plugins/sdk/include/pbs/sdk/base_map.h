@@ -106,6 +106,11 @@ struct GridSpec {
   Vec2 CellCentre(int col, int row) const {
     return {origin_x + (col + 0.5) * cell_m, origin_y + (row + 0.5) * cell_m};
   }
+  /// World position of fractional cell coordinates: (col + 0.5, row + 0.5) is that cell's centre
+  /// (a region's centre of mass in cells, for instance).
+  Vec2 Point(double col, double row) const {
+    return {origin_x + col * cell_m, origin_y + row * cell_m};
+  }
   /// World position of the centre of cell `index` (row-major).
   Vec2 CellCentre(int index) const { return CellCentre(index % cols, index / cols); }
   /// Column of world x (may be outside [0, cols)).
