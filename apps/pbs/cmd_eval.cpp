@@ -11,6 +11,7 @@
 #include "pbs/core/play_json.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/situation_stream.h"
+#include "pbs/core/eval_maps.h"
 #include "pbs/core/world_json.h"
 
 namespace pbs::app {
@@ -36,6 +37,8 @@ int RunEval(const Args& args) {
   p.Option("--config", "FILE", "strategy config")
       .Switch("--explain", "add per-edge opponent influences")
       .Option("--repeat", "N", "evaluate each situation N times and add the mean tick time")
+      .Option("--maps", "DIR", "write every field robot's heat map (CSV, JSON sidecar, PNG)")
+      .Switch("--maps-detail", "with --maps, also each base map's weighted contribution")
       .Switch("--pretty", "indent the JSON (one decision is then several lines)")
       .Epilog(
           "The input is one situation (a JSON object) or JSON Lines (one situation per line);\n"
@@ -69,6 +72,7 @@ int RunEval(const Args& args) {
     const double play_us = MicrosecondsSince(play_start);
     Json decision = Json::object();
     AddPlayToDecision(generator, world, explain, decision);
+    decision["robots"] = EvalMaps(config, host, world, {p.Value("--maps"), p.Has("--maps-detail")});
     Json timing{{"play", play_us}, {"total", MicrosecondsSince(start)}};
     if (repeat > 1) {
       // The tick, for now, is the play generator; the mean is over `repeat` fresh runs.
