@@ -56,6 +56,7 @@ add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(maps)
 add_subdirectory(trees)
+add_subdirectory(sim)
 add_subdirectory(apps)
 
 if(PBS_BUILD_TESTS)

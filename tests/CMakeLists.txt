@@ -5,6 +5,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_subdirectory(plugins)
+if(TARGET pbs_sim)
+  add_subdirectory(sim)
+endif()
 
 file(GLOB_RECURSE unit_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plugins/test_*.cpp
