@@ -44,7 +44,8 @@ Perception::Perception(const PerceptionConfig& config, const SimConfig& world, s
   const double period = 1.0 / cfg_.rate_hz;
   for (std::size_t i = 0; i < next_frame_s_.size(); ++i) {
     // Staggered so the ten robots do not all report in the same step.
-    next_frame_s_[i] = period * static_cast<double>(i) / static_cast<double>(next_frame_s_.size());
+    next_frame_s_[i] =
+        period * (static_cast<double>(i) + 0.5) / static_cast<double>(next_frame_s_.size());
     battery_start_[i] =
         cfg_.noise ? 95 + 5 * std::uniform_real_distribution<double>(0, 1)(rng_) : 100;
   }
@@ -110,6 +111,13 @@ RobotReport Perception::Look(const SimState& state, int team, int id) {
   } else {
     d.ball_seen = detect(ball.position.xy(), d.ball_relative, d.ball_confidence);
   }
+  // The robot's own ball tracker (a filter over its frames, modelled as the true motion plus
+  // an error rather than simulated).
+  d.ball_velocity = d.ball_seen ? ToTeamFrame(team, ball.velocity.xy()) +
+                                      sdk::Vec2{Gauss(cfg_.ball_velocity_sigma_m_s),
+                                                Gauss(cfg_.ball_velocity_sigma_m_s)}
+                                : sdk::Vec2{};
+  if (mine) d.ball_velocity = ToTeamFrame(team, ball.velocity.xy());
   rep.ball.seen = d.ball_seen;
   rep.ball.relative = d.ball_seen ? d.ball_relative : sdk::Vec2{};
   rep.ball.confidence = d.ball_seen ? d.ball_confidence : 0;
@@ -186,15 +194,8 @@ sdk::RobotView Perception::View(const SimState& state, int team, int id,
   v.sees_ball = d.time_s >= 0 && d.ball_seen;
   if (v.sees_ball) {
     v.ball = here + sdk::Rotate(d.ball_relative, v.pose.theta);
-    // The robot's own tracker: the ball's motion, with its error (not a finite difference of
-    // 25 Hz frames, which a real tracker filters too).
-    const uint32_t salt = static_cast<uint32_t>(state.steps * 16 + Index(team, id));
-    std::mt19937 local(salt);
-    const double s = cfg_.noise ? cfg_.ball_velocity_sigma_m_s : 0;
-    std::normal_distribution<double> n(0, s > 0 ? s : 1);
-    const sdk::Vec2 vel = ToTeamFrame(team, state.ball.velocity.xy());
-    v.ball_velocity = s > 0 ? vel + sdk::Vec2{n(local), n(local)} : vel;
-    // Between frames the ball moves: carry the detection forward by its velocity.
+    v.ball_velocity = d.ball_velocity;
+    // Between frames the ball moves on: carry the detection forward by its velocity.
     v.ball = v.ball + v.ball_velocity * std::max(0.0, state.time_s - d.time_s);
     if (me.holds_ball) v.ball = ToTeamFrame(team, state.ball.position.xy());
   }

@@ -65,6 +65,7 @@ struct Detection {
   bool ball_seen = false;
   sdk::Vec2 ball_relative;
   double ball_confidence = 0;
+  sdk::Vec2 ball_velocity;  ///< the robot's own tracker, team frame
   std::vector<SeenRobot> teammates, opponents;
   sdk::Pose pose;  ///< own localisation, team frame
   double time_s = -1;
