@@ -1,17 +1,18 @@
-// Defend (skill 6, seed 7.3): the goalkeeper's only skill. It stays on a line `line_offset_m` in
-// front of our goal, between ball and goal; when the ball heads for the goal it moves to where
-// the ball will cross that line. (B_x, B_y) is the fused ball, used when it does not see it.
+// Defend (skill 6, seed 7.3): the goalkeeper's only skill. It stands on an arc of radius
+// `arc_radius_m` around our goal's centre, on the line from there to the ball (so it covers the
+// goal from the ball); when the ball heads for the goal mouth it runs to where the ball will
+// cross its line, flat out. (B_x, B_y) is the fused ball, used when it does not see it.
 #include "motion.h"
 
 namespace pbs::skills {
 
 class Defend : public sdk::Skill {
  public:
-  enum Param { kLineOffset, kSpeed };
+  enum Param { kArcRadius, kSpeed };
   std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("line_offset_m", 0.4, 0, 2, "m",
-                        "distance of the keeper's line from the goal line"),
-            sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "speed along the line")};
+    return {sdk::Number("arc_radius_m", 0.6, 0.3, 2, "m",
+                        "distance of the keeper from the goal's centre"),
+            sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "top speed")};
   }
   int Id() const override { return sdk::kSkillDefend; }
   void Arguments(const sdk::SkillContext& ctx, const sdk::Params&,
@@ -24,16 +25,32 @@ class Defend : public sdk::Skill {
     out = sdk::Actuation{};
     const sdk::Field field = me.field ? *me.field : sdk::Field{};
     const sdk::Vec2 ball = me.sees_ball ? me.ball : sdk::Vec2{cmd.args[0], cmd.args[1]};
-    const double line_x = -field.half_length() + p[kLineOffset];
-    const double half_mouth = field.goal_width_m / 2 + 0.1;
-    double y = ball.y * 0.5;  // between ball and goal centre
+    const sdk::Vec2 goal = field.our_goal();
+    const double half_mouth = field.goal_width_m / 2;
+    // Never into the goal: the body (radius 0.26 m) stays in front of the line.
+    const double min_x = goal.x + kRobotRadius_m + 0.05;
+    sdk::Vec2 spot;
+    sdk::Vec2 d = ball - goal;
+    if (d.x < 0.1) d.x = 0.1;  // a ball beside or behind the line: face out of the goal
+    spot = goal + d * (p[kArcRadius] / d.Norm());
+    double gain = 1.8;
     const sdk::Vec2 v = me.ball_velocity;
-    if (me.sees_ball && v.x < -0.5 && ball.x > line_x) {
-      const double t = (line_x - ball.x) / v.x;  // when the ball crosses the keeper's line
-      y = ball.y + v.y * t;
+    if (me.sees_ball && v.x < -0.5 && ball.x > min_x) {
+      // Where the ball will cross the goal line, and the keeper's own line.
+      const double t_goal = (goal.x - ball.x) / v.x;
+      const double y_goal = ball.y + v.y * t_goal;
+      if (std::abs(y_goal) < half_mouth + 0.3) {
+        const double line_x = std::max(min_x, std::min(spot.x, ball.x));
+        const double t = (line_x - ball.x) / v.x;
+        spot = {line_x, ball.y + v.y * t};
+        gain = 6.0;  // no gentle arrival: get there
+      }
     }
-    y = std::clamp(y, -half_mouth, half_mouth);
-    out.velocity_m_s = DriveTo(me, {line_x, y}, p[kSpeed], false);
+    spot.x = std::max(spot.x, min_x);
+    spot.y = std::clamp(spot.y, -half_mouth, half_mouth);
+    const sdk::Vec2 to = spot - me.pose.position();
+    const double dist = to.Norm();
+    if (dist > 0.01) out.velocity_m_s = to * (std::min(p[kSpeed], gain * dist) / dist);
     out.angular_velocity_rad_s = TurnTo(me, Heading(me.pose.position(), ball));
   }
 };

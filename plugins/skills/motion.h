@@ -23,32 +23,51 @@ inline double Heading(sdk::Vec2 from, sdk::Vec2 to) {
   return std::atan2(to.y - from.y, to.x - from.x);
 }
 
-/// Drives towards `target` at up to `max_speed`, slowing on arrival, bending around obstacles
-/// that lie ahead on the way (a lateral push away from each, stronger the closer it is).
+/// Drives towards `target` at up to `max_speed`, slowing on arrival (proportional, gentle
+/// enough for the robot's acceleration), and goes around obstacles: the nearest robot that
+/// blocks the straight way is passed on its freer side through a point `kClearance_m` beside
+/// it, and any robot closer than that pushes this one away.
+inline constexpr double kClearance_m = 2 * kRobotRadius_m + 0.25;
+
 inline sdk::Vec2 DriveTo(const sdk::RobotView& me, sdk::Vec2 target, double max_speed,
                          bool avoid = true) {
   const sdk::Vec2 here = me.pose.position();
   sdk::Vec2 to = target - here;
   const double dist = to.Norm();
   if (dist < 0.02) return {};
-  const sdk::Vec2 dir = to * (1.0 / dist);
-  double speed = std::min(max_speed, 1.8 * dist);  // proportional near the target
-  sdk::Vec2 v = dir * speed;
-  if (avoid) {
-    for (const sdk::Vec2& o : me.obstacles) {
-      const sdk::Vec2 rel = o - here;
-      const double along = rel.Dot(dir);
-      if (along <= 0 || along > std::min(dist, 1.5)) continue;
-      const double lateral = rel.Cross(dir);  // > 0: obstacle on our right
-      const double clearance = std::abs(lateral) - 2 * kRobotRadius_m - 0.1;
-      if (clearance > 0.3) continue;
-      const sdk::Vec2 left{-dir.y, dir.x};
-      const double push = speed * (1.0 - std::max(0.0, clearance) / 0.3);
-      v = v + left * (lateral >= 0 ? push : -push);
+  sdk::Vec2 dir = to * (1.0 / dist);
+  const double speed = std::min(max_speed, 1.8 * dist);  // proportional near the target
+  if (!avoid) return dir * speed;
+  // The nearest obstacle in the corridor towards the target.
+  const sdk::Vec2* block = nullptr;
+  double block_along = 1e9, block_lateral = 0;
+  for (const sdk::Vec2& o : me.obstacles) {
+    const sdk::Vec2 rel = o - here;
+    const double along = rel.Dot(dir);
+    const double lateral = dir.Cross(rel);  // > 0: obstacle on our left
+    if (along <= 0 || along > dist + kRobotRadius_m || std::abs(lateral) >= kClearance_m) continue;
+    if (sdk::Distance(o, target) < kRobotRadius_m) continue;  // someone stands on the target
+    if (along < block_along) {
+      block = &o;
+      block_along = along;
+      block_lateral = lateral;
     }
-    const double n = v.Norm();
-    if (n > max_speed) v = v * (max_speed / n);
   }
+  if (block) {
+    const sdk::Vec2 left{-dir.y, dir.x};
+    const double side = block_lateral > 0 ? -1.0 : 1.0;  // pass on the other side
+    const sdk::Vec2 waypoint = *block + left * (side * kClearance_m);
+    const sdk::Vec2 w = waypoint - here;
+    if (w.Norm() > 1e-6) dir = w * (1.0 / w.Norm());
+  }
+  sdk::Vec2 v = dir * speed;
+  for (const sdk::Vec2& o : me.obstacles) {  // too close already: back off
+    const sdk::Vec2 rel = here - o;
+    const double d = rel.Norm();
+    if (d > 1e-6 && d < kClearance_m - 0.1) v = v + rel * ((kClearance_m - 0.1 - d) * 3.0 / d);
+  }
+  const double n = v.Norm();
+  if (n > max_speed) v = v * (max_speed / n);
   return v;
 }
 

@@ -89,7 +89,7 @@ struct SimConfig {
 
   // Kick (seed Table 4: a shot is full strength, a pass is weaker).
   double max_kick_speed_m_s = 9.0;
-  double lob_angle_rad = 0.7;           ///< 40 degrees above the floor: clears a robot 2 m away
+  double lob_angle_rad = 0.87;          ///< 50 degrees above the floor: clears a robot 2 m away
   double kick_recharge_s = 0.5;         ///< capacitors: no second kick sooner
   double kick_direction_noise_rad = 0;  ///< standard deviation, drawn from the seeded generator
 };
