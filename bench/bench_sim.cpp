@@ -114,6 +114,24 @@ void BM_RobotsRunningSkills(benchmark::State& state) {
 }
 BENCHMARK(BM_RobotsRunningSkills)->Unit(benchmark::kMillisecond);
 
+/// (d) The Simbody share alone: the ball is lobbed again and again towards a corner, so it is
+/// always in flight, bouncing or against the walls; robots stand still.
+void BM_BallAlwaysInSimbody(benchmark::State& state) {
+  pbs::sim::SimWorld world(pbs::sim::SimConfig{}, 1);
+  double sim_s = 0;
+  int shot = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < 5; ++i, ++shot) {
+      const double s = shot % 2 ? 1.0 : -1.0;
+      world.PlaceBall({0, 3 * s, 0.5}, {7 * s, 3 * s, 5});
+      world.Step(kSimSecondsPerIteration / 5);
+    }
+    sim_s += kSimSecondsPerIteration;
+  }
+  Report(state, world, sim_s);
+}
+BENCHMARK(BM_BallAlwaysInSimbody)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

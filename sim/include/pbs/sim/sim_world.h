@@ -60,7 +60,7 @@ struct SimConfig {
   double contact_static_friction = 0.8;
   double contact_dynamic_friction = 0.6;
   double friction_transition_m_s = 0.1;  ///< 0.01 makes the system stiff (DEPENDENCIES.md)
-  double integrator_accuracy = 1e-3;     ///< Simbody SemiExplicitEuler2's error tolerance
+  double integrator_accuracy = 1e-2;     ///< Simbody SemiExplicitEuler2's error tolerance
   /// A rolling ball slows by this constant deceleration (carpet rolling resistance) ...
   double rolling_deceleration_m_s2 = 0.6;
   /// ... and by this linear drag, in flight and rolling alike.
