@@ -9,3 +9,4 @@ target_compile_definitions(pbs_sim_tests PRIVATE
   PBS_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
   PBS_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
   PBS_BUILD_PLUGIN_DIR="${PBS_PLUGIN_BUILD_DIR}")
+add_dependencies(pbs_sim_tests pbs_all_plugins)

@@ -279,3 +279,27 @@ TEST_F(Skills, TeamOneRunsSkillsInItsOwnFrame) {
 
 }  // namespace
 }  // namespace pbs::sim
+
+namespace pbs::sim {
+namespace {
+
+TEST(SkillsFromSharedLibraries, TheRealPluginsDriveTheRobots) {
+  PluginHost host;
+  host.ScanDir(PBS_BUILD_PLUGIN_DIR, /*must_exist=*/true);
+  SimWorld world(SimConfig{}, 2);
+  Perception eyes(PerceptionConfig{}, world.config(), 2);
+  SimRobotRunner robots(world, eyes, LoadSkills(host));
+  ASSERT_FALSE(host.Find("move")->manifest.library.empty());  // a .so, not a static built-in
+  world.PlaceRobot(0, 4, {0, -3, 0});
+  robots.SetCommand(0, 4, {sdk::kSkillMove, {2, -2, 1, 5, -2, 0, 0}});
+  robots.Advance(4.0);
+  EXPECT_LT(sdk::Distance(world.State().robot(0, 4).pose.position(), {2, -2}), 0.1);
+}
+
+TEST(SkillsFromSharedLibraries, AMissingSkillIsNamed) {
+  PluginHost host;  // nothing found
+  EXPECT_THROW_MSG(LoadSkills(host), Error, "no plugin 'stop'");
+}
+
+}  // namespace
+}  // namespace pbs::sim
