@@ -53,6 +53,7 @@ void Validate(const SimConfig& c) {
   Check(c.max_kick_speed_m_s > 0, "max_kick_speed_m_s", c.max_kick_speed_m_s, "positive");
   Check(c.lob_angle_rad > 0 && c.lob_angle_rad < kPi / 2, "lob_angle_rad", c.lob_angle_rad,
         "in (0, pi/2)");
+  Check(c.tackle_time_s >= 0, "tackle_time_s", c.tackle_time_s, "non-negative");
   Check(c.net_thickness_m > 0, "net_thickness_m", c.net_thickness_m, "positive");
 }
 
@@ -165,6 +166,7 @@ struct SimWorld::Impl {
       }
     actuation.fill(sdk::Actuation{});
     regrab_until.fill(-1);
+    contest.fill(0);
     state.last_goal.happened = false;
     state.last_out.happened = false;
     state.ball.last_touch_team = -1;
@@ -226,6 +228,7 @@ struct SimWorld::Impl {
     MoveRobots(dt);
     SeparateRobots();
     KicksAndReleases();
+    Tackles(dt);
     AdvanceBall(dt);
     BallRobotContacts();
     Grab();
@@ -507,6 +510,35 @@ struct SimWorld::Impl {
     }
   }
 
+  /// An opponent pressing its dribbler on the held ball long enough knocks it loose: the ball
+  /// leaves both robots with their mean front velocity, and neither can grab it at once.
+  void Tackles(double dt) {
+    SimBallState& b = state.ball;
+    if (b.holder_team < 0) {
+      contest.fill(0);
+      return;
+    }
+    if (cfg.tackle_time_s <= 0) return;
+    const SimRobotState& h = robot(b.holder_team, b.holder_id);
+    const sdk::Vec2 ball = GrabPoint(h);
+    for (auto& team : state.robots)
+      for (SimRobotState& rb : team) {
+        const std::size_t i = Index(rb.team, rb.id);
+        const sdk::Vec2 q = sdk::Rotate(ball - rb.pose.position(), -rb.pose.theta);
+        const bool pressing = rb.team != h.team && actuation[i].dribble && q.x > 0 &&
+                              sdk::Distance(GrabPoint(rb), ball) < cfg.grab_radius_m;
+        contest[i] = pressing ? contest[i] + dt : 0;
+        if (contest[i] < cfg.tackle_time_s) continue;
+        const sdk::Vec2 v = (h.velocity + rb.velocity) * 0.5;
+        regrab_until[i] = state.time_s + cfg.regrab_delay_s;
+        contest.fill(0);
+        LaunchBall({v.x, v.y, 0});
+        b.last_touch_team = rb.team;
+        b.last_touch_id = rb.id;
+        return;
+      }
+  }
+
   void Grab() {
     SimBallState& b = state.ball;
     if (b.holder_team >= 0) return;
@@ -584,6 +616,7 @@ struct SimWorld::Impl {
   SimState state;
   std::array<sdk::Actuation, kTeams * kRobotsPerTeam> actuation{};
   std::array<double, kTeams * kRobotsPerTeam> regrab_until{};
+  std::array<double, kTeams * kRobotsPerTeam> contest{};  ///< time pressing on the held ball
   std::uint64_t simbody_steps = 0;
 
   detail::BallPhysics physics;

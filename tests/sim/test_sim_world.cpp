@@ -95,6 +95,31 @@ TEST_F(World, MagnetGrabsBallInFrontAndHoldsItThroughAHalfTurn) {
   EXPECT_NE(S().ball.mode, BallMode::kHeld);
 }
 
+TEST_F(World, AnOpponentPressingOnTheHeldBallKnocksItLoose) {
+  world.PlaceRobot(0, 2, {0, 0, 0});
+  world.PlaceBall({0.4, 0, 0});
+  Drive(0, 2, {0, 0}, 0, true);
+  world.Step(0.1);
+  ASSERT_TRUE(S().robot(0, 2).holds_ball);
+  world.PlaceRobot(1, 2, {0.75, 0.0, kPi});  // face to face, its dribbler on the ball
+  Drive(1, 2, {-0.3, 0}, 0, true);
+  world.Step(0.3);
+  EXPECT_TRUE(S().robot(0, 2).holds_ball);  // not yet
+  world.Step(0.5);
+  EXPECT_FALSE(S().robot(0, 2).holds_ball);
+  EXPECT_EQ(S().ball.last_touch_team, 1);
+  // A teammate beside the holder never tackles.
+  world.Reset(Parked());
+  world.PlaceRobot(0, 2, {0, 0, 0});
+  world.PlaceBall({0.4, 0, 0});
+  Drive(0, 2, {0, 0}, 0, true);
+  world.Step(0.1);
+  world.PlaceRobot(0, 3, {0.75, 0.0, kPi});
+  Drive(0, 3, {-0.3, 0}, 0, true);
+  world.Step(1.0);
+  EXPECT_TRUE(S().robot(0, 2).holds_ball);
+}
+
 TEST_F(World, BallBehindARobotIsNotGrabbed) {
   world.PlaceRobot(0, 2, {0, 0, 0});
   world.PlaceBall({-0.45, 0, 0});

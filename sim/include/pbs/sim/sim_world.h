@@ -86,6 +86,9 @@ struct SimConfig {
   double grab_radius_m = 0.2;
   double grab_max_height_m = 0.15;  ///< the ball's bottom must be this low to be grabbed
   double regrab_delay_s = 0.3;      ///< after a kick or release the robot cannot grab again
+  /// An opponent whose dribbler is on the held ball this long knocks it loose (a tackle);
+  /// 0 disables tackles.
+  double tackle_time_s = 0.6;
 
   // Kick (seed Table 4: a shot is full strength, a pass is weaker).
   double max_kick_speed_m_s = 9.0;
