@@ -28,6 +28,9 @@ class BallResistance : public Force::Custom::Implementation {
       // Smoothed near zero speed so the ball comes to rest instead of chattering.
       const double scale = c_.mass_kg * c_.rolling_decel_m_s2 * std::min(1.0, speed / 0.05);
       if (speed > 1e-9) f += SimTK::Vec3(-v[0] / speed * scale, -v[1] / speed * scale, 0);
+      // A rolling ball's spin takes 2/7 of a force at its centre (solid sphere, I = 2/5 m r^2):
+      // scale by 7/5 so it slows as the analytic rolling model says.
+      f *= 1.4;
     }
     ball_.applyBodyForce(state, SpatialVec(SimTK::Vec3(0), f), body_forces);
   }

@@ -69,6 +69,21 @@ TEST_F(World, RollingBallTravelsSlowsAndStops) {
   EXPECT_LT(S().ball.position.x, 10.0);
 }
 
+TEST_F(World, SimbodyAndTheRollingModelSlowABallAlike) {
+  world.PlaceBall({-3, -7.6, 0}, {3, 0, 0});  // next to the side wall: Simbody's contact
+  ASSERT_EQ(S().ball.mode, BallMode::kSimbody);
+  world.Step(1.0);
+  const Vec3 near_wall = S().ball.velocity;
+  const double x_wall = S().ball.position.x;
+  EXPECT_EQ(S().ball.mode, BallMode::kSimbody);
+  world.PlaceBall({-3, 0, 0}, {3, 0, 0});  // in the open: the analytic rolling model
+  ASSERT_EQ(S().ball.mode, BallMode::kRolling);
+  world.Step(1.0);
+  EXPECT_NEAR(S().ball.velocity.x, near_wall.x, 0.05);
+  EXPECT_NEAR(S().ball.position.x, x_wall, 0.05);
+  EXPECT_NEAR(near_wall.y, 0, 0.01);
+}
+
 TEST_F(World, MagnetGrabsBallInFrontAndHoldsItThroughAHalfTurn) {
   world.PlaceRobot(0, 2, {0, 0, 0});
   world.PlaceBall({0.6, 0, 0});
