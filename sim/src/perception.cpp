@@ -26,6 +26,31 @@ sdk::Vec2 FromTeamFrame(int team, sdk::Vec2 p) {
   return ToTeamFrame(team, p);
 }
 
+sdk::World GroundTruth(const SimState& state, const SimConfig& config, int team) {
+  sdk::World w;
+  w.time_s = state.time_s;
+  for (const SimRobotState& r : state.robots[static_cast<std::size_t>(team)]) {
+    sdk::TeamRobot t;
+    t.id = r.id;
+    t.pose = ToTeamFrame(team, r.pose);
+    t.velocity = ToTeamFrame(team, r.velocity);
+    t.goalkeeper = r.id == 1;
+    t.holds_ball = r.holds_ball;
+    w.team.push_back(t);
+  }
+  for (const SimRobotState& r : state.robots[static_cast<std::size_t>(1 - team)])
+    w.opponents.push_back({ToTeamFrame(team, r.pose.position()), ToTeamFrame(team, r.velocity), 1});
+  const SimBallState& b = state.ball;
+  w.ball.position = ToTeamFrame(team, b.position.xy());
+  w.ball.velocity = ToTeamFrame(team, b.velocity.xy());
+  w.ball.z_m = std::max(0.0, b.position.z - config.ball_radius_m);
+  w.ball.owner = b.holder_team < 0       ? sdk::BallOwner::kNone
+                 : b.holder_team == team ? sdk::BallOwner::kOurs
+                                         : sdk::BallOwner::kOpponent;
+  w.ball.owner_id = b.holder_team == team ? b.holder_id : -1;
+  return w;
+}
+
 Perception::Perception(const PerceptionConfig& config, const SimConfig& world, std::uint32_t seed)
     : cfg_(config), world_(world), rng_(seed) {
   auto fail = [](const char* name, double v, const char* rule) {

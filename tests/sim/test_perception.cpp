@@ -193,6 +193,30 @@ TEST(Perception, HeldBallIsReportedHeldAndTheViewIsAbsolute) {
   }
 }
 
+TEST(GroundTruth, EachTeamInItsOwnFrameWithTheBallsOwner) {
+  SimWorld world(SimConfig{}, 1);
+  world.Reset(KickoffPositions(world.config(), 1));
+  world.PlaceRobot(1, 5, {0.4, 0, kPi});
+  world.PlaceBall({0.0, 0, 0});
+  sdk::Actuation a;
+  a.dribble = true;
+  world.SetActuation(1, 5, a);
+  world.Step(0.1);
+  ASSERT_TRUE(world.State().robot(1, 5).holds_ball);
+  const sdk::World theirs = GroundTruth(world.State(), world.config(), 1);
+  ASSERT_EQ(theirs.team.size(), 5u);
+  EXPECT_TRUE(theirs.team[0].goalkeeper);
+  EXPECT_NEAR(theirs.team[0].pose.x, -10.5, 1e-12);  // their keeper, in their frame
+  EXPECT_EQ(theirs.ball.owner, sdk::BallOwner::kOurs);
+  EXPECT_EQ(theirs.ball.owner_id, 5);
+  EXPECT_NEAR(theirs.ball.position.x, -0.4 + 0.35, 1e-9);
+  const sdk::World ours = GroundTruth(world.State(), world.config(), 0);
+  EXPECT_EQ(ours.ball.owner, sdk::BallOwner::kOpponent);
+  EXPECT_EQ(ours.ball.owner_id, -1);
+  ASSERT_EQ(ours.opponents.size(), 5u);
+  EXPECT_NEAR(ours.opponents[0].position.x, 10.5, 1e-12);
+}
+
 TEST(Perception, BadConfigIsRefusedByName) {
   PerceptionConfig c;
   c.range_m = 0;

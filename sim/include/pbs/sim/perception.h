@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "pbs/core/messages.h"
+#include "pbs/sdk/world.h"
 #include "pbs/sim/sim_world.h"
 
 namespace pbs::sim {
@@ -59,6 +60,11 @@ sdk::Pose ToTeamFrame(int team, const sdk::Pose& pose);
 sdk::Vec2 ToTeamFrame(int team, sdk::Vec2 p);
 sdk::Pose FromTeamFrame(int team, const sdk::Pose& pose);
 sdk::Vec2 FromTeamFrame(int team, sdk::Vec2 p);
+
+/// The true world as `team` would know it with perfect sensors, in its own frame: its robots
+/// (id 1 the goalkeeper), the opponents, the ball with its owner. For referees, tests and
+/// debugging views; strategies get reports, not this.
+sdk::World GroundTruth(const SimState& state, const SimConfig& config, int team);
 
 /// What one robot made of its last frame (robot frame, true relative geometry plus noise).
 struct Detection {
