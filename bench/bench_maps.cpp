@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "pbs/core/config.h"
-#include "pbs/core/eval_maps.h"
 #include "pbs/core/heat_map.h"
 #include "pbs/core/map_weights.h"
 #include "pbs/core/plugin_host.h"
@@ -37,6 +36,43 @@ pbs::sdk::World Situation(int n, bool ours) {
   return w;
 }
 
+// Fixed player states, so the benchmark times the maps alone (the tick's own benchmark times
+// them with the player tree): the holder passes, the others offer lines of pass; without the
+// ball everyone defends.
+struct BenchRobot {
+  int robot_index = -1;
+  std::string player_state;
+  pbs::sdk::RobotAnchors anchors;
+};
+
+std::vector<BenchRobot> FixedStates(const pbs::sdk::World& world) {
+  std::vector<BenchRobot> out;
+  const int holder =
+      world.ball.owner == pbs::sdk::BallOwner::kOurs ? world.IndexOf(world.ball.owner_id) : -1;
+  for (std::size_t i = 0; i < world.team.size(); ++i) {
+    const pbs::sdk::TeamRobot& r = world.team[i];
+    if (r.goalkeeper) continue;
+    BenchRobot s;
+    s.robot_index = static_cast<int>(i);
+    if (holder == static_cast<int>(i)) {
+      s.player_state = "OurBall/InPath/MyBall/Pass";
+      const std::size_t partner = i + 1 < world.team.size() ? i + 1 : 1;
+      s.anchors.has_pass_partner = true;
+      s.anchors.pass_partner = world.team[partner].pose.position();
+      s.anchors.has_grab_point = true;
+      s.anchors.grab_point = r.pose.position();
+    } else if (holder >= 0) {
+      s.player_state = "OurBall/!InPath/LPass";
+      s.anchors.has_pass_partner = true;
+      s.anchors.pass_partner = world.team[static_cast<std::size_t>(holder)].pose.position();
+    } else {
+      s.player_state = "!OurBall/!NearBall/Defending";
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 void BM_Maps(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const double cell_m = state.range(1) / 100.0;
@@ -49,7 +85,7 @@ void BM_Maps(benchmark::State& state) {
   const auto table =
       pbs::LoadWeightsFile(std::string(PBS_SOURCE_DIR) + "/config/weights-default.json", engine);
   const pbs::sdk::World world = Situation(n, ours);
-  const auto states = pbs::InterimPlayerStates(world);
+  const auto states = FixedStates(world);
   std::vector<pbs::RobotMapInput> inputs;
   for (const auto& s : states)
     inputs.push_back({s.robot_index, pbs::FindWeights(table, s.player_state), &s.anchors});
@@ -73,7 +109,7 @@ void BM_ParamChange(benchmark::State& state, const char* map) {
   const auto table =
       pbs::LoadWeightsFile(std::string(PBS_SOURCE_DIR) + "/config/weights-default.json", engine);
   const pbs::sdk::World world = Situation(5, true);
-  const auto states = pbs::InterimPlayerStates(world);
+  const auto states = FixedStates(world);
   std::vector<pbs::RobotMapInput> inputs;
   for (const auto& s : states)
     inputs.push_back({s.robot_index, pbs::FindWeights(table, s.player_state), &s.anchors});

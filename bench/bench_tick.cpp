@@ -65,7 +65,11 @@ void BM_Tick(benchmark::State& state) {
   state.counters["p50_us"] = times[times.size() / 2];
   state.counters["p99_us"] = times[std::min(times.size() - 1, times.size() * 99 / 100)];
 }
-BENCHMARK(BM_Tick)->Args({5, 5, 10})->Args({11, 11, 10})->Args({5, 5, 5})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Tick)
+    ->Args({5, 5, 10})
+    ->Args({11, 11, 10})
+    ->Args({5, 5, 5})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

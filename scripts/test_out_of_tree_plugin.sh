@@ -15,20 +15,25 @@ grep -q '"name": "ring_map"' "$work/plugins.json" || { echo "ring_map not listed
 grep -q '"value": 2.5' "$work/plugins.json" || { echo "manifest override radius_m=2.5 not applied"; exit 1; }
 grep -q '"name": "forward_field"' "$work/plugins.json" || { echo "installed built-ins not found"; exit 1; }
 
-# The map in use: a strategy config that names the plugin folder and a weights file giving
-# ring_map a weight. Robot 2 stands on the centre cell (col 120, row 80); the ring's warmest
-# cells are radius_m = 2.5 m away, e.g. (2.55, 0.05): CSV line 81, value 146.
+# The map in use: a strategy config that names the plugin folder and a player tree giving
+# ring_map a weight in every player state. Robot 2 stands on the centre cell (col 120, row 80);
+# the ring's warmest cells are radius_m = 2.5 m away, e.g. (2.55, 0.05): CSV line 81, value 146.
 cat >"$work/situation.json" <<'JSON'
 {"team": [{"id": 1, "x": -10.4, "y": 0.0}, {"id": 2, "x": 0.05, "y": 0.05}],
  "opponents": [], "ball": {"x": 5.0, "y": 3.0, "owner": null}}
 JSON
+player_tree() {  # map name, weight -> a player tree with that one weight in both states
+  cat >"$work/player.json" <<JSON
+{"condition": "our_ball",
+ "OurBall": {"skill": "Move", "weights": {"$1": $2, "outside_field": 1}},
+ "!OurBall": {"skill": "Move", "weights": {"$1": $2, "outside_field": 1}}}
+JSON
+}
+cat >"$work/strategy.json" <<JSON
+{"plugin_paths": ["$work/build/plugins"], "trees": {"player": "player.json"}}
+JSON
 ring_value() {  # weight -> value of robot 2's final map at (2.55, 0.05)
-  cat >"$work/weights.json" <<JSON
-{"!OurBall/!NearBall/Defending": {"ring_map": $1, "outside_field": 1}}
-JSON
-  cat >"$work/strategy.json" <<JSON
-{"plugin_paths": ["$work/build/plugins"], "weights": "weights.json"}
-JSON
+  player_tree ring_map "$1"
   rm -rf "$work/maps"
   "$work/prefix/bin/pbs" eval "$work/situation.json" --config "$work/strategy.json" \
     --maps "$work/maps" >"$work/eval.json"
@@ -38,10 +43,8 @@ with=$(ring_value 1)
 without=$(ring_value 0)
 [ "$with" = "1" ] || { echo "ring_map with weight 1: expected 1 at its ring, got '$with'"; exit 1; }
 [ "$without" = "0" ] || { echo "ring_map with weight 0: expected 0, got '$without'"; exit 1; }
-# A typo in the weights is refused, with the near miss.
-cat >"$work/weights.json" <<'JSON'
-{"!OurBall/!NearBall/Defending": {"ring_mpa": 1}}
-JSON
+# A typo in the tree's weights is refused, with the near miss.
+player_tree ring_mpa 1
 if "$work/prefix/bin/pbs" eval "$work/situation.json" --config "$work/strategy.json" 2>"$work/typo.log"; then
   echo "a weights typo was accepted"; exit 1
 fi

@@ -7,21 +7,13 @@
 #include "pbs/core/config.h"
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
-#include "pbs/core/play.h"
-#include "pbs/core/play_json.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/situation_stream.h"
-#include "pbs/core/eval_maps.h"
+#include "pbs/core/strategy.h"
 #include "pbs/core/world_json.h"
 
 namespace pbs::app {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double MicrosecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
-}
 
 std::string ReadInput(const std::string& path) {
   if (path != "-") return ReadTextFile(path);
@@ -43,8 +35,9 @@ int RunEval(const Args& args) {
       .Epilog(
           "The input is one situation (a JSON object) or JSON Lines (one situation per line);\n"
           "'-' reads standard input (to its end, then decides). One decision is printed per\n"
-          "situation, one per line. timing_us: play (one run after an untimed warm-up run),\n"
-          "total (situation to decision), with --repeat also mean_us and repeat.")
+          "situation, one per line. Each situation is decided on its own (no memory of the one\n"
+          "before). timing_us: each stage of the tick and the total, after an untimed warm-up\n"
+          "tick; with --repeat N also mean_us (the mean total over N ticks) and repeat.")
       .Positionals(1, 1);
   if (!p.Parse(args)) return 0;
   const long repeat = p.Integer("--repeat", 1);
@@ -57,32 +50,37 @@ int RunEval(const Args& args) {
   const StrategyConfig config = LoadStrategyConfigOrDefault(p.Value("--config"));
   PluginHost host;
   PreparePluginHost(host, config);
-  PlayGenerator generator(CreatePlayFormulas(host, config));
+  Strategy strategy(config, host);
+  const std::string maps_dir = p.Value("--maps");
+  if (p.Has("--maps-detail") && maps_dir.empty())
+    throw UsageError("pbs eval: --maps-detail needs --maps DIR");
 
   const std::string path = p.positionals()[0];
   const std::string label = path == "-" ? "<stdin>" : path;
   ForEachSituation(ReadInput(path), label, [&](const Json& situation, const std::string& where) {
-    const Clock::time_point start = Clock::now();
     const sdk::World world = WorldFromSituation(situation, where, config.field);
-    // The first call in a process binds the plugins' symbols and grows the buffers (some
-    // 100 us, once); a station never times its first tick, so neither does eval.
-    generator.Generate(world, config.field);
-    const Clock::time_point play_start = Clock::now();
-    generator.Generate(world, config.field);
-    const double play_us = MicrosecondsSince(play_start);
-    Json decision = Json::object();
-    AddPlayToDecision(generator, world, explain, decision);
-    decision["robots"] = EvalMaps(config, host, world, {p.Value("--maps"), p.Has("--maps-detail")});
-    Json timing{{"play", play_us}, {"total", MicrosecondsSince(start)}};
+    // Each situation is a snapshot of its own: no memory (hysteresis, timers, RefBox state)
+    // carries over from the one before, so a line of a JSON Lines file decides as it would alone.
+    // The first tick in a process binds the plugins' symbols and grows every buffer (a few
+    // hundred microseconds, once); a station never times its first tick, so neither does eval.
+    strategy.Reset();
+    strategy.Decide(world);
+    strategy.Reset();
+    const Decision& decision = strategy.Decide(world);
+    Json out = DecisionToJson(decision, strategy, explain);
     if (repeat > 1) {
-      // The tick, for now, is the play generator; the mean is over `repeat` fresh runs.
-      const Clock::time_point loop = Clock::now();
-      for (long i = 0; i < repeat; ++i) generator.Generate(world, config.field);
-      timing["mean_us"] = MicrosecondsSince(loop) / static_cast<double>(repeat);
-      timing["repeat"] = repeat;
+      double sum = 0;
+      for (long i = 0; i < repeat; ++i) {
+        strategy.Reset();
+        sum += strategy.Decide(world).timing.total;
+      }
+      out["timing_us"]["mean_us"] = sum / static_cast<double>(repeat);
+      out["timing_us"]["repeat"] = repeat;
+      strategy.Reset();
+      strategy.Decide(world);
     }
-    decision["timing_us"] = std::move(timing);
-    std::cout << decision.dump(indent) << "\n";
+    if (!maps_dir.empty()) strategy.WriteMaps(maps_dir, p.Has("--maps-detail"));
+    std::cout << out.dump(indent) << "\n";
   });
   return 0;
 }

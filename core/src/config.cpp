@@ -90,7 +90,6 @@ StrategyConfig LoadStrategyConfig(const std::string& path) {
     to.Finish();
   }
   if (o.Has("formations")) c.formations = Resolve(base, o.String("formations"));
-  if (o.Has("weights")) c.weights = Resolve(base, o.String("weights"));
   o.Finish();
   return c;
 }

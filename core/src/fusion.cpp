@@ -113,19 +113,23 @@ void Fusion::FuseBall(double time_s) {
       if (s.id != holder && sdk::Distance(s.p, position) > params_.outlier_m)
         fused_.ball_outliers.push_back(s.id);
   } else if (!samples.empty()) {
-    std::vector<bool> keep(samples.size(), true);
-    sdk::Vec2 first = average(samples, keep, &total_weight);
-    // With three or more detections a single wrong one cannot drag the average far, so the
-    // distance to it separates outliers; with two, trust the heavier one.
-    if (samples.size() == 2 && sdk::Distance(samples[0].p, samples[1].p) > params_.outlier_m) {
-      const std::size_t worse = samples[0].weight >= samples[1].weight ? 1 : 0;
-      keep[worse] = false;
-    } else {
-      for (std::size_t i = 0; i < samples.size(); ++i)
-        if (sdk::Distance(samples[i].p, first) > params_.outlier_m) keep[i] = false;
+    // Consensus first: the detection with the most weight agreeing with it (within outlier_m)
+    // anchors the ball; detections that disagree with the anchor are outliers. A plain average
+    // first would let one wild detection drag the mean away from all the good ones.
+    std::size_t anchor = 0;
+    double best_support = -1;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      double support = 0;
+      for (const auto& o : samples)
+        if (sdk::Distance(samples[i].p, o.p) <= params_.outlier_m) support += o.weight;
+      if (support > best_support + 1e-12) {
+        best_support = support;
+        anchor = i;
+      }
     }
-    if (std::none_of(keep.begin(), keep.end(), [](bool k) { return k; }))
-      std::fill(keep.begin(), keep.end(), true);  // all disagree: no basis to drop any
+    std::vector<bool> keep(samples.size(), false);
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      keep[i] = sdk::Distance(samples[i].p, samples[anchor].p) <= params_.outlier_m;
     position = average(samples, keep, &total_weight);
     for (std::size_t i = 0; i < samples.size(); ++i)
       (keep[i] ? fused_.ball_reporters : fused_.ball_outliers).push_back(samples[i].id);

@@ -8,6 +8,7 @@
 #include "pbs/core/error.h"
 #include "pbs/core/heat_map.h"
 #include "pbs/core/hungarian.h"
+#include "pbs/core/map_export.h"
 #include "pbs/core/play.h"
 #include "pbs/core/play_json.h"
 #include "pbs/core/plugin_host.h"
@@ -68,26 +69,67 @@ Strategy::Strategy(const StrategyConfig& config, PluginHost& host)
   TreeOptions options{&host, map_names, &config.plugin_params};
   const std::string trees_dir = ShareDir() + "/trees/";
   game_tree_ = std::make_unique<TreeSource>(
-      config.game_tree.empty() ? trees_dir + "game.json" : config.game_tree, TreeKind::kGame, options);
-  player_tree_ = std::make_unique<TreeSource>(
-      config.player_tree.empty() ? trees_dir + "player.json" : config.player_tree, TreeKind::kPlayer,
+      config.game_tree.empty() ? trees_dir + "game.json" : config.game_tree, TreeKind::kGame,
       options);
+  player_tree_ = std::make_unique<TreeSource>(
+      config.player_tree.empty() ? trees_dir + "player.json" : config.player_tree,
+      TreeKind::kPlayer, options);
   formations_ = config.formations.empty() ? DefaultFormations()
                                           : LoadFormations(config.formations, config.field);
   for (std::size_t i = 0; i < kSkillPlugins.size(); ++i) {
     const std::string name = kSkillPlugins[i];
-    host.Require(name, sdk::PluginKind::kSkill, config.file.empty() ? "(built-in config)" : config.file,
-                 "/plugins");
-    impl_->skills[i] = {host.Create<sdk::Skill>(name), host.ResolveParams(name, config.OverridesFor(name))};
+    host.Require(name, sdk::PluginKind::kSkill,
+                 config.file.empty() ? "(built-in config)" : config.file, "/plugins");
+    impl_->skills[i] = {host.Create<sdk::Skill>(name),
+                        host.ResolveParams(name, config.OverridesFor(name))};
     if (impl_->skills[i].plugin->Id() != static_cast<int>(i))
-      throw Error("plugin '" + name + "' says it is skill " + std::to_string(impl_->skills[i].plugin->Id()) +
-                  ", Table 4 makes it skill " + std::to_string(i));
+      throw Error("plugin '" + name + "' says it is skill " +
+                  std::to_string(impl_->skills[i].plugin->Id()) + ", Table 4 makes it skill " +
+                  std::to_string(i));
   }
   FusionParams fp;
   fusion_ = Fusion(fp);
 }
 
 Strategy::~Strategy() = default;
+
+void Strategy::Reset() {
+  fusion_.Reset();
+  game_ = GameStateMachine();
+  Impl& im = *impl_;
+  im.game_memory.Reset();
+  im.player_memory.clear();
+  im.grab_points.clear();
+  im.covering.clear();
+  im.slow_robot_id = -1;
+  im.restart_unplayed = false;
+  im.restart_first_owner = -1;
+}
+
+void Strategy::WriteMaps(const std::string& dir, bool detail) {
+  Impl& im = *impl_;
+  std::vector<float> contribution;
+  for (std::size_t k = 0; k < im.map_inputs.size(); ++k) {
+    const RobotDecision& r = decision_.robots[static_cast<std::size_t>(im.map_robot[k])];
+    MapExportInfo info;
+    info.robot_id = r.id;
+    info.player_state = r.player_state;
+    info.has_target = r.has_target;
+    info.target = r.target;
+    const std::string stem = "robot-" + std::to_string(r.id);
+    WriteMapFiles(dir, stem, maps_->grid(), maps_->final_map(static_cast<int>(k)), info);
+    if (!detail) continue;
+    for (int m = 0; m < maps_->map_count(); ++m) {
+      const float w = (*im.map_inputs[k].weights)[static_cast<std::size_t>(m)];
+      if (w == 0) continue;
+      maps_->Contribution(decision_.world, im.map_inputs[k], m, contribution);
+      MapExportInfo part = info;
+      part.map = maps_->name(m);
+      part.weight = w;
+      WriteMapFiles(dir, stem + "-" + maps_->name(m), maps_->grid(), contribution.data(), part);
+    }
+  }
+}
 
 std::string Strategy::ReloadTreesIfChanged() {
   std::string error;
@@ -199,7 +241,8 @@ void Strategy::DecideFused(const sdk::World& world_in, const sdk::BallHistory& h
   for (int i = 0; i < n; ++i) {
     if (world.team[static_cast<std::size_t>(i)].goalkeeper) continue;
     ctx.robot_index = i;
-    const TreeLeaf& leaf = player_tree->Evaluate(ctx, im.player_memory[world.team[static_cast<std::size_t>(i)].id]);
+    const TreeLeaf& leaf =
+        player_tree->Evaluate(ctx, im.player_memory[world.team[static_cast<std::size_t>(i)].id]);
     im.states[static_cast<std::size_t>(i)] = &leaf;
     d.robots[static_cast<std::size_t>(i)].player_state = leaf.name;
     d.robots[static_cast<std::size_t>(i)].player_path = leaf.path;
@@ -250,10 +293,20 @@ void Strategy::DecideFused(const sdk::World& world_in, const sdk::BallHistory& h
     skill[static_cast<std::size_t>(holder)] = sdk::kSkillKick;
     --counts[sdk::kSkillKick];
   }
+  // A Kick along the play is a pass when its next node is a robot: that robot receives it, even
+  // when the leaf (a Shoot leaf, say) listed a Move for it.
+  if (holder >= 0 && skill[static_cast<std::size_t>(holder)] == sdk::kSkillKick &&
+      counts[sdk::kSkillReceive] == 0 && counts[sdk::kSkillMove] > 0 && d.play.path.size() > 2 &&
+      d.play.path[1] != sdk::kGoalNode) {
+    --counts[sdk::kSkillMove];
+    ++counts[sdk::kSkillReceive];
+  }
   if (counts[sdk::kSkillReceive] > 0) {
     int receiver = -1;
-    if (d.play.path.size() > 2 && d.play.path[1] != sdk::kGoalNode) receiver = d.play.path[1];
-    else if (history.receiver >= 0 && history.receiver < n) receiver = history.receiver;
+    if (d.play.path.size() > 2 && d.play.path[1] != sdk::kGoalNode)
+      receiver = d.play.path[1];
+    else if (history.receiver >= 0 && history.receiver < n)
+      receiver = history.receiver;
     if (receiver < 0) receiver = nearest_free_to(ball);
     if (receiver >= 0 && field_robot(receiver) && skill[static_cast<std::size_t>(receiver)] < 0) {
       skill[static_cast<std::size_t>(receiver)] = sdk::kSkillReceive;
@@ -283,33 +336,42 @@ void Strategy::DecideFused(const sdk::World& world_in, const sdk::BallHistory& h
     for (std::size_t o = 0; o < world.opponents.size(); ++o)
       if (static_cast<int>(o) != pressed) threats.push_back(static_cast<int>(o));
     std::stable_sort(threats.begin(), threats.end(), [&](int a, int b) {
-      return sdk::Distance(world.opponents[static_cast<std::size_t>(a)].position, config_.field.our_goal()) <
-             sdk::Distance(world.opponents[static_cast<std::size_t>(b)].position, config_.field.our_goal());
+      return sdk::Distance(world.opponents[static_cast<std::size_t>(a)].position,
+                           config_.field.our_goal()) <
+             sdk::Distance(world.opponents[static_cast<std::size_t>(b)].position,
+                           config_.field.our_goal());
     });
-    if (static_cast<int>(threats.size()) > counts[sdk::kSkillCover]) threats.resize(static_cast<std::size_t>(counts[sdk::kSkillCover]));
+    if (static_cast<int>(threats.size()) > counts[sdk::kSkillCover])
+      threats.resize(static_cast<std::size_t>(counts[sdk::kSkillCover]));
     std::vector<int> free_robots;
     for (int i = 0; i < n; ++i)
       if (field_robot(i) && skill[static_cast<std::size_t>(i)] < 0) free_robots.push_back(i);
     if (!threats.empty() && !free_robots.empty()) {
-      const int rows = static_cast<int>(free_robots.size()), cols = static_cast<int>(threats.size());
+      const int rows = static_cast<int>(free_robots.size()),
+                cols = static_cast<int>(threats.size());
       im.cost.assign(static_cast<std::size_t>(rows * cols), 0.0);
       for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c)
           im.cost[static_cast<std::size_t>(r * cols + c)] = sdk::Distance(
-              world.team[static_cast<std::size_t>(free_robots[static_cast<std::size_t>(r)])].pose.position(),
-              world.opponents[static_cast<std::size_t>(threats[static_cast<std::size_t>(c)])].position);
+              world.team[static_cast<std::size_t>(free_robots[static_cast<std::size_t>(r)])]
+                  .pose.position(),
+              world.opponents[static_cast<std::size_t>(threats[static_cast<std::size_t>(c)])]
+                  .position);
       const std::vector<int>& a = im.hungarian.Solve(im.cost, rows, cols);
       for (int r = 0; r < rows; ++r) {
         if (a[static_cast<std::size_t>(r)] < 0) continue;
         const int i = free_robots[static_cast<std::size_t>(r)];
         skill[static_cast<std::size_t>(i)] = sdk::kSkillCover;
-        im.covering[static_cast<std::size_t>(i)] = threats[static_cast<std::size_t>(a[static_cast<std::size_t>(r)])];
-        d.robots[static_cast<std::size_t>(i)].cover_opponent = im.covering[static_cast<std::size_t>(i)];
+        im.covering[static_cast<std::size_t>(i)] =
+            threats[static_cast<std::size_t>(a[static_cast<std::size_t>(r)])];
+        d.robots[static_cast<std::size_t>(i)].cover_opponent =
+            im.covering[static_cast<std::size_t>(i)];
       }
     }
   }
   for (int i = 0; i < n; ++i)
-    if (skill[static_cast<std::size_t>(i)] < 0) skill[static_cast<std::size_t>(i)] = sdk::kSkillMove;
+    if (skill[static_cast<std::size_t>(i)] < 0)
+      skill[static_cast<std::size_t>(i)] = sdk::kSkillMove;
 
   // RefBox situations (7.11).
   const bool set_piece = d.phase == GamePhase::kSetPiece;
@@ -317,17 +379,21 @@ void Strategy::DecideFused(const sdk::World& world_in, const sdk::BallHistory& h
   if (set_piece) {
     for (int i = 0; i < n; ++i) {
       int& s = skill[static_cast<std::size_t>(i)];
-      if (s == sdk::kSkillAttack || s == sdk::kSkillKick || s == sdk::kSkillReceive || s == sdk::kSkillCover) {
+      if (s == sdk::kSkillAttack || s == sdk::kSkillKick || s == sdk::kSkillReceive ||
+          s == sdk::kSkillCover) {
         s = sdk::kSkillMove;
         d.robots[static_cast<std::size_t>(i)].cover_opponent = -1;
         im.covering[static_cast<std::size_t>(i)] = -1;
       }
     }
     if (game_.set_piece_team() == sdk::TeamSide::kOurs) {
-      for (int i = 0; i < n; ++i) skill[static_cast<std::size_t>(i)] = field_robot(i) ? -1 : skill[static_cast<std::size_t>(i)];
+      for (int i = 0; i < n; ++i)
+        skill[static_cast<std::size_t>(i)] =
+            field_robot(i) ? -1 : skill[static_cast<std::size_t>(i)];
       taker = nearest_free_to(ball);
       for (int i = 0; i < n; ++i)
-        if (skill[static_cast<std::size_t>(i)] < 0) skill[static_cast<std::size_t>(i)] = sdk::kSkillMove;
+        if (skill[static_cast<std::size_t>(i)] < 0)
+          skill[static_cast<std::size_t>(i)] = sdk::kSkillMove;
     }
   }
   if (stopped) std::fill(skill.begin(), skill.end(), static_cast<int>(sdk::kSkillStop));
@@ -335,27 +401,31 @@ void Strategy::DecideFused(const sdk::World& world_in, const sdk::BallHistory& h
   if (parked) std::fill(skill.begin(), skill.end(), static_cast<int>(sdk::kSkillMove));
 
   // Zones for the field robots (7.9.1): offensive formation when we have the ball.
-  const Formation& formation = (world.ball.owner == sdk::BallOwner::kOurs) ? formations_.Offensive()
-                                                                           : formations_.Defensive();
+  const Formation& formation = (world.ball.owner == sdk::BallOwner::kOurs)
+                                   ? formations_.Offensive()
+                                   : formations_.Defensive();
   im.zone_of.assign(static_cast<std::size_t>(n), -1);
   {
     std::vector<int> field;
     for (int i = 0; i < n; ++i)
       if (field_robot(i)) field.push_back(i);
-    const int rows = static_cast<int>(field.size()), cols = static_cast<int>(formation.zones.size());
+    const int rows = static_cast<int>(field.size()),
+              cols = static_cast<int>(formation.zones.size());
     if (rows > 0 && cols > 0) {
       im.cost.assign(static_cast<std::size_t>(rows * cols), 0.0);
       for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c)
           im.cost[static_cast<std::size_t>(r * cols + c)] =
-              sdk::Distance(world.team[static_cast<std::size_t>(field[static_cast<std::size_t>(r)])].pose.position(),
+              sdk::Distance(world.team[static_cast<std::size_t>(field[static_cast<std::size_t>(r)])]
+                                .pose.position(),
                             formation.zones[static_cast<std::size_t>(c)].centre);
       const std::vector<int>& a = im.hungarian.Solve(im.cost, rows, cols);
       for (int r = 0; r < rows; ++r)
         if (a[static_cast<std::size_t>(r)] >= 0) {
           const int i = field[static_cast<std::size_t>(r)];
           im.zone_of[static_cast<std::size_t>(i)] = a[static_cast<std::size_t>(r)];
-          d.robots[static_cast<std::size_t>(i)].zone = formation.zones[static_cast<std::size_t>(a[static_cast<std::size_t>(r)])].name;
+          d.robots[static_cast<std::size_t>(i)].zone =
+              formation.zones[static_cast<std::size_t>(a[static_cast<std::size_t>(r)])].name;
         }
     }
   }
@@ -386,16 +456,20 @@ void Strategy::DecideFused(const sdk::World& world_in, const sdk::BallHistory& h
         a.pass_partner = world.team[static_cast<std::size_t>(d.play.path[1])].pose.position();
       } else if (pos > 0) {
         a.has_pass_partner = true;
-        a.pass_partner = world.team[static_cast<std::size_t>(d.play.path[static_cast<std::size_t>(pos - 1)])].pose.position();
+        a.pass_partner =
+            world.team[static_cast<std::size_t>(d.play.path[static_cast<std::size_t>(pos - 1)])]
+                .pose.position();
       } else if (holder >= 0 && holder != i) {
         a.has_pass_partner = true;
         a.pass_partner = world.team[static_cast<std::size_t>(holder)].pose.position();
       }
       if (im.zone_of[static_cast<std::size_t>(i)] >= 0) {
         a.has_zone = true;
-        a.zone = formation.zones[static_cast<std::size_t>(im.zone_of[static_cast<std::size_t>(i)])].centre;
+        a.zone = formation.zones[static_cast<std::size_t>(im.zone_of[static_cast<std::size_t>(i)])]
+                     .centre;
       }
-      if (auto g = im.grab_points.find(world.team[static_cast<std::size_t>(i)].id); g != im.grab_points.end()) {
+      if (auto g = im.grab_points.find(world.team[static_cast<std::size_t>(i)].id);
+          g != im.grab_points.end()) {
         a.has_grab_point = true;
         a.grab_point = g->second;
       }
@@ -499,7 +573,8 @@ void Strategy::DecideFused(const sdk::World& world_in, const sdk::BallHistory& h
       int receiver = -1;
       const int pos = d.play.PathPosition(i);
       if (!shot && pos >= 0 && pos + 1 < static_cast<int>(d.play.path.size()))
-        receiver = world.team[static_cast<std::size_t>(d.play.path[static_cast<std::size_t>(pos + 1)])].id;
+        receiver =
+            world.team[static_cast<std::size_t>(d.play.path[static_cast<std::size_t>(pos + 1)])].id;
       fusion_.NoteKickCommand(r.id, {r.command.args[0], r.command.args[1]}, shot, receiver);
     }
   }
@@ -520,7 +595,8 @@ Json DecisionToJson(const Decision& d, Strategy& strategy, bool explain) {
   Json j;
   j["time"] = d.time_s;
   j["phase"] = ToString(d.phase);
-  j["refbox"] = {{"command", ToString(d.world.game.command)}, {"team", ToString(d.world.game.team)}};
+  j["refbox"] = {{"command", ToString(d.world.game.command)},
+                 {"team", ToString(d.world.game.team)}};
   AddPlayToDecision(strategy.play_generator(), d.world, explain, j);
   j["game_tree"] = {{"leaf", d.game_leaf}, {"path", d.game_path}, {"skills", d.game_skills}};
   Json robots = Json::array();
@@ -542,8 +618,9 @@ Json DecisionToJson(const Decision& d, Strategy& strategy, bool explain) {
   j["robots"] = robots;
   j["cover"] = cover;
   j["world"] = SituationToJson(d.world);
-  j["timing_us"] = {{"fusion", d.timing.fusion}, {"play", d.timing.play}, {"trees", d.timing.trees},
-                    {"maps", d.timing.maps}, {"assignment", d.timing.assignment}, {"total", d.timing.total}};
+  j["timing_us"] = {{"fusion", d.timing.fusion},         {"play", d.timing.play},
+                    {"trees", d.timing.trees},           {"maps", d.timing.maps},
+                    {"assignment", d.timing.assignment}, {"total", d.timing.total}};
   return j;
 }
 

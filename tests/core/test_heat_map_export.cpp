@@ -152,7 +152,7 @@ TEST(HeatMapExport, WritesCsvSidecarAndPng) {
   fs::remove_all(dir);
 }
 
-// `pbs eval --maps` writes every field robot's map; a weights typo is one clear line.
+// `pbs eval --maps` writes every field robot's map; a weights typo in a tree is one clear line.
 std::string RunPbs(const std::string& args, int* status) {
   const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs eval " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
@@ -174,8 +174,11 @@ TEST(HeatMapExport, PbsEvalWritesEveryFieldRobotsMap) {
              &status);
   ASSERT_EQ(status, 0) << out;
   const Json decision = ParseJson(out, "stdout");
-  ASSERT_EQ(decision["robots"].size(), 4u);  // robots 2..5; the goalkeeper has no map
+  ASSERT_EQ(decision["robots"].size(), 5u);
+  EXPECT_TRUE(decision["robots"][0]["target"].is_null());  // the goalkeeper has no map
+  EXPECT_FALSE(fs::exists(dir / "robot-1.csv"));
   for (const Json& r : decision["robots"]) {
+    if (r["id"] == 1) continue;
     const std::string id = std::to_string(r["id"].get<int>());
     ASSERT_TRUE(r["target"].is_array()) << r.dump();
     const double x = r["target"][0], y = r["target"][1];
@@ -184,8 +187,9 @@ TEST(HeatMapExport, PbsEvalWritesEveryFieldRobotsMap) {
     for (const char* ext : {".csv", ".json", ".png"})
       EXPECT_TRUE(fs::exists(dir / ("robot-" + id + ext))) << id << ext;
   }
-  EXPECT_EQ(decision["robots"][0]["player_state"], "OurBall/InPath/MyBall/Pass");
-  EXPECT_EQ(decision["robots"][1]["player_state"], "OurBall/!InPath/LPass");
+  // The player tree's states (the play is 2 -> 5 -> goal).
+  EXPECT_EQ(decision["robots"][1]["player_state"], "OurBall/InPath/MyBall/Pass");
+  EXPECT_EQ(decision["robots"][4]["player_state"], "OurBall/InPath/FriendBall/Pass");
   // Detail: the holder's weighted contributions, e.g. the dribble rule.
   EXPECT_TRUE(fs::exists(dir / "robot-2-dribble_radius.csv"));
   EXPECT_TRUE(fs::exists(dir / "robot-2-opponents_cone.png"));
@@ -193,12 +197,12 @@ TEST(HeatMapExport, PbsEvalWritesEveryFieldRobotsMap) {
   fs::remove_all(dir);
 }
 
-TEST(HeatMapExport, PbsEvalRefusesAWeightsTypo) {
+TEST(HeatMapExport, PbsEvalRefusesAWeightsTypoInThePlayerTree) {
   const fs::path dir =
       fs::temp_directory_path() / ("pbs_test_eval_typo_" + std::to_string(getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "strategy.json")
-      << R"({"weights": ")" << test::DataPath("weights/typo.json") << R"("})";
+      << R"({"trees": {"player": ")" << test::DataPath("trees/unknown_base_map.json") << R"("}})";
   int status = 0;
   const std::string out =
       RunPbs(std::string(PBS_SOURCE_DIR) + "/config/situations/demo.json --config " +
@@ -206,9 +210,8 @@ TEST(HeatMapExport, PbsEvalRefusesAWeightsTypo) {
              &status);
   EXPECT_NE(status, 0);
   EXPECT_THAT(out,
-              ::testing::HasSubstr("typo.json: /OurBall~1InPath~1MyBall~1Pass/opponnets_circle: "
-                                   "no base map 'opponnets_circle' (did you mean "
-                                   "'opponents_circle'?)"));
+              ::testing::HasSubstr("unknown_base_map.json: /OurBall/InPath/weights/opponnets: no "
+                                   "base map 'opponnets' (did you mean 'opponents_circle'?)"));
   fs::remove_all(dir);
 }
 

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "pbs/core/config.h"
+#include "pbs/core/error.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/strategy.h"
 #include "pbs/core/world_json.h"
@@ -28,7 +29,9 @@ class StrategyTest : public ::testing::Test {
     config_ = TestConfig();
     strategy_ = std::make_unique<Strategy>(config_, host_);
   }
-  sdk::World World(const char* json) { return WorldFromSituation(Json::parse(json), "test", config_.field); }
+  sdk::World World(const char* json) {
+    return WorldFromSituation(Json::parse(json), "test", config_.field);
+  }
   const RobotDecision& Robot(int id) {
     for (const auto& r : strategy_->last().robots)
       if (r.id == id) return r;
@@ -43,7 +46,7 @@ class StrategyTest : public ::testing::Test {
 const char* kOffence = R"({
   "team": [{"id": 1, "x": -10.4, "y": 0}, {"id": 2, "x": -3, "y": 1}, {"id": 3, "x": 1.5, "y": 3.5},
            {"id": 4, "x": 2.5, "y": -3}, {"id": 5, "x": 6, "y": 0.5}],
-  "opponents": [{"x": 9.8, "y": 0}, {"x": 4, "y": 1.5}, {"x": 0.5, "y": -1}, {"x": 6.5, "y": -2.5}, {"x": -1, "y": 2.5}],
+  "opponents": [{"x": 10.2, "y": -0.7}, {"x": 4, "y": 1.5}, {"x": 0.5, "y": -1}, {"x": 6.5, "y": -2.5}, {"x": -1, "y": 2.5}],
   "ball": {"x": -2.7, "y": 1.0, "owner": 2}
 })";
 
@@ -68,7 +71,9 @@ TEST_F(StrategyTest, OffenceFollowsThePlay) {
   EXPECT_LE(std::hypot(Robot(2).command.args[3], Robot(2).command.args[4]), 3.0 + 1e-9);
   EXPECT_EQ(Robot(2).player_state.rfind("OurBall/InPath/MyBall", 0), 0u) << Robot(2).player_state;
   for (const auto& r : d.robots)
-    if (r.id != 1) EXPECT_TRUE(r.has_target) << r.id;
+    if (r.id != 1) {
+      EXPECT_TRUE(r.has_target) << r.id;
+    }
 }
 
 TEST_F(StrategyTest, DefenceNearestAttacksOthersCoverDistinctOpponents) {
@@ -83,7 +88,8 @@ TEST_F(StrategyTest, DefenceNearestAttacksOthersCoverDistinctOpponents) {
       ASSERT_GE(r.cover_opponent, 0);
       covered.insert(r.cover_opponent);
       EXPECT_DOUBLE_EQ(r.command.args[0], -11);  // (X1, Y1) our goal
-      EXPECT_DOUBLE_EQ(r.command.args[2], d.world.opponents[static_cast<std::size_t>(r.cover_opponent)].position.x);
+      EXPECT_DOUBLE_EQ(r.command.args[2],
+                       d.world.opponents[static_cast<std::size_t>(r.cover_opponent)].position.x);
     }
   EXPECT_EQ(covers, 3);
   EXPECT_EQ(covered.size(), 3u);
@@ -104,7 +110,8 @@ TEST_F(StrategyTest, EndOfHalfAndGameStop) {
     sdk::World w = World(kOffence);
     w.game.command = c;
     w.game.team = TeamSide::kBoth;
-    for (const auto& r : strategy_->Decide(w).robots) EXPECT_EQ(r.command.skill_id, sdk::kSkillStop) << ToString(c);
+    for (const auto& r : strategy_->Decide(w).robots)
+      EXPECT_EQ(r.command.skill_id, sdk::kSkillStop) << ToString(c);
   }
 }
 
@@ -122,8 +129,11 @@ TEST_F(StrategyTest, TheirSetPieceNoAttackAndKeepDistance) {
       EXPECT_NE(r.command.skill_id, sdk::kSkillKick) << ToString(c);
       if (r.id == 1) continue;
       ASSERT_TRUE(r.has_target);
-      EXPECT_GE(sdk::Distance(r.target, w.ball.position), 3.0 - 1e-9) << ToString(c) << " robot " << r.id;
-      if (c == RefboxCommand::kKickoff) EXPECT_LE(r.target.x, -0.3 + 1e-9);
+      EXPECT_GE(sdk::Distance(r.target, w.ball.position), 3.0 - 1e-9)
+          << ToString(c) << " robot " << r.id;
+      if (c == RefboxCommand::kKickoff) {
+        EXPECT_LE(r.target.x, -0.3 + 1e-9);
+      }
     }
   }
 }
@@ -136,7 +146,7 @@ TEST_F(StrategyTest, OurSetPieceTakerWaitsThenAttacksSlowly) {
   w.game.team = TeamSide::kOurs;
   const Decision& d = strategy_->Decide(w);
   for (const auto& r : d.robots) EXPECT_NE(r.command.skill_id, sdk::kSkillAttack);
-  const RobotDecision& taker = Robot(2);  // nearest field robot
+  const RobotDecision& taker = Robot(3);  // the field robot nearest the ball
   EXPECT_EQ(taker.skill, "Move");
   EXPECT_NEAR(sdk::Distance(taker.target, w.ball.position), 0.5, 1e-9);
   EXPECT_LT(taker.target.x, w.ball.position.x);  // behind the ball, towards our side
@@ -208,8 +218,9 @@ TEST_F(StrategyTest, AnyTeamSizeAgainstAnyOpponentsGivesValidCommands) {
         EXPECT_GE(r.command.skill_id, 0);
         EXPECT_LE(r.command.skill_id, 7);
         for (double a : r.command.args) EXPECT_TRUE(std::isfinite(a));
-        if (r.command.skill_id == sdk::kSkillKick)
+        if (r.command.skill_id == sdk::kSkillKick) {
           EXPECT_LE(std::hypot(r.command.args[3], r.command.args[4]), 3.0 + 1e-9);
+        }
         defenders += r.command.skill_id == sdk::kSkillDefend;
       }
       EXPECT_EQ(defenders, 1) << team << " v " << opps;
@@ -257,11 +268,14 @@ TEST_F(StrategyTest, TickFromReportsFusesAndFlagsTheOutlier) {
   const auto commands = strategy_->Commands();
   ASSERT_EQ(commands.size(), 5u);
   for (const auto& c : commands)
-    if (c.command.skill_id == sdk::kSkillAttack) EXPECT_DOUBLE_EQ(c.command.args[0], -1);
+    if (c.command.skill_id == sdk::kSkillAttack) {
+      EXPECT_DOUBLE_EQ(c.command.args[0], -1);
+    }
   in.refbox = {{RefboxCommand::kStop, TeamSide::kBoth, -1}};
   in.time_s = 1.04;
   for (auto& r : in.reports) r.time_s = 1.04;
-  for (const auto& c : (strategy_->Tick(in), strategy_->Commands())) EXPECT_EQ(c.command.skill_id, 0);
+  for (const auto& c : (strategy_->Tick(in), strategy_->Commands()))
+    EXPECT_EQ(c.command.skill_id, 0);
 }
 
 }  // namespace

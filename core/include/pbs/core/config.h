@@ -25,11 +25,6 @@ struct StrategyConfig {
   std::string game_tree;                  ///< resolved paths ("" = not configured)
   std::string player_tree;
   std::string formations;
-  /// Base-map weights per player state (pbs/core/map_weights.h); "" means
-  /// ShareDir()/config/weights-default.json. Interim: `pbs eval` reads it until the player tree
-  /// carries the weights.
-  std::string weights;
-
   /// Overrides for one plugin (empty when the config has none).
   const std::vector<ParamOverride>& OverridesFor(const std::string& plugin) const;
 };

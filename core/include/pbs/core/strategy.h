@@ -58,15 +58,15 @@ struct TickInput {
 /// What the tick decided for one robot.
 struct RobotDecision {
   int id = 0;
-  std::string player_state;               ///< the player tree's leaf ("" for the goalkeeper)
-  std::vector<std::string> player_path;   ///< branch labels taken
-  std::string skill;                      ///< "Kick", ...
+  std::string player_state;              ///< the player tree's leaf ("" for the goalkeeper)
+  std::vector<std::string> player_path;  ///< branch labels taken
+  std::string skill;                     ///< "Kick", ...
   sdk::SkillCommand command;
   bool has_target = false;
-  sdk::Vec2 target;                       ///< the heat map's target
-  std::string zone;                       ///< formation zone assigned ("" for none)
-  int cover_opponent = -1;                ///< index into world.opponents when covering
-  bool ball_outlier = false;              ///< its ball detection disagreed with the fusion
+  sdk::Vec2 target;           ///< the heat map's target
+  std::string zone;           ///< formation zone assigned ("" for none)
+  int cover_opponent = -1;    ///< index into world.opponents when covering
+  bool ball_outlier = false;  ///< its ball detection disagreed with the fusion
   bool slow_approach = false;
 };
 
@@ -113,6 +113,15 @@ class Strategy {
   /// The commands of the last decision, one per robot.
   std::vector<RobotCommand> Commands() const;
   const Decision& last() const { return decision_; }
+
+  /// Forgets everything remembered between ticks: fusion tracks, tree memories (hysteresis,
+  /// timers), the RefBox state, grab points. The next tick decides as the first one would.
+  void Reset();
+
+  /// Writes the last decision's heat maps into `dir`: per field robot `robot-<id>.csv`, `.json`
+  /// (sidecar: robot, player_state, origin_m, cell_m, rows, cols, rows_run) and `.png` (eq 8.1);
+  /// with `detail` also `robot-<id>-<map>.*`, each base map's weighted contribution.
+  void WriteMaps(const std::string& dir, bool detail);
 
   /// Reloads the trees if their files changed (for a running base station and the GUI). Returns
   /// "" or the refusal of a file (the old tree is kept).
