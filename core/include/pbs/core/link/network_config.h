@@ -1,0 +1,57 @@
+// The network config: which codec the robots speak, where each of our robots is (address and its
+// three sockets' ports), the base station's address and the RefBox's. Read strictly from JSON
+// (docs/network.md; presets in config/network/). Not for strategy settings (StrategyConfig).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pbs/core/json.h"
+
+namespace pbs::link {
+
+/// One of our robots and its three sockets (seed 5.2.2). Port 0 means "any": for a port to
+/// bind, a free one (tests); for a source port to check, no check.
+struct RobotAddress {
+  int id = 0;
+  std::uint32_t address = 0;              ///< IPv4, host order
+  std::uint16_t report_port = 0;          ///< the base station listens for this robot's reports
+  std::uint16_t report_source_port = 0;   ///< the robot sends reports from (0: not checked)
+  std::uint16_t command_port = 0;         ///< the robot listens for commands
+  std::uint16_t command_source_port = 0;  ///< the base station sends commands from (0: any)
+  std::uint16_t debug_port = 0;           ///< the base station's end of the debug (PID) socket
+  std::uint16_t debug_robot_port = 0;     ///< the robot's end of the debug socket
+};
+
+/// Timing of the link.
+struct LinkTiming {
+  double timeout_s = 1.0;           ///< no accepted report for this long: the robot is lost
+  double rate_window_s = 1.0;       ///< sliding window of the packet rate
+  double pid_ack_timeout_s = 0.25;  ///< wait this long for a PID answer before retrying
+  int pid_retries = 3;              ///< retries after the first try
+};
+
+struct NetworkConfig {
+  std::string file;  ///< where it was read ("" when built in code)
+  std::string codec = "native";
+  std::uint32_t base_station = 0x7F000001;  ///< the address the base station binds
+  std::uint32_t refbox = 0x7F000001;
+  std::uint16_t refbox_port = 28097;
+  LinkTiming timing;
+  std::vector<RobotAddress> robots;
+
+  /// The robot with this id, or nullptr.
+  const RobotAddress* Find(int id) const;
+};
+
+/// Reads a config from parsed JSON; errors are "FILE: /json/pointer: what was expected".
+NetworkConfig ParseNetworkConfig(const Json& json, const std::string& file);
+/// Reads and parses a file.
+NetworkConfig LoadNetworkConfig(const std::string& path);
+/// ShareDir()/config/network/loopback.json.
+std::string DefaultNetworkConfigPath();
+/// `path`, or the default preset when `path` is empty.
+NetworkConfig LoadNetworkConfigOrDefault(const std::string& path);
+
+}  // namespace pbs::link

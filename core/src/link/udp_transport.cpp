@@ -1,0 +1,91 @@
+// The only file of the robot link that sees Boost.Asio.
+#include <poll.h>
+
+#include <algorithm>
+#include <array>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/udp.hpp>
+#include <cmath>
+
+#include "pbs/core/error.h"
+#include "pbs/core/link/transport.h"
+
+namespace pbs::link {
+
+namespace asio = boost::asio;
+using asio::ip::udp;
+
+struct UdpNetwork::Impl {
+  asio::io_context io;
+  bool loopback_only = false;
+  std::vector<int> handles;  // of every open socket, for Wait()
+};
+
+namespace {
+
+udp::endpoint ToAsio(const Endpoint& e) {
+  return udp::endpoint(asio::ip::address_v4(e.address), e.port);
+}
+
+class UdpSocket final : public DatagramSocket {
+ public:
+  UdpSocket(UdpNetwork::Impl& net, const Endpoint& local) : net_(net), socket_(net.io) {
+    boost::system::error_code ec;
+    socket_.open(udp::v4(), ec);
+    if (!ec) socket_.bind(ToAsio(local), ec);
+    if (!ec) socket_.non_blocking(true, ec);
+    if (ec) throw Error("cannot bind UDP " + local.ToString() + ": " + ec.message());
+    const udp::endpoint bound = socket_.local_endpoint(ec);
+    local_ = Endpoint{bound.address().to_v4().to_uint(), bound.port()};
+    net_.handles.push_back(socket_.native_handle());
+  }
+  ~UdpSocket() override { std::erase(net_.handles, socket_.native_handle()); }
+
+  Endpoint local() const override { return local_; }
+
+  bool Receive(Datagram& out) override {
+    udp::endpoint from;
+    boost::system::error_code ec;
+    const std::size_t n = socket_.receive_from(asio::buffer(buffer_), from, 0, ec);
+    if (ec) return false;  // would_block, or an ICMP error reported late: nothing to read
+    out.bytes.assign(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(n));
+    out.from = Endpoint{from.address().is_v4() ? from.address().to_v4().to_uint() : 0, from.port()};
+    return true;
+  }
+
+  bool SendTo(std::span<const std::uint8_t> bytes, const Endpoint& to) override {
+    if (net_.loopback_only && !IsLoopback(to.address))
+      throw Error("refusing to send to " + to.ToString() + ": this network is loopback only");
+    boost::system::error_code ec;
+    socket_.send_to(asio::buffer(bytes.data(), bytes.size()), ToAsio(to), 0, ec);
+    return !ec;
+  }
+
+ private:
+  UdpNetwork::Impl& net_;
+  udp::socket socket_;
+  Endpoint local_;
+  std::array<std::uint8_t, 65536> buffer_{};
+};
+
+}  // namespace
+
+UdpNetwork::UdpNetwork(bool loopback_only) : impl_(std::make_unique<Impl>()) {
+  impl_->loopback_only = loopback_only;
+}
+
+UdpNetwork::~UdpNetwork() = default;
+
+std::unique_ptr<DatagramSocket> UdpNetwork::Open(const Endpoint& local) {
+  return std::make_unique<UdpSocket>(*impl_, local);
+}
+
+bool UdpNetwork::Wait(double timeout_s) {
+  std::vector<pollfd> fds;
+  fds.reserve(impl_->handles.size());
+  for (int h : impl_->handles) fds.push_back(pollfd{h, POLLIN, 0});
+  const int ms = static_cast<int>(std::ceil(std::max(0.0, timeout_s) * 1000));
+  return ::poll(fds.data(), fds.size(), ms) > 0;
+}
+
+}  // namespace pbs::link
