@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <chrono>
+#include <random>
 #include <thread>
 
 #include "pbs/core/link/transport.h"
@@ -10,8 +11,8 @@ namespace pbs::link {
 /// out those that are due, earliest first.
 class FaultyNetwork::Socket final : public DatagramSocket {
  public:
-  Socket(FaultyNetwork& net, std::unique_ptr<DatagramSocket> inner)
-      : net_(&net), inner_(std::move(inner)) {
+  Socket(FaultyNetwork& net, std::unique_ptr<DatagramSocket> inner, std::uint64_t seed)
+      : net_(&net), inner_(std::move(inner)), rng_(seed) {
     net_->sockets_.push_back(this);
   }
   ~Socket() override {
@@ -63,49 +64,53 @@ class FaultyNetwork::Socket final : public DatagramSocket {
     FaultyNetwork& n = *net_;
     std::uniform_real_distribution<double> u(0, 1);
     const FaultConfig& f = n.faults_;
-    if (u(n.rng_) < f.loss) {
+    if (u(rng_) < f.loss) {
       ++n.counts_.lost;
       return;
     }
     const double now = n.clock_();
-    const bool duplicate = u(n.rng_) < f.duplicate;
-    if (u(n.rng_) < f.corrupt && !d.bytes.empty()) {
+    const bool duplicate = u(rng_) < f.duplicate;
+    if (u(rng_) < f.corrupt && !d.bytes.empty()) {
       ++n.counts_.corrupted;
       std::uniform_int_distribution<std::size_t> at(0, d.bytes.size() - 1);
-      if (u(n.rng_) < 0.5) {
-        d.bytes[at(n.rng_)] ^= static_cast<std::uint8_t>(1 + at(n.rng_) % 255);
+      if (u(rng_) < 0.5) {
+        d.bytes[at(rng_)] ^= static_cast<std::uint8_t>(1 + at(rng_) % 255);
       } else {
-        d.bytes.resize(at(n.rng_));
+        d.bytes.resize(at(rng_));
       }
     }
     double due = now + f.delay_s;
-    if (u(n.rng_) < f.reorder) {
+    if (u(rng_) < f.reorder) {
       ++n.counts_.reordered;
       due += f.reorder_delay_s;
     }
     ++n.counts_.passed;
     if (duplicate) {
       ++n.counts_.duplicated;
-      held_.push_back(Held{d, due + f.reorder_delay_s * u(n.rng_), order_++});
+      held_.push_back(Held{d, due + f.reorder_delay_s * u(rng_), order_++});
     }
     held_.push_back(Held{std::move(d), due, order_++});
   }
 
   FaultyNetwork* net_;
   std::unique_ptr<DatagramSocket> inner_;
+  std::mt19937_64 rng_;
   std::vector<Held> held_;
   std::uint64_t order_ = 0;
 };
 
 FaultyNetwork::FaultyNetwork(Network& inner, FaultConfig faults, std::uint64_t seed, Clock clock)
-    : inner_(inner), faults_(faults), rng_(seed), clock_(std::move(clock)) {}
+    : inner_(inner), faults_(faults), seed_(seed), clock_(std::move(clock)) {}
 
 FaultyNetwork::~FaultyNetwork() {
   for (Socket* s : sockets_) s->Detach();
 }
 
 std::unique_ptr<DatagramSocket> FaultyNetwork::Open(const Endpoint& local) {
-  return std::make_unique<Socket>(*this, inner_.Open(local));
+  // One RNG per socket, so a socket's faults depend only on its own arrivals (not on how the
+  // sockets' reads interleave).
+  const std::uint64_t seed = seed_ + 0x9E3779B97F4A7C15ull * ++opened_;
+  return std::make_unique<Socket>(*this, inner_.Open(local), seed);
 }
 
 bool FaultyNetwork::Wait(double timeout_s) {

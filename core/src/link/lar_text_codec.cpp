@@ -391,9 +391,13 @@ class LarTextCodec final : public Codec {
     d.pc_battery_pct = std::abs(v[4]);
     d.loop_ms = v[5];
     const Node& commit = pc.items[6];
-    if (commit.is_list || commit.token.size() != 7 || !IsHex(commit.token))
+    std::string_view hex = commit.token;
+    // Python prints a string in a list with quotes ('a1b2c3d'); the Go robots print it bare.
+    if (hex.size() == 9 && (hex.front() == '\'' || hex.front() == '"') && hex.back() == hex.front())
+      hex = hex.substr(1, 7);
+    if (commit.is_list || hex.size() != 7 || !IsHex(hex))
       return {DropReason::kMalformed, "commit is not 7 hex digits"};
-    d.commit.assign(commit.token);
+    d.commit.assign(hex);
     std::transform(d.commit.begin(), d.commit.end(), d.commit.begin(),
                    [](char c) { return static_cast<char>(std::tolower(c)); });
     int id;

@@ -9,7 +9,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <random>
 #include <span>
 #include <string>
 #include <string_view>
@@ -120,7 +119,8 @@ struct FaultCounts {
 };
 
 /// Wraps another network: every socket it opens applies FaultConfig to what it receives, with a
-/// seeded RNG (the same seed and arrivals give the same faults) and the given clock for delays.
+/// RNG per socket seeded from `seed` and the socket's opening order (the same seed and arrivals
+/// give the same faults) and the given clock for delays.
 class FaultyNetwork final : public Network {
  public:
   FaultyNetwork(Network& inner, FaultConfig faults, std::uint64_t seed, Clock clock);
@@ -136,7 +136,8 @@ class FaultyNetwork final : public Network {
   friend class Socket;
   Network& inner_;
   FaultConfig faults_;
-  std::mt19937_64 rng_;
+  std::uint64_t seed_;
+  std::uint64_t opened_ = 0;
   Clock clock_;
   FaultCounts counts_;
   std::vector<Socket*> sockets_;

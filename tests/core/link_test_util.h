@@ -1,0 +1,61 @@
+// Helpers shared by the robot-link tests: sample messages and raw datagrams.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pbs/core/messages.h"
+
+namespace pbs::test {
+
+/// A report whose every value sits on the native codec's grid (so a round trip is exact to
+/// floating-point noise) and within lar-text's 0.01 cm / 0.01 degree printing.
+inline RobotReport SampleReport(int robot_id = 2, std::uint32_t sequence = 17) {
+  RobotReport r;
+  r.robot_id = robot_id;
+  r.sequence = sequence;
+  r.pose = {-4.203, 1.1, 1.5};
+  r.ball.seen = true;
+  r.ball.relative = {1.525, -0.3};
+  r.ball.confidence = 0.6;
+  r.ball.held = false;
+  r.ball.dribbler_status = 3;
+  r.teammates = {{{2.3, -0.85}, 0.6}, {{-1.2, 3.4}, 0.2}};
+  r.opponents = {{{4.0, 1.0}, 1.0}};
+  Diagnostics& d = r.diagnostics;
+  d.battery_pct = 24;
+  d.battery24_pct = 23.5;
+  d.qc1_pct = 90;
+  d.qcomni_pct = 88;
+  d.capacitor_pct = 97;
+  d.compass_deg = 182.25;
+  d.linear_velocity = 40;
+  d.angular_velocity = -5;
+  d.direction_deg = 270;
+  d.dribbler_velocity_right = 120;
+  d.dribbler_velocity_left = 118;
+  d.dribbler_distance_right_mm = 3.5;
+  d.dribbler_distance_left_mm = 4;
+  d.motor_temperature_c = 35.25;
+  d.buttons = 5;
+  d.cpu_pct = 23;
+  d.cpu_temperature_c = 51;
+  d.gpu_pct = 17;
+  d.gpu_temperature_c = 48;
+  d.pc_battery_pct = 63;
+  d.pc_discharging = true;
+  d.loop_ms = 33.25;
+  d.commit = "a1b2c3d";
+  d.since_command_ms = 40;
+  return r;
+}
+
+inline std::vector<std::uint8_t> Bytes(const std::string& s) {
+  return {s.begin(), s.end()};
+}
+inline std::string Text(const std::vector<std::uint8_t>& b) {
+  return {b.begin(), b.end()};
+}
+
+}  // namespace pbs::test
