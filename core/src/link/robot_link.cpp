@@ -63,7 +63,7 @@ struct RobotLink::Robot {
   SequenceTracker sequence;
   CommsQuality quality;
   double last_accepted_s = -1;
-  std::deque<double> accepted_times;   // within the rate window
+  std::deque<double> received_times;   // within the rate window
   std::optional<RobotReport> pending;  // newest accepted in this poll
   Diagnostics last_diagnostics;
   std::uint32_t command_sequence = 0;
@@ -112,9 +112,9 @@ std::size_t RobotLink::Poll(std::vector<RobotReport>& out) {
     DrainReports(r, now);
     DrainDebug(r, now);
     ServicePid(r, now);
-    while (!r.accepted_times.empty() &&
-           r.accepted_times.front() < now - config_.timing.rate_window_s)
-      r.accepted_times.pop_front();
+    while (!r.received_times.empty() &&
+           r.received_times.front() < now - config_.timing.rate_window_s)
+      r.received_times.pop_front();
     if (r.pending) {
       out.push_back(std::move(*r.pending));
       r.pending.reset();
@@ -147,7 +147,10 @@ void RobotLink::DrainReports(Robot& r, double now) {
     report.robot_id = a.id;
     r.quality.Mark(report.sequence);
     const bool resync = !r.connected(now, config_.timing.timeout_s);
+    const std::uint64_t late_before = r.sequence.late();
     const SequenceTracker::Verdict v = r.sequence.Observe(report.sequence, resync);
+    if (v == SequenceTracker::Verdict::kStale && r.sequence.late() != late_before)
+      r.received_times.push_back(now);  // a late report is a report received all the same
     if (v != SequenceTracker::Verdict::kNewer) {
       Drop(r, PacketEvent::Channel::kReport, d,
            v == SequenceTracker::Verdict::kDuplicate ? DropReason::kDuplicate : DropReason::kStale,
@@ -167,7 +170,7 @@ void RobotLink::DrainReports(Robot& r, double now) {
     if (r.pending) ++r.counts.superseded;
     r.pending = std::move(report);
     r.last_accepted_s = now;
-    r.accepted_times.push_back(now);
+    r.received_times.push_back(now);
   }
 }
 
@@ -339,7 +342,7 @@ RobotLinkStats RobotLink::stats(int robot_id) const {
     s.state = r.connected(now, config_.timing.timeout_s) ? LinkState::kConnected : LinkState::kLost;
   }
   const double window = config_.timing.rate_window_s;
-  s.rate_hz = static_cast<double>(std::count_if(r.accepted_times.begin(), r.accepted_times.end(),
+  s.rate_hz = static_cast<double>(std::count_if(r.received_times.begin(), r.received_times.end(),
                                                 [&](double t) { return t >= now - window; })) /
               window;
   s.lost = r.sequence.lost();

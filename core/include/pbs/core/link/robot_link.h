@@ -48,7 +48,8 @@ struct RobotLinkStats {
   int robot_id = 0;
   LinkState state = LinkState::kNeverSeen;
   double age_s = -1;              ///< since the last accepted report (-1: never)
-  double rate_hz = 0;             ///< accepted reports over the sliding window
+  double rate_hz = 0;             ///< distinct reports received (not duplicates, not junk) per
+                                  ///< second over the sliding window
   std::uint64_t received = 0;     ///< datagrams that reached this robot's report socket
   std::uint64_t accepted = 0;     ///< reports taken (newest first, per poll)
   std::uint64_t superseded = 0;   ///< accepted but overtaken by a newer one in the same poll

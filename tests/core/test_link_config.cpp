@@ -1,0 +1,95 @@
+#include "pbs/core/error.h"
+#include "pbs/core/link/network_config.h"
+#include "pbs/core/link/transport.h"
+#include "test_util.h"
+
+namespace pbs::link {
+namespace {
+
+std::string Preset(const std::string& name) {
+  return std::string(PBS_SOURCE_DIR) + "/config/network/" + name;
+}
+std::string Bad(const std::string& name) {
+  return test::DataPath("network/" + name);
+}
+
+TEST(NetworkConfig, LoopbackPresetIsNativeOnLocalhost) {
+  const NetworkConfig c = LoadNetworkConfig(Preset("loopback.json"));
+  EXPECT_EQ(c.codec, "native");
+  EXPECT_EQ(c.base_station, 0x7F000001u);
+  EXPECT_EQ(c.refbox, 0x7F000001u);
+  EXPECT_EQ(c.refbox_port, 28097);
+  ASSERT_EQ(c.robots.size(), 5u);
+  for (const RobotAddress& r : c.robots) EXPECT_TRUE(IsLoopback(r.address));
+  EXPECT_EQ(c.Find(3)->report_port, 23030);
+  EXPECT_EQ(c.Find(6), nullptr);
+}
+
+TEST(NetworkConfig, LarRealPresetHasTheSeedTeamsAddressesAndPorts) {
+  // Parsed only: nothing in the tests ever sends to these addresses.
+  const NetworkConfig c = LoadNetworkConfig(Preset("lar-real.json"));
+  EXPECT_EQ(c.codec, "lar-text");
+  EXPECT_EQ(FormatIpv4(c.base_station), "172.16.49.16");
+  EXPECT_EQ(FormatIpv4(c.refbox), "172.16.1.2");
+  EXPECT_EQ(c.refbox_port, 28097);
+  ASSERT_EQ(c.robots.size(), 5u);
+  for (int n = 1; n <= 5; ++n) {
+    const RobotAddress& r = *c.Find(n);
+    EXPECT_EQ(FormatIpv4(r.address), "172.16.49.1" + std::to_string(n));
+    EXPECT_EQ(r.report_port, 21000 + n * 10);
+    EXPECT_EQ(r.report_source_port, 21001 + n * 10);
+    EXPECT_EQ(r.command_port, 20100 + n * 10);
+    EXPECT_EQ(r.command_source_port, 20101 + n * 10);
+    EXPECT_EQ(r.debug_port, 30000 + n);
+    EXPECT_EQ(r.debug_robot_port, 30010 + n);
+  }
+}
+
+TEST(NetworkConfig, LarSimPresetUsesTheSimulatorPortsOnLocalhost) {
+  const NetworkConfig c = LoadNetworkConfig(Preset("lar-sim.json"));
+  EXPECT_EQ(c.codec, "lar-text");
+  for (int n = 1; n <= 5; ++n) {
+    const RobotAddress& r = *c.Find(n);
+    EXPECT_TRUE(IsLoopback(r.address));
+    EXPECT_EQ(r.report_port, 22000 + n * 10);
+    EXPECT_EQ(r.report_source_port, 22001 + n * 10);
+    EXPECT_EQ(r.command_port, 20200 + n * 10);
+    EXPECT_EQ(r.command_source_port, 20201 + n * 10);
+  }
+}
+
+TEST(NetworkConfig, StrictErrorsNameFilePointerAndWhatWasExpected) {
+  EXPECT_THROW_MSG(LoadNetworkConfig(Bad("typo.json")), Error,
+                   "typo.json: /robots/0/comand_port: unknown key 'comand_port' \\(did you mean "
+                   "'command_port'\\?\\)");
+  EXPECT_THROW_MSG(LoadNetworkConfig(Bad("bad_address.json")), Error,
+                   "bad_address.json: /robots/0/address: 'robot1.local' is not a dotted IPv4 "
+                   "address");
+  EXPECT_THROW_MSG(LoadNetworkConfig(Bad("port_clash.json")), Error,
+                   "port_clash.json: /robots/1/report_port: 127.0.0.1:23010 is already used by "
+                   "/robots/0/report_port");
+  EXPECT_THROW_MSG(
+      LoadNetworkConfig(Bad("bad_codec.json")), Error,
+      "bad_codec.json: /codec: unknown codec 'lartext' \\(did you mean 'lar-text'\\?\\)");
+  EXPECT_THROW_MSG(LoadNetworkConfig(Bad("bad_port.json")), Error,
+                   "bad_port.json: /robots/0/report_port: expected a port 1..65535, got 70000");
+  EXPECT_THROW_MSG(LoadNetworkConfig(Bad("duplicate_id.json")), Error,
+                   "duplicate_id.json: /robots/1/id: robot id 1 is already used by /robots/0/id");
+  EXPECT_THROW_MSG(LoadNetworkConfig(Bad("lar_long_timeout.json")), Error,
+                   "lar_long_timeout.json: /link/timeout_s: 5 is too long for lar-text");
+  EXPECT_THROW_MSG(LoadNetworkConfig(Bad("no_robots.json")), Error,
+                   "no_robots.json: /: missing required key 'robots'");
+  EXPECT_THROW_MSG(LoadNetworkConfig(Bad("missing.json")), Error, "missing.json: cannot open");
+}
+
+TEST(NetworkConfig, Ipv4Parsing) {
+  EXPECT_EQ(ParseIpv4("127.0.0.2"), 0x7F000002u);
+  EXPECT_EQ(ParseIpv4("255.255.255.255"), 0xFFFFFFFFu);
+  for (const char* bad :
+       {"", "1.2.3", "1.2.3.4.5", "256.1.1.1", "1.2.3.x", "01234.1.1.1", " 1.2.3.4"})
+    EXPECT_FALSE(ParseIpv4(bad).has_value()) << bad;
+  EXPECT_EQ((Endpoint{0x7F000001, 80}).ToString(), "127.0.0.1:80");
+}
+
+}  // namespace
+}  // namespace pbs::link
