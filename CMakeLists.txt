@@ -12,6 +12,7 @@ endif()
 
 option(PBS_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PBS_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(PBS_BUILD_FUZZERS "Build the libFuzzer targets of the robot-link decoders (clang only)" OFF)
 
 find_program(PBS_CCACHE ccache)
 if(PBS_CCACHE)
@@ -35,6 +36,17 @@ file(MAKE_DIRECTORY ${PBS_PLUGIN_BUILD_DIR} ${PBS_SHARE_BUILD_DIR})
 
 set(PBS_WARNINGS -Wall -Wextra -Wpedantic)
 add_compile_options(${PBS_WARNINGS})
+if(PBS_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PBS_BUILD_FUZZERS needs clang: -DCMAKE_CXX_COMPILER=clang++ (see docs/fuzzing.md)")
+  endif()
+  # Coverage feedback and sanitizers in everything the fuzz targets link (pbs_core).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  # The usual libFuzzer convention: the native codec then ignores its CRC, or no mutation would
+  # ever get past it.
+  add_compile_definitions(FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
+endif()
 
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
@@ -64,6 +76,9 @@ if(PBS_BUILD_TESTS)
 endif()
 if(PBS_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(PBS_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # The installable SDK: headers, pbs::sdk, pbs_add_plugin().

@@ -40,8 +40,8 @@ TEST_F(Native, Crc32IsTheIeeeOne) {
 TEST_F(Native, ReportRoundTripAndHeaderBytes) {
   const RobotReport in = test::SampleReport(2, 0xDEADBEEF);
   const auto b = Report(in);
-  // 9 header + 15 fixed + 3 seen robots x 5 + 39 diagnostics + 4 CRC.
-  EXPECT_EQ(b.size(), 9u + 15 + 15 + 39 + 4);
+  // 9 header + 15 fixed + 3 seen robots x 4 + 39 diagnostics + 4 CRC.
+  EXPECT_EQ(b.size(), 9u + 15 + 12 + 39 + 4);
   EXPECT_EQ(b[0], 'P');
   EXPECT_EQ(b[1], 'B');
   EXPECT_EQ(b[2], 1);     // version
@@ -63,8 +63,9 @@ TEST_F(Native, ReportRoundTripAndHeaderBytes) {
   EXPECT_NEAR(out.ball.relative.y, -0.3, 1e-9);
   EXPECT_NEAR(out.ball.confidence, 0.6, 0.5 / 255);
   ASSERT_EQ(out.teammates.size(), 2u);
-  EXPECT_NEAR(out.teammates[1].relative.x, -1.2, 1e-9);
+  EXPECT_NEAR(out.teammates[1].relative.x, -1.2, 1e-9);  // seen robots: 1 cm resolution
   EXPECT_NEAR(out.teammates[1].relative.y, 3.4, 1e-9);
+  EXPECT_NEAR(out.teammates[0].relative.y, -0.85, 1e-9);
   EXPECT_NEAR(out.teammates[1].confidence, 0.2, 0.5 / 255);
   ASSERT_EQ(out.opponents.size(), 1u);
   EXPECT_EQ(out.opponents[0].confidence, 1.0);
@@ -101,7 +102,7 @@ TEST_F(Native, DiagnosticsAreOptional) {
   RobotReport in = test::SampleReport();
   in.has_diagnostics = false;
   const auto b = Report(in);
-  EXPECT_EQ(b.size(), 9u + 15 + 15 + 4);
+  EXPECT_EQ(b.size(), 9u + 15 + 12 + 4);
   RobotReport out;
   ASSERT_TRUE(codec->DecodeReport(b, out).ok());
   EXPECT_FALSE(out.has_diagnostics);
@@ -118,7 +119,16 @@ TEST_F(Native, CommandAndPidRoundTrips) {
   c.shirt = 1;
   std::vector<std::uint8_t> b;
   codec->EncodeCommand(c, b);
-  EXPECT_EQ(b.size(), 29u);
+  EXPECT_EQ(b.size(), 13u + 2 + 7 * 2);
+  RobotCommand kick = c;
+  kick.command.args = {4.0, 1.0, 1, 0.2, -0.1, 0, 0};
+  codec->EncodeCommand(kick, b);
+  EXPECT_EQ(b.size(), 13u + 2 + 5 * 2);  // trailing zero arguments are left out
+  EXPECT_EQ(b[9 + 1], 1 | 2 | (5 << 2));
+  RobotCommand stop;
+  codec->EncodeCommand(stop, b);
+  EXPECT_EQ(b.size(), 13u + 2);
+  codec->EncodeCommand(c, b);
   RobotCommand back;
   ASSERT_TRUE(codec->DecodeCommand(b, back).ok());
   EXPECT_EQ(back.robot_id, 4);
@@ -247,9 +257,12 @@ TEST_F(Native, EveryRejectionHasItsReason) {
   RobotCommand c;
   std::vector<std::uint8_t> cmd;
   codec->EncodeCommand(c, cmd);
-  cmd[9 + 1] = 4;  // side/shirt byte
+  cmd[9 + 1] = 0x20;  // the argument count's unused top bits
   Reseal(cmd);
   EXPECT_EQ(codec->DecodeCommand(cmd, c).reason, DropReason::kOutOfRange);
+  cmd[9 + 1] = 3 << 2;  // three arguments announced, none there
+  Reseal(cmd);
+  EXPECT_EQ(codec->DecodeCommand(cmd, c).reason, DropReason::kTruncated);
 }
 
 }  // namespace

@@ -160,6 +160,22 @@ TEST_P(Link, DiagnosticsLeftOutAreCarriedOver) {
   }
 }
 
+TEST_P(Link, ARobotMaySendItsDiagnosticsLessOften) {
+  Build();
+  rig->robot(1).set_diagnostics_every(5);
+  std::vector<bool> carried;
+  for (int i = 0; i < 10; ++i) {
+    rig->robot(1).SendReport(test::SampleReport());
+    const auto reports = Poll();
+    ASSERT_EQ(reports.size(), 1u);
+    carried.push_back(reports[0].has_diagnostics);
+    EXPECT_EQ(reports[0].diagnostics.commit, "a1b2c3d");  // always there for the strategy
+  }
+  const bool native = std::string(GetParam()) == "native";
+  for (int i = 0; i < 10; ++i)
+    EXPECT_EQ(carried[static_cast<std::size_t>(i)], !native || i % 5 == 0) << i;
+}
+
 TEST_P(Link, PacketRateOverTheSlidingWindow) {
   Build();
   for (int i = 0; i < 50; ++i) {  // 2 s at 25 Hz

@@ -37,9 +37,8 @@ enum ReportFlags : std::uint8_t {
 };
 
 constexpr std::size_t kReportFixed = 15;
-constexpr std::size_t kSeenRobotBytes = 5;
+constexpr std::size_t kSeenRobotBytes = 4;
 constexpr std::size_t kDiagnosticsBytes = 39;
-constexpr std::size_t kCommandBytes = 16;
 constexpr std::size_t kGainsBytes = 11 * 4;
 
 constexpr double kMm = 0.001;
@@ -87,6 +86,10 @@ void HalfPct(wire::Writer& w, double pct, const char* what) {
 void Confidence(wire::Writer& w, double c, const char* what) {
   RequireFinite(c, what);
   w.U8(static_cast<std::uint8_t>(wire::Quantise(c, 1.0 / 255, 0, 255)));
+}
+
+int SignExtend12(std::uint32_t v) {
+  return v >= 0x800u ? static_cast<int>(v) - 0x1000 : static_cast<int>(v);
 }
 
 std::uint32_t CommitValue(const std::string& commit) {
@@ -146,8 +149,13 @@ DecodeResult Open(std::span<const std::uint8_t> bytes, std::uint8_t& type, int& 
   if (bytes[2] != kVersion) return {DropReason::kBadVersion, "protocol version is not 1"};
   const std::size_t body = bytes.size() - kCrcBytes;
   wire::Reader crc_reader(bytes.subspan(body));
-  if (crc_reader.U32() != wire::Crc32(bytes.first(body)))
-    return {DropReason::kBadChecksum, "CRC-32 mismatch"};
+  const bool crc_ok = crc_reader.U32() == wire::Crc32(bytes.first(body));
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+  // (Fuzz builds let bad checksums through so the fuzzer reaches the payload parser.)
+  if (!crc_ok) return {DropReason::kBadChecksum, "CRC-32 mismatch"};
+#else
+  (void)crc_ok;
+#endif
   type = bytes[3];
   robot = bytes[4];
   wire::Reader seq(bytes.subspan(5, 4));
@@ -197,9 +205,14 @@ class NativeCodec final : public Codec {
     w.U8(static_cast<std::uint8_t>(r.opponents.size()));
     for (const auto* list : {&r.teammates, &r.opponents}) {
       for (const SeenRobot& s : *list) {
-        Mm(w, s.relative.x, "seen robot x");
-        Mm(w, s.relative.y, "seen robot y");
-        Confidence(w, s.confidence, "seen robot confidence");
+        // x, y as signed 12-bit cm (+-20.47 m, beyond the cameras' 15 m), confidence in 8 bits.
+        RequireFinite(s.relative.x, "seen robot x");
+        RequireFinite(s.relative.y, "seen robot y");
+        RequireFinite(s.confidence, "seen robot confidence");
+        const auto x = static_cast<std::uint32_t>(wire::Quantise(s.relative.x, 0.01, -2047, 2047));
+        const auto y = static_cast<std::uint32_t>(wire::Quantise(s.relative.y, 0.01, -2047, 2047));
+        const auto c = static_cast<std::uint32_t>(wire::Quantise(s.confidence, 1.0 / 255, 0, 255));
+        w.U32((x & 0xFFFu) | ((y & 0xFFFu) << 12) | (c << 24));
       }
     }
     if (r.has_diagnostics) {
@@ -270,9 +283,10 @@ class NativeCodec final : public Codec {
     rep.opponents.resize(n_opp);
     for (auto* list : {&rep.teammates, &rep.opponents}) {
       for (SeenRobot& s : *list) {
-        s.relative.x = r.I16() * kMm;
-        s.relative.y = r.I16() * kMm;
-        s.confidence = r.U8() / 255.0;
+        const std::uint32_t v = r.U32();
+        s.relative.x = SignExtend12(v & 0xFFFu) * 0.01;
+        s.relative.y = SignExtend12((v >> 12) & 0xFFFu) * 0.01;
+        s.confidence = (v >> 24) / 255.0;
       }
     }
     if (rep.has_diagnostics) {
@@ -318,14 +332,19 @@ class NativeCodec final : public Codec {
     wire::Writer w(out);
     Header(w, kTypeCommand, c.robot_id, c.sequence);
     w.U8(static_cast<std::uint8_t>(c.command.skill_id));
-    w.U8(static_cast<std::uint8_t>(c.side * 2 + c.shirt));
+    // Trailing zero arguments are left out (most skills use two to five of the seven).
+    std::size_t count = c.command.args.size();
     for (double a : c.command.args) {
       RequireFinite(a, "a skill argument");
       if (std::abs(a) > 32.767)
         throw Error("native codec: skill argument " + std::to_string(a) +
                     " is outside [-32.767, 32.767]");
-      w.I16(static_cast<std::int16_t>(wire::Quantise(a, 0.001, -32767, 32767)));
     }
+    while (count > 0 && wire::Quantise(c.command.args[count - 1], 0.001, -32767, 32767) == 0)
+      --count;
+    w.U8(static_cast<std::uint8_t>(c.shirt | (c.side << 1) | (count << 2)));
+    for (std::size_t i = 0; i < count; ++i)
+      w.I16(static_cast<std::int16_t>(wire::Quantise(c.command.args[i], 0.001, -32767, 32767)));
     Trailer(out);
   }
 
@@ -337,17 +356,19 @@ class NativeCodec final : public Codec {
     std::span<const std::uint8_t> payload;
     if (DecodeResult res = Open(bytes, type, robot, sequence, payload); !res.ok()) return res;
     if (type != kTypeCommand) return {DropReason::kBadType, "not a command"};
-    if (DecodeResult res = Size(payload.size(), kCommandBytes); !res.ok()) return res;
+    if (payload.size() < 2) return {DropReason::kTruncated, "command shorter than 2"};
     wire::Reader r(payload);
     RobotCommand c;
     c.robot_id = robot;
     c.sequence = sequence;
     c.command.skill_id = r.U8();
     const std::uint8_t packed = r.U8();
-    if (packed > 3) return {DropReason::kOutOfRange, "side/shirt byte above 3"};
-    c.side = packed >> 1;
+    if (packed >> 5) return {DropReason::kOutOfRange, "argument count above 7"};
     c.shirt = packed & 1;
-    for (double& a : c.command.args) a = r.I16() * 0.001;
+    c.side = (packed >> 1) & 1;
+    const std::size_t count = packed >> 2;
+    if (DecodeResult res = Size(payload.size(), 2 + 2 * count); !res.ok()) return res;
+    for (std::size_t i = 0; i < count; ++i) c.command.args[i] = r.I16() * 0.001;
     out = c;
     return {};
   }

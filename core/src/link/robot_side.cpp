@@ -20,6 +20,8 @@ void RobotSide::SendReport(const RobotReport& report) {
   r.robot_id = id_;
   sequence_ = static_cast<std::uint32_t>((sequence_ + 1) % codec_->sequence_modulus());
   r.sequence = sequence_;
+  r.has_diagnostics = report.has_diagnostics && reports_sent_ % diagnostics_every_ == 0;
+  ++reports_sent_;
   codec_->EncodeReport(r, scratch_);
   report_socket_->SendTo(scratch_, report_target_);
 }

@@ -26,6 +26,9 @@ class RobotSide {
   /// Sends a report; its robot_id and sequence (1, 2, ... wrapping like the codec's ids) are set
   /// here.
   void SendReport(const RobotReport& report);
+  /// Sends the diagnostics with every `n`th report only (n >= 1; the native codec can leave
+  /// them out, lar-text always carries them). The base station keeps the last ones.
+  void set_diagnostics_every(int n) { diagnostics_every_ = n < 1 ? 1 : n; }
   /// Appends the commands that arrived and decoded; returns how many.
   std::size_t PollCommands(std::vector<RobotCommand>& out);
   /// Answers every debug request that arrived; returns how many it handled.
@@ -53,6 +56,8 @@ class RobotSide {
   Endpoint report_target_;
   Endpoint debug_target_;
   std::uint32_t sequence_ = 0;
+  std::uint64_t reports_sent_ = 0;
+  int diagnostics_every_ = 1;
   std::array<SkillGains, 7> gains_{};
   int saves_ = 0;
   DropCounts drops_{};
