@@ -1,5 +1,9 @@
+#include <cstring>
+#include <limits>
 #include "core/link_rig.h"
 #include "core/link_test_util.h"
+#include "core/src/link/wire.h"
+
 #include "pbs/core/error.h"
 #include "pbs/core/link/robot_link.h"
 #include "test_util.h"
@@ -257,7 +261,18 @@ TEST_P(Link, EveryDecodeRejectionIsCountedPerRobotAndReason) {
     link().codec().EncodeCommand(RobotCommand{1, 1, {}, 0, 0}, cmd);
     std::vector<std::uint8_t> other_robot;
     link().codec().EncodeReport(test::SampleReport(2, 1), other_robot);
+    auto reseal = [](std::vector<std::uint8_t> b) {
+      b.resize(b.size() - 4);
+      const std::uint32_t crc = wire::Crc32(b);
+      for (int i = 0; i < 4; ++i) b.push_back(static_cast<std::uint8_t>(crc >> (8 * i)));
+      return b;
+    };
+    auto trailing = good, count = good;
+    trailing.insert(trailing.end() - 4, 0);
+    count[9 + 13] = 40;  // 40 teammates
     bad = {{{}, DropReason::kTruncated},
+           {reseal(trailing), DropReason::kMalformed},
+           {reseal(count), DropReason::kOutOfRange},
            {std::vector<std::uint8_t>(600, 'P'), DropReason::kOversized},
            {magic, DropReason::kBadMagic},
            {version, DropReason::kBadVersion},
@@ -356,6 +371,35 @@ TEST_P(Link, ALostAckIsRetried) {
   rig->robot(1).ServicePid();
   Poll();
   EXPECT_EQ(link().pid(1).set[3].state, PidState::kAcknowledged);
+}
+
+TEST_P(Link, UndecodableDebugAnswersAreCounted) {
+  Build();
+  link().RequestGains(1);
+  PidMessage ack;
+  ack.type = PidMessage::Type::kAck;
+  ack.robot_id = 1;
+  ack.skill = 1;
+  ack.gains[0] = std::numeric_limits<double>::infinity();
+  std::vector<std::uint8_t> b;
+  if (std::string(GetParam()) == "native") {
+    ack.gains[0] = 0;
+    link().codec().EncodePid(ack, b);
+    const float inf = std::numeric_limits<float>::infinity();
+    std::memcpy(&b[9 + 1], &inf, 4);
+    b.resize(b.size() - 4);
+    const std::uint32_t crc = wire::Crc32(b);
+    for (int i = 0; i < 4; ++i) b.push_back(static_cast<std::uint8_t>(crc >> (8 * i)));
+  } else {
+    b = Bytes("1[inf, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]");
+  }
+  // From the robot's own debug port, so only the content is wrong.
+  rig->robots[0].reset();
+  auto from = net.Open(Endpoint{kLocalhost, link().config().robots[0].debug_robot_port});
+  from->SendTo(b, link().debug_endpoint(1));
+  Poll();
+  EXPECT_EQ(link().stats(1).drop(DropReason::kNotFinite), 1u);
+  EXPECT_EQ(link().stats(1).pid_answers, 0u);
 }
 
 TEST_P(Link, DebugAnswersFromStraySendersAreDropped) {

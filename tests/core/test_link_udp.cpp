@@ -25,7 +25,14 @@ bool PollUntil(RobotLink& link, Network& net, std::vector<RobotReport>& out, Don
   return true;
 }
 
-TEST(LinkUdp, FiveRobotsAt25HzThroughLossDuplicationAndReordering) {
+class LinkUdpFaults : public ::testing::TestWithParam<const char*> {};
+
+INSTANTIATE_TEST_SUITE_P(Codecs, LinkUdpFaults, ::testing::Values("native", "lar-text"),
+                         [](const auto& info) {
+                           return std::string(info.param) == "native" ? "native" : "lar_text";
+                         });
+
+TEST_P(LinkUdpFaults, FiveRobotsAt25HzThroughLossDuplicationAndReordering) {
   UdpNetwork udp(/*loopback_only=*/true);
   ManualClock clock(10.0);  // simulated 25 Hz: the test runs as fast as the sockets do
   FaultConfig f;
@@ -34,7 +41,7 @@ TEST(LinkUdp, FiveRobotsAt25HzThroughLossDuplicationAndReordering) {
   f.reorder = 0.3;
   f.reorder_delay_s = 0.1;  // overtaken by the next two or three reports
   FaultyNetwork faulty(udp, f, 2026, clock.clock());
-  NetworkConfig config = test::RigConfig("native", 5);
+  NetworkConfig config = test::RigConfig(GetParam(), 5);
   config.timing.rate_window_s = 2;
   test::Rig rig(config, udp, faulty, clock.clock());
   RobotLink& link = *rig.link;
