@@ -82,6 +82,37 @@ void BM_DecodeCommand(benchmark::State& state, const char* codec_name) {
   }
 }
 
+PidMessage GainsSet() {
+  PidMessage m;
+  m.type = PidMessage::Type::kSet;
+  m.robot_id = 3;
+  m.skill = 1;
+  m.gains = {1.25, 0.5, 0.0625, 2, 0, 0, 0, 0, 0.75, 0.125, 3};
+  return m;
+}
+
+void BM_EncodePid(benchmark::State& state, const char* codec_name) {
+  const auto codec = MakeCodec(codec_name);
+  const PidMessage m = GainsSet();
+  std::vector<std::uint8_t> b;
+  for (auto _ : state) {
+    codec->EncodePid(m, b);
+    benchmark::DoNotOptimize(b.data());
+  }
+  state.counters["bytes"] = static_cast<double>(b.size());
+}
+
+void BM_DecodePid(benchmark::State& state, const char* codec_name) {
+  const auto codec = MakeCodec(codec_name);
+  std::vector<std::uint8_t> b;
+  codec->EncodePid(GainsSet(), b);
+  PidMessage out;
+  for (auto _ : state) {
+    const DecodeResult res = codec->DecodePid(b, PidDirection::kToRobot, out);
+    benchmark::DoNotOptimize(res);
+  }
+}
+
 /// The team's traffic: five robots, a report up and a command down each, 25 times a second.
 /// `diagnostics_every`: native robots may send the diagnostics with every Nth report only.
 void BM_TeamTraffic(benchmark::State& state, const char* codec_name, int diagnostics_every) {
@@ -175,6 +206,10 @@ BENCHMARK_CAPTURE(BM_EncodeCommand, native, "native");
 BENCHMARK_CAPTURE(BM_EncodeCommand, lar_text, "lar-text");
 BENCHMARK_CAPTURE(BM_DecodeCommand, native, "native");
 BENCHMARK_CAPTURE(BM_DecodeCommand, lar_text, "lar-text");
+BENCHMARK_CAPTURE(BM_EncodePid, native, "native");
+BENCHMARK_CAPTURE(BM_EncodePid, lar_text, "lar-text");
+BENCHMARK_CAPTURE(BM_DecodePid, native, "native");
+BENCHMARK_CAPTURE(BM_DecodePid, lar_text, "lar-text");
 BENCHMARK_CAPTURE(BM_TeamTraffic, native, "native", 1)->Iterations(1);
 BENCHMARK_CAPTURE(BM_TeamTraffic, native_diagnostics_5Hz, "native", 5)->Iterations(1);
 BENCHMARK_CAPTURE(BM_TeamTraffic, lar_text, "lar-text", 1)->Iterations(1);
