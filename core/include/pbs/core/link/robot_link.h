@@ -3,7 +3,7 @@
 // packet rate, loss, duplicates, stale and undecodable datagrams by reason, the seed's comms
 // quality). Non-blocking: the station loop is Poll() -> tick -> Send() for each command.
 // Not for fusing reports into a world model (the strategy tick) nor for the robots' own end
-// (RobotSide).
+// (RobotSide). Not thread-safe: one thread polls and sends (the station loop).
 //
 // @code
 //   pbs::link::UdpNetwork udp;
@@ -111,9 +111,9 @@ class RobotLink {
   RobotLink& operator=(const RobotLink&) = delete;
 
   /// Reads everything that has arrived, updates the link state, retries PID requests that are
-  /// due, and appends to `out` the newest accepted report of each robot that sent one (robot id
-  /// order). Reports that left their diagnostics out get the last ones received. Returns how
-  /// many it appended.
+  /// due, and appends to `out` the newest accepted report of each robot that sent one (in the
+  /// config's robot order). Reports that left their diagnostics out get the last ones received.
+  /// Returns how many it appended.
   std::size_t Poll(std::vector<RobotReport>& out);
 
   /// Sends a command to command.robot_id (its sequence is set by the link). Returns false, and
