@@ -71,6 +71,9 @@ struct RobotReport {
   BallDetection ball;
   std::vector<SeenRobot> teammates;
   std::vector<SeenRobot> opponents;
+  /// False when this datagram left the diagnostics out (the native codec lets a robot send them
+  /// at a lower rate than the game information); the link then fills in the last ones it had.
+  bool has_diagnostics = true;
   Diagnostics diagnostics;
 };
 
