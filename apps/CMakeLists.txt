@@ -8,6 +8,7 @@ add_executable(pbs
   pbs/cmd_sim.cpp
   pbs/cmd_refbox.cpp
   pbs/cmd_replay.cpp
+  pbs/cmd_log.cpp
 )
 target_link_libraries(pbs PRIVATE pbs::core)
 add_dependencies(pbs pbs_all_plugins)

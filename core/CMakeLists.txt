@@ -7,6 +7,14 @@ add_library(pbs_core STATIC
   src/config.cpp
   src/plugin_host.cpp
   src/plugin_library.cpp
+  src/recorder.cpp
+  src/log_stats.cpp
+  src/replay.cpp
+  src/refbox/protocol.cpp
+  src/refbox/world_state.cpp
+  src/refbox/script.cpp
+  src/refbox/client.cpp
+  src/refbox/server.cpp
 )
 add_library(pbs::core ALIAS pbs_core)
 target_include_directories(pbs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -14,3 +22,18 @@ target_include_directories(pbs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(pbs_core PUBLIC pbs::sdk nlohmann_json::nlohmann_json
   PRIVATE Boost::headers ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_definitions(pbs_core PUBLIC PBS_VERSION="${PROJECT_VERSION}")
+
+# The commit a log header names, read when CMake configures (re-run cmake to refresh it); set on
+# the recorder alone so a new commit recompiles one file. "unknown" outside a git checkout.
+find_package(Git QUIET)
+set(PBS_GIT_COMMIT "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE pbs_git_head
+    RESULT_VARIABLE pbs_git_result OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(pbs_git_result EQUAL 0 AND pbs_git_head)
+    set(PBS_GIT_COMMIT "${pbs_git_head}")
+  endif()
+endif()
+set_source_files_properties(src/recorder.cpp PROPERTIES
+  COMPILE_DEFINITIONS "PBS_GIT_COMMIT=\"${PBS_GIT_COMMIT}\"")

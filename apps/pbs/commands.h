@@ -16,5 +16,6 @@ int RunStation(const Args& args);
 int RunSim(const Args& args);
 int RunRefbox(const Args& args);
 int RunReplay(const Args& args);
+int RunLog(const Args& args);
 
 }  // namespace pbs::app

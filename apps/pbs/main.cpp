@@ -22,6 +22,7 @@ const Command kCommands[] = {
     {"sim", "the simulator as its own process, speaking the robots' UDP protocol", pbs::app::RunSim},
     {"refbox", "a RefBox emulator (server), scripted from a file or standard input", pbs::app::RunRefbox},
     {"replay", "play a match log back; with --config, re-run the strategy on its inputs", pbs::app::RunReplay},
+    {"log", "look into match logs: 'pbs log stats LOG' for per-robot link statistics", pbs::app::RunLog},
     {"plugins", "every plugin found, with its parameters, defaults, ranges and units", pbs::app::RunPlugins},
 };
 

@@ -1,0 +1,161 @@
+// The match recorder and its reader: every robot packet in and out (the bytes as they crossed
+// the wire, with the time, robot id and direction), the RefBox traffic both ways, and each
+// tick's decision record, appended to one log file whose header names the PBS version, the git
+// commit and the config. The format (docs/log-format.md) is length-prefixed records with a CRC
+// each, flushed per tick, so a log cut short by a crash reads up to its last whole record.
+// Not for interpreting what is recorded: packets are bytes (the codec decodes them), decisions
+// are JSON text (the strategy tick writes them); see log_stats.h and replay.h for consumers.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <mutex>
+#include <string>
+#include <string_view>
+
+namespace pbs {
+
+/// The record types of format version 1. Readers skip types they do not know.
+enum class LogRecordType : std::uint8_t {
+  kHeader = 1,    ///< JSON: version, commit, config (always the first record)
+  kPacket = 2,    ///< bytes of one robot-link datagram
+  kRefbox = 3,    ///< text of one RefBox message (without its NUL)
+  kDecision = 4,  ///< JSON text of one tick's decision record
+};
+
+enum class LogDirection : std::uint8_t { kNone = 0, kIn = 1, kOut = 2 };
+
+/// Which robot-link socket a packet used.
+enum class LogChannel : std::uint8_t { kNone = 0, kGame = 1, kDebug = 2 };
+
+/// One record as read back.
+struct LogRecord {
+  LogRecordType type = LogRecordType::kHeader;  ///< may hold a value this build does not know
+  LogDirection direction = LogDirection::kNone;
+  LogChannel channel = LogChannel::kNone;
+  int robot_id = 0;          ///< 0 when not about one robot
+  double time_s = 0;         ///< seconds since the log started (monotonic clock)
+  std::string payload;       ///< bytes or text, as recorded
+  std::uint64_t offset = 0;  ///< byte offset of the record in the file
+  friend bool operator==(const LogRecord&, const LogRecord&) = default;
+};
+
+/// What the header says.
+struct LogHeader {
+  int format_version = 1;
+  std::string pbs_version;  ///< PBS_VERSION of the writer
+  std::string git_commit;   ///< the writer's commit at configure time, or "unknown"
+  std::string started_utc;  ///< "2026-12-13T08:30:00Z"
+  std::string strategy_config_path, strategy_config_text;  ///< "" when the defaults were used
+  std::string network_config_path, network_config_text;
+  std::string note;  ///< free text (which command wrote the log)
+};
+
+/// The PBS version this build writes into headers.
+const char* PbsVersion();
+/// The git commit this build was configured from ("unknown" outside a git checkout).
+const char* GitCommit();
+/// "pbs-YYYYMMDD-HHMMSS.pbslog" for the local time `unix_s`.
+std::string LogFileName(double unix_s);
+/// CRC-32 (IEEE 802.3, as zlib's crc32) of `bytes`, continuing from `crc`.
+std::uint32_t Crc32(std::string_view bytes, std::uint32_t crc = 0);
+
+struct RecorderOptions {
+  /// The log file to create. When empty, a new file LogFileName(now) in `folder`.
+  std::string path;
+  std::string folder = ".";
+  /// Flushed to the OS after every decision and after this many records in between.
+  int flush_every_records = 64;
+};
+
+/// Appends records to a new log. Thread-safe: the link, the RefBox client and the tick may
+/// write from their own threads. Throws pbs::Error naming the file when it cannot be created or
+/// written.
+///
+/// @code
+///   Recorder recorder({.folder = "logs"}, header);
+///   recorder.Packet(LogDirection::kIn, LogChannel::kGame, 3, bytes, recorder.Now());
+///   recorder.Decision(decision_json.dump(), recorder.Now());   // flushes: one tick is safe
+/// @endcode
+class Recorder {
+ public:
+  /// Creates the file (never overwrites: "-2", "-3" are appended to a taken name) and writes
+  /// the header. pbs_version, git_commit and started_utc of `header` are filled in when empty.
+  Recorder(const RecorderOptions& options, LogHeader header);
+  ~Recorder();  ///< flushes and closes
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  const std::string& path() const { return path_; }
+  const LogHeader& header() const { return header_; }
+  /// Seconds since the log started, on the monotonic clock the record times use.
+  double Now() const;
+
+  void Packet(LogDirection direction, LogChannel channel, int robot_id, std::string_view bytes,
+              double time_s);
+  void Refbox(LogDirection direction, std::string_view text, double time_s);
+  /// Appends a decision record and flushes (the end of a tick).
+  void Decision(std::string_view json_text, double time_s);
+  void Flush();
+
+  std::uint64_t records() const;
+  std::uint64_t bytes_written() const;
+
+ private:
+  void Append(LogRecordType type, LogDirection direction, LogChannel channel, int robot_id,
+              double time_s, std::string_view payload, bool flush);
+
+  std::string path_;
+  LogHeader header_;
+  int flush_every_ = 64;
+  mutable std::mutex mu_;
+  std::FILE* file_ = nullptr;
+  double start_monotonic_s_ = 0;
+  std::uint64_t records_ = 0, bytes_ = 0;
+  int since_flush_ = 0;
+};
+
+/// Reads a log record by record. A torn or corrupt tail ends the log cleanly: Next() returns
+/// false and tail_problem() says where and why.
+///
+/// @code
+///   LogReader reader("match.pbslog");
+///   for (LogRecord r; reader.Next(&r);) ...;
+///   if (!reader.tail_problem().empty()) warn(reader.tail_problem());
+/// @endcode
+class LogReader {
+ public:
+  /// Opens the log and reads its header. Throws pbs::Error "FILE: not a PBS log ..." for a wrong
+  /// magic, an unsupported format version, or a missing or unreadable header.
+  explicit LogReader(const std::string& path);
+  ~LogReader();
+  LogReader(const LogReader&) = delete;
+  LogReader& operator=(const LogReader&) = delete;
+
+  const std::string& path() const { return path_; }
+  const LogHeader& header() const { return header_; }
+  /// The next record after the header; false at the end of the log (whole or torn).
+  bool Next(LogRecord* record);
+  /// Back to the first record after the header.
+  void Rewind();
+
+  /// "" while the log reads whole; else e.g. "torn record at byte 1234 (needs 60 bytes, 17
+  /// left)" or "corrupt record at byte 1234 (CRC mismatch)".
+  const std::string& tail_problem() const { return tail_problem_; }
+  /// Bytes after the last whole record that were not read (0 for a whole log).
+  std::uint64_t ignored_bytes() const { return ignored_bytes_; }
+  std::uint64_t file_size() const { return file_size_; }
+
+ private:
+  bool ReadRecord(LogRecord* record);
+
+  std::string path_;
+  LogHeader header_;
+  std::FILE* file_ = nullptr;
+  std::uint64_t file_size_ = 0, offset_ = 0, first_record_offset_ = 0;
+  std::string tail_problem_;
+  std::uint64_t ignored_bytes_ = 0;
+  bool done_ = false;
+};
+
+}  // namespace pbs

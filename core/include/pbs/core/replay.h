@@ -1,0 +1,57 @@
+// Playing a match log back: the records in order with their times (paced like the match, or
+// faster, or as fast as possible), and grouped into the inputs of each strategy tick — the hook
+// through which a replay re-runs the strategy on recorded inputs with another config. Not for
+// reading the file format (recorder.h) nor for running the strategy (the strategy tick does).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "pbs/core/recorder.h"
+
+namespace pbs {
+
+struct ReplayOptions {
+  /// 1 plays at the match's pace, 2 twice as fast; 0 (the default) as fast as possible.
+  double speed = 0;
+  double from_s = 0;                                      ///< records before this time are skipped
+  double to_s = std::numeric_limits<double>::infinity();  ///< and after this one
+  /// The clock, replaceable in tests: seconds on any monotonic scale, and a sleep.
+  std::function<double()> now_s;
+  std::function<void(double seconds)> sleep_s;
+};
+
+struct ReplaySummary {
+  std::uint64_t records = 0;  ///< handed to the callback
+  std::uint64_t skipped = 0;  ///< outside [from_s, to_s]
+  std::uint64_t ticks = 0;    ///< decision records (ForEachTickInput: ticks handed over)
+  std::string tail_problem;   ///< from the reader
+  std::uint64_t ignored_bytes = 0;
+};
+
+/// Hands every record after the header to `on_record`, in file order, waiting between records
+/// so that their times are kept (scaled by speed).
+ReplaySummary Replay(LogReader& reader, const ReplayOptions& options,
+                     const std::function<void(const LogRecord&)>& on_record);
+
+/// What one strategy tick saw: every packet and RefBox message recorded since the previous
+/// decision, and the decision the recorded tick made.
+struct TickInput {
+  std::uint64_t index = 0;         ///< 0, 1, 2, ... in the log
+  double time_s = 0;               ///< the decision record's time
+  std::vector<LogRecord> packets;  ///< robot-link packets, both directions, in order
+  std::vector<LogRecord> refbox;   ///< RefBox messages, both directions, in order
+  std::string recorded_decision;   ///< the decision record's JSON text
+};
+
+/// The re-run hook: hands each tick's inputs to `on_tick` in order (paced as Replay()). A
+/// strategy tick fed these inputs (packets decoded by the codec, RefBox messages parsed into
+/// events) re-runs the match; comparing its decision with recorded_decision shows what another
+/// config changes. Records after the last decision are not a tick and are not handed over.
+ReplaySummary ForEachTickInput(LogReader& reader, const ReplayOptions& options,
+                               const std::function<void(const TickInput&)>& on_tick);
+
+}  // namespace pbs

@@ -1,0 +1,219 @@
+#include "pbs/core/log_stats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace pbs {
+
+namespace {
+
+struct Tracker {
+  RobotLinkStats s;
+  double previous_in_s = -1;
+  std::optional<std::uint64_t> previous_sequence;
+  std::uint64_t sequence_received = 0;
+};
+
+void AddGap(RobotLinkStats& s, double from_s, double to_s, double threshold_s) {
+  const double gap = to_s - from_s;
+  if (gap > s.longest_gap_s) {
+    s.longest_gap_s = gap;
+    s.longest_gap_start_s = from_s;
+  }
+  if (gap > threshold_s) {
+    ++s.gaps_over_threshold;
+    s.time_in_gaps_s += gap;
+  }
+}
+
+void CountSequence(Tracker& t, std::uint64_t seq, double gap_s, const LogStatsOptions& o) {
+  const std::uint64_t m = std::max<std::uint64_t>(2, o.sequence_modulus);
+  seq %= m;
+  if (!t.previous_sequence) {
+    t.previous_sequence = seq;
+    ++t.sequence_received;
+    return;
+  }
+  const std::uint64_t delta = (seq + m - *t.previous_sequence) % m;
+  if (delta == 0) {
+    ++t.s.sequence_duplicates;
+    return;
+  }
+  if (delta > m / 2) {  // behind the newest: a late packet, already counted as lost
+    ++t.s.sequence_reordered;
+    return;
+  }
+  std::uint64_t lost = delta - 1;
+  // A silence longer than half the sequence space wraps the counter unseen: trust the clock.
+  const double by_time = gap_s * o.expected_rate_hz;
+  if (by_time > static_cast<double>(m) / 2)
+    lost = static_cast<std::uint64_t>(std::llround(by_time)) - 1;
+  t.s.sequence_lost += lost;
+  ++t.sequence_received;
+  t.previous_sequence = seq;
+}
+
+std::string Fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+}  // namespace
+
+LogStats ComputeLogStats(LogReader& reader, const LogStatsOptions& options) {
+  reader.Rewind();
+  LogStats stats;
+  stats.has_sequence = static_cast<bool>(options.decode_sequence);
+  std::map<int, Tracker> robots;
+  for (LogRecord r; reader.Next(&r);) {
+    ++stats.records;
+    stats.duration_s = std::max(stats.duration_s, r.time_s);
+    switch (r.type) {
+      case LogRecordType::kPacket: {
+        ++stats.packets;
+        Tracker& t = robots[r.robot_id];
+        t.s.robot_id = r.robot_id;
+        if (r.channel == LogChannel::kDebug) {
+          ++t.s.debug_packets;
+          break;
+        }
+        if (r.direction == LogDirection::kOut) {
+          ++t.s.packets_out;
+          t.s.bytes_out += r.payload.size();
+          break;
+        }
+        if (r.direction != LogDirection::kIn) break;
+        ++t.s.packets_in;
+        t.s.bytes_in += r.payload.size();
+        const double since = t.previous_in_s < 0 ? r.time_s : r.time_s - t.previous_in_s;
+        if (t.previous_in_s < 0) {
+          t.s.first_in_s = r.time_s;
+          AddGap(t.s, 0, r.time_s, options.gap_threshold_s);
+        } else {
+          AddGap(t.s, t.previous_in_s, r.time_s, options.gap_threshold_s);
+        }
+        t.previous_in_s = r.time_s;
+        t.s.last_in_s = r.time_s;
+        if (options.decode_sequence) {
+          if (auto seq = options.decode_sequence(r.payload))
+            CountSequence(t, *seq, since, options);
+          else
+            ++t.s.undecodable;
+        }
+        break;
+      }
+      case LogRecordType::kRefbox:
+        ++(r.direction == LogDirection::kOut ? stats.refbox_out : stats.refbox_in);
+        break;
+      case LogRecordType::kDecision:
+        ++stats.decisions;
+        break;
+      case LogRecordType::kHeader:
+        break;
+      default:
+        ++stats.unknown_records;
+        break;
+    }
+  }
+  stats.tail_problem = reader.tail_problem();
+  stats.ignored_bytes = reader.ignored_bytes();
+  for (auto& [id, t] : robots) {
+    RobotLinkStats& s = t.s;
+    if (s.packets_in == 0) {
+      AddGap(s, 0, stats.duration_s, options.gap_threshold_s);
+    } else {
+      AddGap(s, s.last_in_s, stats.duration_s, options.gap_threshold_s);
+      if (s.last_in_s > s.first_in_s)
+        s.active_rate_hz = static_cast<double>(s.packets_in - 1) / (s.last_in_s - s.first_in_s);
+    }
+    if (stats.duration_s > 0) {
+      s.mean_rate_hz = static_cast<double>(s.packets_in) / stats.duration_s;
+      const double expected = options.expected_rate_hz * stats.duration_s;
+      if (expected > 0)
+        s.loss_from_rate = std::clamp(1.0 - static_cast<double>(s.packets_in) / expected, 0.0, 1.0);
+    }
+    if (options.decode_sequence && t.sequence_received + s.sequence_lost > 0)
+      s.loss_from_sequence = static_cast<double>(s.sequence_lost) /
+                             static_cast<double>(s.sequence_lost + t.sequence_received);
+    stats.robots.push_back(s);
+  }
+  return stats;
+}
+
+Json LogStatsToJson(const LogStats& stats, const LogStatsOptions& options) {
+  Json robots = Json::array();
+  for (const auto& s : stats.robots) {
+    Json r = {{"robot", s.robot_id},
+              {"packets_in", s.packets_in},
+              {"packets_out", s.packets_out},
+              {"bytes_in", s.bytes_in},
+              {"bytes_out", s.bytes_out},
+              {"debug_packets", s.debug_packets},
+              {"first_in_s", s.first_in_s},
+              {"last_in_s", s.last_in_s},
+              {"mean_rate_hz", s.mean_rate_hz},
+              {"active_rate_hz", s.active_rate_hz},
+              {"longest_gap_s", s.longest_gap_s},
+              {"longest_gap_start_s", s.longest_gap_start_s},
+              {"gaps_over_threshold", s.gaps_over_threshold},
+              {"time_in_gaps_s", s.time_in_gaps_s},
+              {"loss_from_rate", s.loss_from_rate}};
+    if (stats.has_sequence) {
+      r["loss_from_sequence"] = s.loss_from_sequence ? Json(*s.loss_from_sequence) : Json(nullptr);
+      r["sequence_lost"] = s.sequence_lost;
+      r["sequence_duplicates"] = s.sequence_duplicates;
+      r["sequence_reordered"] = s.sequence_reordered;
+      r["undecodable"] = s.undecodable;
+    }
+    robots.push_back(std::move(r));
+  }
+  return Json{{"duration_s", stats.duration_s},
+              {"expected_rate_hz", options.expected_rate_hz},
+              {"gap_threshold_s", options.gap_threshold_s},
+              {"records", stats.records},
+              {"packets", stats.packets},
+              {"refbox_in", stats.refbox_in},
+              {"refbox_out", stats.refbox_out},
+              {"decisions", stats.decisions},
+              {"unknown_records", stats.unknown_records},
+              {"robots", robots},
+              {"tail_problem", stats.tail_problem},
+              {"ignored_bytes", stats.ignored_bytes}};
+}
+
+std::string FormatLogStats(const LogStats& stats, const LogStatsOptions& options) {
+  std::string out;
+  out += "duration " + Fixed(stats.duration_s, 1) + " s, " + std::to_string(stats.records) +
+         " records: " + std::to_string(stats.packets) + " packets, " +
+         std::to_string(stats.refbox_in) + " RefBox in, " + std::to_string(stats.refbox_out) +
+         " RefBox out, " + std::to_string(stats.decisions) + " decisions\n";
+  const std::string gap_ms = Fixed(options.gap_threshold_s * 1000, 0);
+  char line[256];
+  std::snprintf(line, sizeof line, "%5s %8s %8s %9s %13s %11s %7s%s\n", "robot", "in", "out",
+                "rate Hz", "longest gap s", ("gaps>" + gap_ms + "ms").c_str(), "loss",
+                stats.has_sequence ? "  seq loss" : "");
+  out += line;
+  for (const auto& s : stats.robots) {
+    std::string seq;
+    if (stats.has_sequence)
+      seq = s.loss_from_sequence ? Fixed(*s.loss_from_sequence * 100, 1) + "%" : "-";
+    std::snprintf(line, sizeof line, "%5d %8llu %8llu %9.2f %13.3f %11d %6.1f%%%s%s\n", s.robot_id,
+                  static_cast<unsigned long long>(s.packets_in),
+                  static_cast<unsigned long long>(s.packets_out), s.mean_rate_hz, s.longest_gap_s,
+                  s.gaps_over_threshold, s.loss_from_rate * 100, seq.empty() ? "" : "  ",
+                  seq.empty() ? "" : seq.c_str());
+    out += line;
+  }
+  if (stats.robots.empty()) out += "no robot packets in this log\n";
+  out += "loss is 1 - received / (" + Fixed(options.expected_rate_hz, 0) +
+         " Hz x duration); gaps count from the log's start and to its end\n";
+  if (!stats.tail_problem.empty())
+    out += "the log ends early: " + stats.tail_problem + "; " +
+           std::to_string(stats.ignored_bytes) + " bytes ignored\n";
+  return out;
+}
+
+}  // namespace pbs

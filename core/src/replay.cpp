@@ -1,0 +1,94 @@
+#include "pbs/core/replay.h"
+
+#include <chrono>
+#include <thread>
+
+namespace pbs {
+
+namespace {
+
+// Waits until record time `t` is due: the first record handed over sets the origin.
+class Pacer {
+ public:
+  explicit Pacer(const ReplayOptions& o) : o_(o) {
+    if (!o_.now_s)
+      o_.now_s = [] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+            .count();
+      };
+    if (!o_.sleep_s)
+      o_.sleep_s = [](double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); };
+  }
+  void WaitFor(double t) {
+    if (o_.speed <= 0) return;
+    if (!started_) {
+      started_ = true;
+      origin_record_s_ = t;
+      origin_wall_s_ = o_.now_s();
+      return;
+    }
+    const double due = origin_wall_s_ + (t - origin_record_s_) / o_.speed;
+    const double wait = due - o_.now_s();
+    if (wait > 0) o_.sleep_s(wait);
+  }
+
+ private:
+  ReplayOptions o_;
+  bool started_ = false;
+  double origin_record_s_ = 0, origin_wall_s_ = 0;
+};
+
+bool InRange(const ReplayOptions& o, double t) {
+  return t >= o.from_s && t <= o.to_s;
+}
+
+}  // namespace
+
+ReplaySummary Replay(LogReader& reader, const ReplayOptions& options,
+                     const std::function<void(const LogRecord&)>& on_record) {
+  reader.Rewind();
+  ReplaySummary summary;
+  Pacer pacer(options);
+  for (LogRecord r; reader.Next(&r);) {
+    if (!InRange(options, r.time_s)) {
+      ++summary.skipped;
+      continue;
+    }
+    pacer.WaitFor(r.time_s);
+    ++summary.records;
+    if (r.type == LogRecordType::kDecision) ++summary.ticks;
+    on_record(r);
+  }
+  summary.tail_problem = reader.tail_problem();
+  summary.ignored_bytes = reader.ignored_bytes();
+  return summary;
+}
+
+ReplaySummary ForEachTickInput(LogReader& reader, const ReplayOptions& options,
+                               const std::function<void(const TickInput&)>& on_tick) {
+  TickInput tick;
+  std::uint64_t index = 0;
+  ReplaySummary summary = Replay(reader, options, [&](const LogRecord& r) {
+    switch (r.type) {
+      case LogRecordType::kPacket:
+        tick.packets.push_back(r);
+        break;
+      case LogRecordType::kRefbox:
+        tick.refbox.push_back(r);
+        break;
+      case LogRecordType::kDecision:
+        tick.index = index++;
+        tick.time_s = r.time_s;
+        tick.recorded_decision = r.payload;
+        on_tick(tick);
+        tick = TickInput{};
+        break;
+      default:
+        break;
+    }
+  });
+  summary.ticks = index;
+  return summary;
+}
+
+}  // namespace pbs
