@@ -40,7 +40,9 @@ struct Client::Impl {
   explicit Impl(ClientOptions o)
       : options(std::move(o)),
         parser(options.team_address),
-        schedule(options.world_state_period_s) {}
+        schedule(options.world_state_period_s) {
+    world_state.world.ball.known = false;  // until the strategy sets a world state: no ball seen
+  }
 
   void Connect();
   void OnConnected(std::uint64_t gen);

@@ -108,14 +108,16 @@ void Server::Impl::OnAccepted(tcp::socket socket) {
   auto session = std::make_shared<Session>(std::move(socket));
   session->team = team;
   sessions.push_back(session);
-  const std::string welcome = CommandMessage(sdk::RefboxCommand::kWelcome, team);
-  if (options.on_traffic) options.on_traffic(false, welcome);
-  Queue(session, welcome + '\0');
   {
     std::lock_guard lock(mu);
     ++stats.connections;
   }
+  // Published before WELCOME is queued, so a base station that has its WELCOME is counted.
+  // Commands posted after WaitForConnections() still queue behind WELCOME (same io thread).
   Publish();
+  const std::string welcome = CommandMessage(sdk::RefboxCommand::kWelcome, team);
+  if (options.on_traffic) options.on_traffic(false, welcome);
+  Queue(session, welcome + '\0');
   if (options.on_connection) options.on_connection(team, true);
   Read(session);
 }

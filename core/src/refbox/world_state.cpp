@@ -10,6 +10,8 @@ namespace pbs::refbox {
 
 namespace {
 
+constexpr double kHuge = 1e9;  // "no upper bound" for CheckNumber
+
 void AppendNumber(std::string* out, double v) {
   if (!std::isfinite(v)) v = 0;  // JSON has no NaN; a world state must stay parseable
   char buf[40];
@@ -80,6 +82,8 @@ std::string CheckNumber(const Json& o, const std::string& ptr, const char* key, 
     return p + ": expected " + (integer ? "an integer" : "a number") + ", got " +
            (it->is_number() ? "a fraction" : JsonTypeName(*it));
   const double v = it->get<double>();
+  if (max >= kHuge && v < min)
+    return p + ": expected >= " + FormatNumber(min) + ", got " + FormatNumber(v);
   if (v < min || v > max)
     return p + ": " + FormatNumber(v) + " is outside [" + FormatNumber(min) + ", " +
            FormatNumber(max) + "]";
@@ -109,8 +113,6 @@ std::string CheckArrayOf(const Json& j, const char* key, Check check) {
   }
   return "";
 }
-
-constexpr double kHuge = 1e9;
 
 }  // namespace
 

@@ -62,7 +62,7 @@ std::uint32_t Crc32(std::string_view bytes, std::uint32_t crc = 0);
 
 struct RecorderOptions {
   /// The log file to create. When empty, a new file LogFileName(now) in `folder`.
-  std::string path;
+  std::string path{};
   std::string folder = ".";
   /// Flushed to the OS after every decision and after this many records in between.
   int flush_every_records = 64;

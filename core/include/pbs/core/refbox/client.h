@@ -34,7 +34,7 @@ struct ClientOptions {
   double world_state_period_s = 0.08;
   /// Called from the client's thread with every message in (incoming = true) and out, text
   /// without the NUL: the recorder's hook. Must be cheap and thread-safe.
-  std::function<void(bool incoming, std::string_view text)> on_traffic;
+  std::function<void(bool incoming, std::string_view text)> on_traffic{};
 };
 
 struct ClientStats {
@@ -50,7 +50,10 @@ struct ClientStats {
 };
 
 /// @code
-///   refbox::Client client({.host = "172.16.1.2", .team_address = "224.16.32.49"});
+///   refbox::ClientOptions options;
+///   options.host = "172.16.1.2";
+///   options.team_address = "224.16.32.49";
+///   refbox::Client client(options);
 ///   client.Start();
 ///   for (;;) {                                   // every strategy tick
 ///     for (const auto& event : client.TakeEvents()) game_state.Apply(event);

@@ -31,12 +31,12 @@ struct ServerOptions {
   std::string bind_address = "127.0.0.1";  ///< "0.0.0.0" to serve a real network
   std::uint16_t port = 28097;              ///< 0 picks a free port (tests)
   /// Called from the server's thread for every world state received. Must be thread-safe.
-  std::function<void(const WorldStateReport&)> on_world_state;
+  std::function<void(const WorldStateReport&)> on_world_state{};
   /// Called from the server's thread when a base station connects (its team) or leaves.
-  std::function<void(const std::string& team, bool connected)> on_connection;
+  std::function<void(const std::string& team, bool connected)> on_connection{};
   /// Called from the server's thread with every message the server sends or receives (text
   /// without the NUL), for the recorder.
-  std::function<void(bool incoming, const std::string& text)> on_traffic;
+  std::function<void(bool incoming, const std::string& text)> on_traffic{};
 };
 
 struct ServerStats {
@@ -49,7 +49,9 @@ struct ServerStats {
 };
 
 /// @code
-///   refbox::Server server({.port = 0});
+///   refbox::ServerOptions options;
+///   options.port = 0;                          // any free port
+///   refbox::Server server(options);
 ///   const auto port = server.Start();
 ///   server.WaitForConnections(1, 5.0);
 ///   server.Send(sdk::RefboxCommand::kKickoff, "224.16.32.127");
