@@ -23,8 +23,8 @@ target_link_libraries(pbs_core PUBLIC pbs::sdk nlohmann_json::nlohmann_json
   PRIVATE Boost::headers ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_definitions(pbs_core PUBLIC PBS_VERSION="${PROJECT_VERSION}")
 
-# The commit a log header names, read when CMake configures (re-run cmake to refresh it); set on
-# the recorder alone so a new commit recompiles one file. "unknown" outside a git checkout.
+# The commit a log header names, read when CMake configures (re-run cmake to refresh it), into a
+# generated source of its own so a new commit recompiles one file. "unknown" outside a git checkout.
 find_package(Git QUIET)
 set(PBS_GIT_COMMIT "unknown")
 if(GIT_FOUND)
@@ -35,5 +35,5 @@ if(GIT_FOUND)
     set(PBS_GIT_COMMIT "${pbs_git_head}")
   endif()
 endif()
-set_source_files_properties(src/recorder.cpp PROPERTIES
-  COMPILE_DEFINITIONS "PBS_GIT_COMMIT=\"${PBS_GIT_COMMIT}\"")
+configure_file(src/git_commit.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp @ONLY)
+target_sources(pbs_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp)

@@ -11,11 +11,9 @@
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
 
-#ifndef PBS_GIT_COMMIT
-#define PBS_GIT_COMMIT "unknown"
-#endif
-
 namespace pbs {
+
+const char* ConfiguredGitCommit();  // generated: core/src/git_commit.cpp.in
 
 namespace {
 
@@ -101,7 +99,7 @@ const char* PbsVersion() {
   return PBS_VERSION;
 }
 const char* GitCommit() {
-  return PBS_GIT_COMMIT;
+  return ConfiguredGitCommit();
 }
 
 std::string LogFileName(double unix_s) {
