@@ -95,6 +95,17 @@ LogHeader HeaderFromJson(const std::string& text, const std::string& file) {
 
 }  // namespace
 
+LogHeader MakeLogHeader(const std::string& strategy_config_path,
+                        const std::string& network_config_path, const std::string& note) {
+  LogHeader h;
+  h.strategy_config_path = strategy_config_path;
+  if (!strategy_config_path.empty()) h.strategy_config_text = ReadTextFile(strategy_config_path);
+  h.network_config_path = network_config_path;
+  if (!network_config_path.empty()) h.network_config_text = ReadTextFile(network_config_path);
+  h.note = note;
+  return h;
+}
+
 const char* PbsVersion() {
   return PBS_VERSION;
 }

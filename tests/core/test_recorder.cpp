@@ -16,10 +16,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A name of this test's own: ctest runs tests in parallel processes.
+std::string Own(const std::string& name) {
+  return std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + name;
+}
+
 std::string Fresh(const std::string& name) {
   const fs::path dir = fs::path(::testing::TempDir()) / "pbs_recorder";
   fs::create_directories(dir);
-  const fs::path p = dir / name;
+  const fs::path p = dir / Own(name);
   fs::remove(p);
   return p.string();
 }
@@ -308,6 +313,24 @@ TEST(Recorder, Crc32IsTheIeeeOne) {
   EXPECT_EQ(Crc32("123456789"), 0xCBF43926u);
   EXPECT_EQ(Crc32(""), 0u);
   EXPECT_EQ(Crc32("56789", Crc32("1234")), 0xCBF43926u);
+}
+
+}  // namespace
+}  // namespace pbs
+
+namespace pbs {
+namespace {
+
+TEST(Recorder, MakeLogHeaderKeepsTheConfigTextsAsLoaded) {
+  const std::string strategy = Fresh("strategy.json");
+  std::ofstream(strategy) << "{\"field\": {}}\n";
+  const LogHeader h = MakeLogHeader(strategy, "", "pbs match");
+  EXPECT_EQ(h.strategy_config_path, strategy);
+  EXPECT_EQ(h.strategy_config_text, "{\"field\": {}}\n");
+  EXPECT_EQ(h.network_config_path, "");
+  EXPECT_EQ(h.network_config_text, "");
+  EXPECT_EQ(h.note, "pbs match");
+  EXPECT_THROW_MSG(MakeLogHeader(Fresh("gone.json"), ""), Error, "gone.json: cannot open");
 }
 
 }  // namespace

@@ -21,17 +21,22 @@ namespace fs = std::filesystem;
 using sdk::RefboxCommand;
 using sdk::TeamSide;
 
+// A name of this test's own: ctest runs tests in parallel processes.
+std::string Own(const std::string& name) {
+  return std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + name;
+}
+
 std::string Script(const std::string& name, const std::string& text) {
   const fs::path dir = fs::path(::testing::TempDir()) / "pbs_refbox_cli";
   fs::create_directories(dir);
-  const fs::path p = dir / name;
+  const fs::path p = dir / Own(name);
   std::ofstream(p) << text;
   return p.string();
 }
 
 int RunPbs(const std::string& args, std::string* out, std::string* err) {
-  const std::string o = ::testing::TempDir() + "/pbs_refbox_out.txt";
-  const std::string e = ::testing::TempDir() + "/pbs_refbox_err.txt";
+  const std::string o = ::testing::TempDir() + "/" + Own("out.txt");
+  const std::string e = ::testing::TempDir() + "/" + Own("err.txt");
   const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs " + args + " >" + o + " 2>" + e;
   const int status = std::system(cmd.c_str());
   auto slurp = [](const std::string& path) {
@@ -57,6 +62,15 @@ TEST(PbsRefbox, BadScriptLinesExitTwoBeforeServing) {
   EXPECT_EQ(err, "pbs refbox: --team expects a team address like 224.16.32.49, got 'localhost'\n");
   EXPECT_EQ(RunPbs("refbox /nonexistent.txt", &out, &err), 2);
   EXPECT_THAT(err, ::testing::StartsWith("pbs refbox: /nonexistent.txt: cannot open"));
+}
+
+TEST(PbsRefbox, StandardInputLinesRunAsTheyComeAndBadOnesAreSkipped) {
+  const std::string in = Script("stdin.txt", "KIKOFF ours\nSTOP\nwait 0\n");
+  std::string out, err;
+  EXPECT_EQ(RunPbs("refbox - --port 0 --clients 0 --linger 0 < " + in, &out, &err), 0);
+  EXPECT_EQ(err, "pbs refbox: -:1: unknown command 'KIKOFF' (did you mean 'KICKOFF'?)\n");
+  EXPECT_THAT(out, ::testing::HasSubstr("\nsent STOP\n"));
+  EXPECT_THAT(out, ::testing::HasSubstr("1 commands sent to 0 connection(s)"));
 }
 
 // Sends one NUL-terminated message on a plain socket, as a broken base station would.

@@ -5,6 +5,7 @@
 
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
+#include "pbs/core/refbox/client.h"
 #include "pbs/core/refbox/protocol.h"
 #include "pbs/core/refbox/script.h"
 #include "pbs/core/refbox/world_state.h"
@@ -401,6 +402,28 @@ TEST(RefboxScript, BadLinesNameFileLineAndWhatWasExpected) {
   EXPECT_EQ(bad("wait -1"), "m.txt:2: wait expects seconds (0..86400), got '-1'");
   EXPECT_EQ(bad("wait 1s"), "m.txt:2: wait expects seconds (0..86400), got '1s'");
   EXPECT_EQ(bad("raw   "), "m.txt:2: raw needs the text to send");
+}
+
+}  // namespace
+}  // namespace pbs::refbox
+
+namespace pbs::refbox {
+namespace {
+
+TEST(RefboxAddress, HostPortFlag) {
+  ClientOptions o;
+  ParseRefboxAddress("172.16.1.2:28097", &o);
+  EXPECT_EQ(o.host, "172.16.1.2");
+  EXPECT_EQ(o.port, 28097);
+  ParseRefboxAddress("localhost", &o);
+  EXPECT_EQ(o.host, "localhost");
+  EXPECT_EQ(o.port, kDefaultPort);
+  ParseRefboxAddress(":4000", &o);
+  EXPECT_EQ(o.host, "127.0.0.1");
+  EXPECT_EQ(o.port, 4000);
+  EXPECT_THROW_MSG(ParseRefboxAddress("host:x", &o), UsageError,
+                   "^--refbox expects HOST:PORT \\(port 1..65535\\), got 'host:x'$");
+  EXPECT_THROW_MSG(ParseRefboxAddress("host:70000", &o), UsageError, "got 'host:70000'");
 }
 
 }  // namespace

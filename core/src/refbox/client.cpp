@@ -12,10 +12,13 @@
 #include <boost/asio/write.hpp>
 #include <chrono>
 #include <condition_variable>
+#include <cstdlib>
 #include <deque>
 #include <mutex>
 #include <optional>
 #include <thread>
+
+#include "pbs/core/error.h"
 
 namespace pbs::refbox {
 
@@ -33,6 +36,25 @@ const char* ToString(ConnectionState state) {
       return "connected";
   }
   return "disconnected";
+}
+
+void ParseRefboxAddress(const std::string& host_port, ClientOptions* options) {
+  const auto bad = [&] {
+    return UsageError("--refbox expects HOST:PORT (port 1..65535), got '" + host_port + "'");
+  };
+  const std::size_t colon = host_port.rfind(':');
+  std::string host = host_port.substr(0, colon);
+  long port = kDefaultPort;
+  if (colon != std::string::npos) {
+    const std::string digits = host_port.substr(colon + 1);
+    char* end = nullptr;
+    port = std::strtol(digits.c_str(), &end, 10);
+    if (digits.empty() || *end != '\0' || port < 1 || port > 65535) throw bad();
+  }
+  if (host.empty()) host = "127.0.0.1";
+  if (host.find_first_of(" \t") != std::string::npos) throw bad();
+  options->host = host;
+  options->port = static_cast<std::uint16_t>(port);
 }
 
 // Everything below the mutex line is touched only by the io thread; the rest under `mu`.

@@ -51,6 +51,12 @@ struct LogHeader {
   std::string note;  ///< free text (which command wrote the log)
 };
 
+/// A header naming the configs a run used: each path ("" for the defaults) and the file's text as
+/// loaded now, so the log replays with the config even after the file changed. Throws pbs::Error
+/// naming a file that cannot be read.
+LogHeader MakeLogHeader(const std::string& strategy_config_path,
+                        const std::string& network_config_path, const std::string& note = "");
+
 /// The PBS version this build writes into headers.
 const char* PbsVersion();
 /// The git commit this build was configured from ("unknown" outside a git checkout).

@@ -37,6 +37,11 @@ struct ClientOptions {
   std::function<void(bool incoming, std::string_view text)> on_traffic{};
 };
 
+/// Reads the `--refbox HOST:PORT` flag ("172.16.1.2:28097", "localhost", ":28097") into
+/// options.host and options.port; the port defaults to 28097. Throws pbs::UsageError
+/// "--refbox expects HOST:PORT, got 'x'".
+void ParseRefboxAddress(const std::string& host_port, ClientOptions* options);
+
 struct ClientStats {
   std::uint64_t messages_received = 0;  ///< whole messages, valid or not
   std::uint64_t rejected = 0;           ///< not JSON, missing fields, unknown command
