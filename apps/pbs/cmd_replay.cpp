@@ -1,6 +1,6 @@
 // `pbs replay LOG`: plays a match log back without a window and prints the recorded decisions,
 // one JSON line per tick. Re-running the strategy on the recorded inputs (--config) goes through
-// ForEachTickInput() (pbs/core/replay.h) once the strategy tick is in the build.
+// RerunTicks() (pbs/core/replay.h) once the strategy tick is in the build.
 #include <cstdio>
 #include <iostream>
 

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <thread>
 
+#include "pbs/core/json.h"
+
 namespace pbs {
 
 namespace {
@@ -88,6 +90,24 @@ ReplaySummary ForEachTickInput(LogReader& reader, const ReplayOptions& options,
     }
   });
   summary.ticks = index;
+  return summary;
+}
+
+RerunSummary RerunTicks(
+    LogReader& reader, const ReplayOptions& options, const TickFunction& tick,
+    const std::function<void(const TickInput&, const std::string&, bool)>& on_result) {
+  RerunSummary summary;
+  summary.replay = ForEachTickInput(reader, options, [&](const TickInput& input) {
+    const std::string decision = tick(input);
+    // nlohmann::json (sorted keys), not the ordered Json: key order must not count.
+    const auto recorded = nlohmann::json::parse(input.recorded_decision, nullptr, false);
+    const auto fresh = nlohmann::json::parse(decision, nullptr, false);
+    const bool same = (recorded.is_discarded() || fresh.is_discarded())
+                          ? decision == input.recorded_decision
+                          : recorded == fresh;
+    ++(same ? summary.same : summary.different);
+    if (on_result) on_result(input, decision, same);
+  });
   return summary;
 }
 

@@ -197,6 +197,31 @@ TEST(Replay, PlaysRecordsInOrderWithTheirTimes) {
   ASSERT_EQ(ticks[1].refbox.size(), 1u);
 }
 
+TEST(Replay, RerunFeedsEachTickAndComparesItsDecision) {
+  const std::string path = Fresh("rerun.pbslog");
+  {
+    Recorder rec({.path = path}, {});
+    for (int k = 0; k < 4; ++k) {
+      rec.Packet(LogDirection::kIn, LogChannel::kGame, 1, std::to_string(k), k * 0.1);
+      rec.Decision("{\"skill\": \"Move\", \"k\": " + std::to_string(k) + "}", k * 0.1 + 0.01);
+    }
+  }
+  LogReader reader(path);
+  // A stand-in for the strategy tick: decides from the packet it was given, and differently
+  // from the recorded run on the third tick.
+  std::vector<bool> results;
+  const RerunSummary s = RerunTicks(
+      reader, {},
+      [](const TickInput& in) {
+        const std::string k = in.packets.at(0).payload;
+        return std::string("{\"k\":") + k + ",\"skill\":\"" + (k == "2" ? "Kick" : "Move") + "\"}";
+      },
+      [&](const TickInput&, const std::string&, bool same) { results.push_back(same); });
+  EXPECT_EQ(s.same, 3u);
+  EXPECT_EQ(s.different, 1u);
+  EXPECT_EQ(results, (std::vector<bool>{true, true, false, true}));
+}
+
 TEST(PbsReplay, PrintsOneDecisionLinePerTickAndSaysWhatARerunNeeds) {
   const std::string path = Fresh("cli_replay.pbslog");
   {

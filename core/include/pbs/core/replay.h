@@ -54,4 +54,30 @@ struct TickInput {
 ReplaySummary ForEachTickInput(LogReader& reader, const ReplayOptions& options,
                                const std::function<void(const TickInput&)>& on_tick);
 
+/// The strategy tick as a re-run sees it: the inputs of one recorded tick in, the JSON text of
+/// the decision it makes out. The strategy tick provides one (with its own config and state);
+/// `pbs replay --config` is wired to it once the tick is in the build.
+using TickFunction = std::function<std::string(const TickInput& input)>;
+
+struct RerunSummary {
+  ReplaySummary replay;
+  std::uint64_t same = 0;       ///< ticks whose new decision equals the recorded one
+  std::uint64_t different = 0;  ///< the others
+};
+
+/// Re-runs a log: every tick's inputs go to `tick`, and its decision is compared with the
+/// recorded one (as JSON values when both parse, so key order and spacing do not count; as
+/// text otherwise). `on_result` (optional) sees each tick with the new decision and whether it
+/// is the same.
+///
+/// @code
+///   LogReader reader("match.pbslog");
+///   RerunSummary s = RerunTicks(reader, {}, [&](const TickInput& in) { return MyTick(in); });
+///   std::cout << s.different << " of " << s.same + s.different << " ticks decide otherwise\n";
+/// @endcode
+RerunSummary RerunTicks(
+    LogReader& reader, const ReplayOptions& options, const TickFunction& tick,
+    const std::function<void(const TickInput& input, const std::string& decision, bool same)>&
+        on_result = nullptr);
+
 }  // namespace pbs
