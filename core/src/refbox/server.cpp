@@ -92,7 +92,9 @@ void Server::Impl::OnAccepted(tcp::socket socket) {
       std::lock_guard lock(mu);
       ++stats.refused;
     }
-    Broadcast(CommandMessage(sdk::RefboxCommand::kReset, "") + '\0');
+    const std::string reset = CommandMessage(sdk::RefboxCommand::kReset, "");
+    if (options.on_traffic) options.on_traffic(false, reset);
+    Broadcast(reset + '\0');
     socket.close(ec);
     return;
   }
