@@ -12,3 +12,17 @@ target_compile_definitions(pbs_core PUBLIC PBS_VERSION="${PROJECT_VERSION}")
 # no NaN or inf in the maps: the engine refuses non-finite plugin values).
 set_source_files_properties(src/heat_map.cpp src/positioning.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;-ffinite-math-only;-fno-signed-zeros;-fno-trapping-math")
+# The commit a log header names, read when CMake configures (re-run cmake to refresh it), into a
+# generated source of its own so a new commit recompiles one file. "unknown" outside a git checkout.
+find_package(Git QUIET)
+set(PBS_GIT_COMMIT "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE pbs_git_head
+    RESULT_VARIABLE pbs_git_result OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(pbs_git_result EQUAL 0 AND pbs_git_head)
+    set(PBS_GIT_COMMIT "${pbs_git_head}")
+  endif()
+endif()
+configure_file(src/git_commit.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp @ONLY)
+target_sources(pbs_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp)
