@@ -122,22 +122,6 @@ std::string LogFileName(double unix_s) {
   return buf;
 }
 
-std::uint32_t Crc32(std::string_view bytes, std::uint32_t crc) {
-  static const std::array<std::uint32_t, 256> table = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t i = 0; i < 256; ++i) {
-      std::uint32_t c = i;
-      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[i] = c;
-    }
-    return t;
-  }();
-  crc = ~crc;
-  for (const char ch : bytes)
-    crc = table[(crc ^ static_cast<unsigned char>(ch)) & 0xff] ^ (crc >> 8);
-  return ~crc;
-}
-
 Recorder::Recorder(const RecorderOptions& options, LogHeader header)
     : header_(std::move(header)), flush_every_(std::max(1, options.flush_every_records)) {
   if (header_.pbs_version.empty()) header_.pbs_version = PbsVersion();

@@ -8,10 +8,12 @@
 #include <span>
 #include <vector>
 
+#include "pbs/core/crc32.h"
+
 namespace pbs::link::wire {
 
-/// CRC-32 (IEEE 802.3: reflected polynomial 0xEDB88320, initial value and final xor 0xFFFFFFFF).
-std::uint32_t Crc32(std::span<const std::uint8_t> bytes);
+/// CRC-32 (IEEE 802.3), core's one (pbs/core/crc32.h).
+using pbs::Crc32;
 
 class Writer {
  public:

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "pbs/core/crc32.h"
+
 namespace pbs {
 
-/// CRC-32 (ISO 3309, as PNG chunks use it) of `size` bytes.
-std::uint32_t Crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc = 0);
 /// Adler-32 (RFC 1950, as the zlib stream uses it) of `size` bytes.
 std::uint32_t Adler32(const std::uint8_t* data, std::size_t size);
 

@@ -13,6 +13,8 @@
 #include <string>
 #include <string_view>
 
+#include "pbs/core/crc32.h"
+
 namespace pbs {
 
 /// The record types of format version 1. Readers skip types they do not know.
@@ -63,8 +65,7 @@ const char* PbsVersion();
 const char* GitCommit();
 /// "pbs-YYYYMMDD-HHMMSS.pbslog" for the local time `unix_s`.
 std::string LogFileName(double unix_s);
-/// CRC-32 (IEEE 802.3, as zlib's crc32) of `bytes`, continuing from `crc`.
-std::uint32_t Crc32(std::string_view bytes, std::uint32_t crc = 0);
+
 
 struct RecorderOptions {
   /// The log file to create. When empty, a new file LogFileName(now) in `folder`.
