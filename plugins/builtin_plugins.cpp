@@ -5,5 +5,7 @@
 
 namespace pbs::sdk {
 /// How many plugins were linked statically; referenced by tests to check the registry.
-std::size_t StaticPluginCount() { return StaticPluginEntries().size(); }
+std::size_t StaticPluginCount() {
+  return StaticPluginEntries().size();
+}
 }  // namespace pbs::sdk

@@ -10,13 +10,15 @@
 namespace pbs::app {
 
 int RunPlugins(const Args& args) {
-  ArgParser p("pbs plugins", "Lists every plugin found, with its parameters, defaults, ranges and units.",
+  ArgParser p("pbs plugins",
+              "Lists every plugin found, with its parameters, defaults, ranges and units.",
               "[--json] [--config FILE] [--kind KIND]");
   p.Switch("--json", "print JSON for machines")
       .Option("--config", "FILE", "strategy config (its plugin_paths and overrides apply)")
       .Option("--kind", "KIND", "only base_map, formula, condition, skill or backend")
-      .Epilog("Plugins are looked for in <pbs>/../lib/pbs/plugins, in each folder of\n"
-              "PBS_PLUGIN_PATH (':'-separated) and in the config's plugin_paths.");
+      .Epilog(
+          "Plugins are looked for in <pbs>/../lib/pbs/plugins, in each folder of\n"
+          "PBS_PLUGIN_PATH (':'-separated) and in the config's plugin_paths.");
   if (!p.Parse(args)) return 0;
   const StrategyConfig config = LoadStrategyConfigOrDefault(p.Value("--config"));
   PluginHost host;
@@ -25,12 +27,15 @@ int RunPlugins(const Args& args) {
   const std::string kind = p.Value("--kind");
   if (!kind.empty() && kind != "base_map" && kind != "formula" && kind != "condition" &&
       kind != "skill" && kind != "backend")
-    throw UsageError("pbs plugins: --kind expects base_map, formula, condition, skill or backend, got '" + kind + "'");
+    throw UsageError(
+        "pbs plugins: --kind expects base_map, formula, condition, skill or backend, got '" + kind +
+        "'");
 
   Json out = Json::array();
   for (const auto& info : host.plugins()) {
     if (!kind.empty() && kind != sdk::ToString(info->manifest.kind)) continue;
-    const sdk::Params resolved = host.ResolveParams(info->manifest.name, config.OverridesFor(info->manifest.name));
+    const sdk::Params resolved =
+        host.ResolveParams(info->manifest.name, config.OverridesFor(info->manifest.name));
     Json params = Json::array();
     for (std::size_t i = 0; i < info->decls.size(); ++i) {
       const auto& d = info->decls[i];
@@ -65,10 +70,13 @@ int RunPlugins(const Args& args) {
     std::cout << "    library: " << plugin["library"].get<std::string>() << "\n";
     for (const auto& prm : plugin["parameters"]) {
       std::string unit = prm["unit"].get<std::string>();
-      std::cout << "    - " << prm["name"].get<std::string>() << " (" << prm["type"].get<std::string>()
-                << ") = " << FormatNumber(prm["value"].get<double>()) << (unit.empty() || unit == "1" ? "" : " " + unit)
-                << "  default " << FormatNumber(prm["default"].get<double>()) << ", range ["
-                << FormatNumber(prm["min"].get<double>()) << ", " << FormatNumber(prm["max"].get<double>())
+      std::cout << "    - " << prm["name"].get<std::string>() << " ("
+                << prm["type"].get<std::string>()
+                << ") = " << FormatNumber(prm["value"].get<double>())
+                << (unit.empty() || unit == "1" ? "" : " " + unit) << "  default "
+                << FormatNumber(prm["default"].get<double>()) << ", range ["
+                << FormatNumber(prm["min"].get<double>()) << ", "
+                << FormatNumber(prm["max"].get<double>())
                 << "]: " << prm["description"].get<std::string>() << "\n";
     }
   }

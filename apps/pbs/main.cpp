@@ -16,14 +16,22 @@ struct Command {
 };
 
 const Command kCommands[] = {
-    {"match", "play a headless simulated match and print the score and statistics", pbs::app::RunMatch},
-    {"eval", "run one strategy tick on a situation and print the decision as JSON", pbs::app::RunEval},
-    {"station", "the base station loop without a window: robots over UDP or the simulator", pbs::app::RunStation},
-    {"sim", "the simulator as its own process, speaking the robots' UDP protocol", pbs::app::RunSim},
-    {"refbox", "a RefBox emulator (server), scripted from a file or standard input", pbs::app::RunRefbox},
-    {"replay", "play a match log back; with --config, re-run the strategy on its inputs", pbs::app::RunReplay},
-    {"log", "look into match logs: 'pbs log stats LOG' for per-robot link statistics", pbs::app::RunLog},
-    {"plugins", "every plugin found, with its parameters, defaults, ranges and units", pbs::app::RunPlugins},
+    {"match", "play a headless simulated match and print the score and statistics",
+     pbs::app::RunMatch},
+    {"eval", "run one strategy tick on a situation and print the decision as JSON",
+     pbs::app::RunEval},
+    {"station", "the base station loop without a window: robots over UDP or the simulator",
+     pbs::app::RunStation},
+    {"sim", "the simulator as its own process, speaking the robots' UDP protocol",
+     pbs::app::RunSim},
+    {"refbox", "a RefBox emulator (server), scripted from a file or standard input",
+     pbs::app::RunRefbox},
+    {"replay", "play a match log back; with --config, re-run the strategy on its inputs",
+     pbs::app::RunReplay},
+    {"log", "look into match logs: 'pbs log stats LOG' for per-robot link statistics",
+     pbs::app::RunLog},
+    {"plugins", "every plugin found, with its parameters, defaults, ranges and units",
+     pbs::app::RunPlugins},
 };
 
 void PrintHelp() {

@@ -34,11 +34,13 @@ StrategyConfig LoadStrategyConfig(const std::string& path) {
   const std::string base = fs::path(path).parent_path().string();
 
   if (const Json* paths = o.Find("plugin_paths")) {
-    if (!paths->is_array()) o.Fail("plugin_paths", "expected an array of folders, got " + JsonTypeName(*paths));
+    if (!paths->is_array())
+      o.Fail("plugin_paths", "expected an array of folders, got " + JsonTypeName(*paths));
     for (std::size_t i = 0; i < paths->size(); ++i) {
       const Json& p = (*paths)[i];
       if (!p.is_string())
-        JsonFail(path, JoinPointer("/plugin_paths", i), "expected a folder name, got " + JsonTypeName(p));
+        JsonFail(path, JoinPointer("/plugin_paths", i),
+                 "expected a folder name, got " + JsonTypeName(p));
       c.plugin_paths.push_back(Resolve(base, p.get<std::string>()));
     }
   }
@@ -106,7 +108,9 @@ std::string ShareDir() {
   return (fs::path(ExecutableDir()) / ".." / "share" / "pbs").lexically_normal().string();
 }
 
-std::string DefaultConfigPath() { return ShareDir() + "/config/strategy.json"; }
+std::string DefaultConfigPath() {
+  return ShareDir() + "/config/strategy.json";
+}
 
 void PreparePluginHost(PluginHost& host, const StrategyConfig& config) {
   host.ScanDefaultDirs();

@@ -1,8 +1,8 @@
 #include "pbs/core/json.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -31,7 +31,9 @@ Json ParseJson(const std::string& text, const std::string& file) {
       while (q > 0 && !(text[q] == '"' && text[q - 1] != '\\')) --q;
       pos = q;
     } else {
-      auto word = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '+'; };
+      auto word = [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '+';
+      };
       while (pos > 0 && pos < text.size() && word(text[pos]) && word(text[pos - 1])) --pos;
     }
     std::size_t line = 1, col = 1;
@@ -55,7 +57,9 @@ Json ParseJson(const std::string& text, const std::string& file) {
   }
 }
 
-Json LoadJsonFile(const std::string& path) { return ParseJson(ReadTextFile(path), path); }
+Json LoadJsonFile(const std::string& path) {
+  return ParseJson(ReadTextFile(path), path);
+}
 
 std::string JsonTypeName(const Json& v) {
   if (v.is_object()) return "object";
@@ -103,7 +107,8 @@ double ExpectNumber(const Json& v, const std::string& file, const std::string& p
 
 JsonObject::JsonObject(const Json& value, std::string file, std::string pointer)
     : value_(&value), file_(std::move(file)), pointer_(std::move(pointer)) {
-  if (!value.is_object()) JsonFail(file_, pointer_, "expected an object, got " + JsonTypeName(value));
+  if (!value.is_object())
+    JsonFail(file_, pointer_, "expected an object, got " + JsonTypeName(value));
 }
 
 bool JsonObject::Has(const std::string& key) const {
@@ -127,8 +132,7 @@ const Json& JsonObject::Get(const std::string& key) const {
     for (auto it = value_->begin(); it != value_->end(); ++it)
       if (!used_.count(it.key())) unread.push_back(it.key());
     const std::string typo = NearMiss(key, unread);
-    if (!typo.empty())
-      Fail(typo, "unknown key '" + typo + "' (did you mean '" + key + "'?)");
+    if (!typo.empty()) Fail(typo, "unknown key '" + typo + "' (did you mean '" + key + "'?)");
     JsonFail(file_, pointer_, "missing required key '" + key + "'");
   }
   return *v;
@@ -142,7 +146,9 @@ double JsonObject::CheckedNumber(const std::string& key, const Json& v) const {
   return ExpectNumber(v, file_, PointerTo(key));
 }
 
-double JsonObject::Number(const std::string& key) const { return CheckedNumber(key, Get(key)); }
+double JsonObject::Number(const std::string& key) const {
+  return CheckedNumber(key, Get(key));
+}
 
 double JsonObject::Number(const std::string& key, double fallback) const {
   const Json* v = Find(key);
@@ -160,8 +166,8 @@ double JsonObject::Number(const std::string& key, double fallback, double min, d
 int JsonObject::Integer(const std::string& key) const {
   const Json& v = Get(key);
   if (!v.is_number_integer() && !(v.is_number() && std::floor(v.get<double>()) == v.get<double>()))
-    Fail(key, "expected an integer, got " + (v.is_number() ? FormatNumber(v.get<double>())
-                                                            : JsonTypeName(v)));
+    Fail(key, "expected an integer, got " +
+                  (v.is_number() ? FormatNumber(v.get<double>()) : JsonTypeName(v)));
   return static_cast<int>(v.get<double>());
 }
 

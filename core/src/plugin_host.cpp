@@ -83,15 +83,16 @@ void ApplyOverrides(const std::string& plugin, const std::vector<ParamOverride>&
   for (const auto& o : overrides) {
     auto it = std::find(names.begin(), names.end(), o.name);
     if (it == names.end()) {
-      JsonFail(o.file, o.pointer,
-               "plugin '" + plugin + "' has no parameter '" + o.name + "'" +
-                   DidYouMean(o.name, names));
+      JsonFail(
+          o.file, o.pointer,
+          "plugin '" + plugin + "' has no parameter '" + o.name + "'" + DidYouMean(o.name, names));
     }
     const std::size_t i = static_cast<std::size_t>(it - names.begin());
     const sdk::ParamDecl& d = params.decls()[i];
     switch (d.type) {
       case sdk::ParamType::kBoolean:
-        if (!o.is_boolean) JsonFail(o.file, o.pointer, "expected true or false for '" + d.name + "'");
+        if (!o.is_boolean)
+          JsonFail(o.file, o.pointer, "expected true or false for '" + d.name + "'");
         break;
       case sdk::ParamType::kInteger:
         if (o.is_boolean || std::floor(o.value) != o.value)
@@ -105,8 +106,9 @@ void ApplyOverrides(const std::string& plugin, const std::vector<ParamOverride>&
     if (o.value < d.min || o.value > d.max) {
       JsonFail(o.file, o.pointer,
                FormatNumber(o.value) + " is out of range [" + FormatNumber(d.min) + ", " +
-                   FormatNumber(d.max) + "]" + (d.unit.empty() || d.unit == "1" ? "" : " " + d.unit) +
-                   " for '" + d.name + "' of plugin '" + plugin + "'");
+                   FormatNumber(d.max) + "]" +
+                   (d.unit.empty() || d.unit == "1" ? "" : " " + d.unit) + " for '" + d.name +
+                   "' of plugin '" + plugin + "'");
     }
     params.Set(i, o.value);
   }
@@ -126,7 +128,8 @@ std::vector<std::string> DefaultPluginDirs() {
     std::size_t start = 0;
     while (start <= s.size()) {
       const std::size_t end = s.find(':', start);
-      const std::string part = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
+      const std::string part =
+          s.substr(start, end == std::string::npos ? std::string::npos : end - start);
       if (!part.empty()) dirs.push_back(part);
       if (end == std::string::npos) break;
       start = end + 1;
@@ -141,8 +144,8 @@ PluginHost::~PluginHost() = default;
 PluginInfo& PluginHost::Add(Manifest manifest) {
   for (const auto& p : plugins_) {
     if (p->manifest.name == manifest.name) {
-      throw Error("two plugins named '" + manifest.name + "': " +
-                  (p->manifest.file.empty() ? "(built in)" : p->manifest.file) + " and " +
+      throw Error("two plugins named '" + manifest.name +
+                  "': " + (p->manifest.file.empty() ? "(built in)" : p->manifest.file) + " and " +
                   (manifest.file.empty() ? "(built in)" : manifest.file));
     }
   }
@@ -220,11 +223,12 @@ const PluginInfo& PluginHost::Require(const std::string& name, sdk::PluginKind k
 
 const PluginInfo& PluginHost::Load(const std::string& name) {
   PluginInfo* info = const_cast<PluginInfo*>(Find(name));
-  if (!info) throw Error("no plugin '" + name + "'" + DidYouMean(name, [&] {
-                           std::vector<std::string> all;
-                           for (const auto& p : plugins_) all.push_back(p->manifest.name);
-                           return all;
-                         }()));
+  if (!info)
+    throw Error("no plugin '" + name + "'" + DidYouMean(name, [&] {
+                  std::vector<std::string> all;
+                  for (const auto& p : plugins_) all.push_back(p->manifest.name);
+                  return all;
+                }()));
   if (info->loaded) return *info;
   std::shared_ptr<Library>& lib = libraries_[name];
   if (!lib) {
@@ -239,7 +243,8 @@ const PluginInfo& PluginHost::Load(const std::string& name) {
   }
   const sdk::PluginEntry* e = lib->entry;
   const std::string who = "plugin '" + name + "' (" +
-                          (info->manifest.library.empty() ? "built in" : info->manifest.library) + ")";
+                          (info->manifest.library.empty() ? "built in" : info->manifest.library) +
+                          ")";
   if (e->abi_major != PBS_SDK_ABI_MAJOR) {
     const std::string found = std::to_string(e->abi_major) + "." + std::to_string(e->abi_minor);
     lib.reset();
@@ -249,8 +254,9 @@ const PluginInfo& PluginHost::Load(const std::string& name) {
   if (e->kind != info->manifest.kind) {
     // Compose the message before unloading: `e` points into the library.
     const std::string message = std::string("manifest says '") +
-                                sdk::ToString(info->manifest.kind) + "' but the library's plugin '" +
-                                e->implementation + "' is a '" + sdk::ToString(e->kind) + "'";
+                                sdk::ToString(info->manifest.kind) +
+                                "' but the library's plugin '" + e->implementation + "' is a '" +
+                                sdk::ToString(e->kind) + "'";
     lib.reset();
     JsonFail(info->manifest.file, "/kind", message);
   }
@@ -291,9 +297,8 @@ std::shared_ptr<const sdk::Plugin> PluginHost::CreatePlugin(const std::string& n
   std::shared_ptr<Library> lib = libraries_.at(name);
   sdk::Plugin* object = lib->entry->create();
   // The deleter holds the library: it stays loaded until the last object from it is gone.
-  return std::shared_ptr<const sdk::Plugin>(object, [lib](const sdk::Plugin* p) {
-    lib->entry->destroy(const_cast<sdk::Plugin*>(p));
-  });
+  return std::shared_ptr<const sdk::Plugin>(
+      object, [lib](const sdk::Plugin* p) { lib->entry->destroy(const_cast<sdk::Plugin*>(p)); });
 }
 
 }  // namespace pbs

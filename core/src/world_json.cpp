@@ -96,9 +96,12 @@ bool IsTeamCommand(sdk::RefboxCommand command) {
 
 const char* ToString(sdk::TeamSide side) {
   switch (side) {
-    case sdk::TeamSide::kOurs: return "ours";
-    case sdk::TeamSide::kTheirs: return "theirs";
-    case sdk::TeamSide::kBoth: return "both";
+    case sdk::TeamSide::kOurs:
+      return "ours";
+    case sdk::TeamSide::kTheirs:
+      return "theirs";
+    case sdk::TeamSide::kBoth:
+      return "both";
   }
   return "both";
 }
@@ -110,12 +113,15 @@ sdk::Field FieldFromJson(const JsonObject& o) {
   f.border_m = o.Number("border_m", f.border_m, 0, 5);
   f.goal_width_m = o.Number("goal_width_m", f.goal_width_m, 0.2, f.width_m);
   f.goal_depth_m = o.Number("goal_depth_m", f.goal_depth_m, 0, 3);
-  f.penalty_area_length_m = o.Number("penalty_area_length_m", f.penalty_area_length_m, 0, f.length_m / 2);
+  f.penalty_area_length_m =
+      o.Number("penalty_area_length_m", f.penalty_area_length_m, 0, f.length_m / 2);
   f.penalty_area_width_m = o.Number("penalty_area_width_m", f.penalty_area_width_m, 0, f.width_m);
   f.goal_area_length_m = o.Number("goal_area_length_m", f.goal_area_length_m, 0, f.length_m / 2);
   f.goal_area_width_m = o.Number("goal_area_width_m", f.goal_area_width_m, 0, f.width_m);
-  f.centre_circle_radius_m = o.Number("centre_circle_radius_m", f.centre_circle_radius_m, 0, f.width_m / 2);
-  f.penalty_mark_distance_m = o.Number("penalty_mark_distance_m", f.penalty_mark_distance_m, 0, f.length_m / 2);
+  f.centre_circle_radius_m =
+      o.Number("centre_circle_radius_m", f.centre_circle_radius_m, 0, f.width_m / 2);
+  f.penalty_mark_distance_m =
+      o.Number("penalty_mark_distance_m", f.penalty_mark_distance_m, 0, f.length_m / 2);
   f.line_width_m = o.Number("line_width_m", f.line_width_m, 0, 0.5);
   o.Finish();
   return f;
@@ -150,7 +156,8 @@ sdk::World WorldFromSituation(const Json& json, const std::string& file, const s
     robot.pose = {r.Number("x"), r.Number("y"), r.Number("theta", 0.0)};
     robot.velocity = {r.Number("vx", 0.0), r.Number("vy", 0.0)};
     if (const Json* gk = r.Find("goalkeeper")) {
-      if (!gk->is_boolean()) r.Fail("goalkeeper", "expected true or false, got " + JsonTypeName(*gk));
+      if (!gk->is_boolean())
+        r.Fail("goalkeeper", "expected true or false, got " + JsonTypeName(*gk));
       robot.goalkeeper = gk->get<bool>();
       any_keeper_flag = true;
     }
@@ -193,14 +200,13 @@ sdk::World WorldFromSituation(const Json& json, const std::string& file, const s
       } else if (owner->is_number_integer()) {
         const int id = owner->get<int>();
         const int index = w.IndexOf(id);
-        if (index < 0)
-          bo.Fail("owner", "robot " + std::to_string(id) + " is not in /team");
+        if (index < 0) bo.Fail("owner", "robot " + std::to_string(id) + " is not in /team");
         w.ball.owner = sdk::BallOwner::kOurs;
         w.ball.owner_id = id;
         w.team[static_cast<std::size_t>(index)].holds_ball = true;
       } else {
-        bo.Fail("owner", "expected one of our robot ids, \"opponent\" or null, got " +
-                             JsonTypeName(*owner));
+        bo.Fail("owner",
+                "expected one of our robot ids, \"opponent\" or null, got " + JsonTypeName(*owner));
       }
     }
     bo.Finish();
@@ -213,7 +219,9 @@ sdk::World WorldFromSituation(const Json& json, const std::string& file, const s
     JsonObject ro(*rb, file, "/refbox");
     const std::string name = ro.String("command");
     auto cmd = RefboxCommandFromString(name);
-    if (!cmd) ro.Fail("command", "unknown RefBox command '" + name + "'" + DidYouMean(name, CommandNames()));
+    if (!cmd)
+      ro.Fail("command",
+              "unknown RefBox command '" + name + "'" + DidYouMean(name, CommandNames()));
     w.game.command = *cmd;
     const std::string team = ro.String("team", IsTeamCommand(*cmd) ? "" : "both");
     if (team == "ours")
@@ -223,7 +231,8 @@ sdk::World WorldFromSituation(const Json& json, const std::string& file, const s
     else if (team == "both" && !IsTeamCommand(*cmd))
       w.game.team = sdk::TeamSide::kBoth;
     else if (team.empty())
-      ro.Fail("team", std::string("the command ") + name + " needs \"team\": \"ours\" or \"theirs\"");
+      ro.Fail("team",
+              std::string("the command ") + name + " needs \"team\": \"ours\" or \"theirs\"");
     else
       ro.Fail("team", "expected \"ours\" or \"theirs\", got \"" + team + "\"");
     w.game.score_ours = ro.Integer("score_ours", 0, 0, 999);
@@ -266,9 +275,15 @@ Json SituationToJson(const sdk::World& w) {
   b["confidence"] = w.ball.confidence;
   b["known"] = w.ball.known;
   switch (w.ball.owner) {
-    case sdk::BallOwner::kNone: b["owner"] = nullptr; break;
-    case sdk::BallOwner::kOurs: b["owner"] = w.ball.owner_id; break;
-    case sdk::BallOwner::kOpponent: b["owner"] = "opponent"; break;
+    case sdk::BallOwner::kNone:
+      b["owner"] = nullptr;
+      break;
+    case sdk::BallOwner::kOurs:
+      b["owner"] = w.ball.owner_id;
+      break;
+    case sdk::BallOwner::kOpponent:
+      b["owner"] = "opponent";
+      break;
   }
   j["ball"] = b;
   Json rb{{"command", ToString(w.game.command)}};

@@ -22,7 +22,9 @@ class RingMap : public pbs::sdk::BaseMap {
   pbs::sdk::MapScope Scope() const override { return pbs::sdk::MapScope::kRobot; }
   pbs::sdk::MapKind Kind() const override { return pbs::sdk::MapKind::kInfluence; }
   // A stamp: the engine precomputes StampValue() once per parameter change and only places it.
-  double StampRadius(const pbs::sdk::Params& p) const override { return p[kRadius] + 3 * p[kWidth]; }
+  double StampRadius(const pbs::sdk::Params& p) const override {
+    return p[kRadius] + 3 * p[kWidth];
+  }
   float StampValue(double dx, double dy, int, const pbs::sdk::Params& p) const override {
     const double d = std::hypot(dx, dy) - p[kRadius];
     return static_cast<float>(std::exp(-d * d / (2 * p[kWidth] * p[kWidth])));

@@ -27,14 +27,17 @@ TEST(ArgParser, FlagsValuesAndPositionals) {
 }
 
 TEST(ArgParser, BadCommandLinesAreOneClearLine) {
-  EXPECT_THROW_MSG(Parser().Parse({"s", "--jsn"}), UsageError,
-                   "^pbs eval: unknown flag '--jsn' \\(did you mean '--json'\\?\\) \\(see pbs eval --help\\)$");
-  EXPECT_THROW_MSG(Parser().Parse({"s", "--repeat"}), UsageError, "^pbs eval: --repeat needs a value \\(N\\)$");
+  EXPECT_THROW_MSG(
+      Parser().Parse({"s", "--jsn"}), UsageError,
+      "^pbs eval: unknown flag '--jsn' \\(did you mean '--json'\\?\\) \\(see pbs eval --help\\)$");
+  EXPECT_THROW_MSG(Parser().Parse({"s", "--repeat"}), UsageError,
+                   "^pbs eval: --repeat needs a value \\(N\\)$");
   EXPECT_THROW_MSG(Parser().Parse({}), UsageError, "^pbs eval: missing argument");
   EXPECT_THROW_MSG(Parser().Parse({"a", "b"}), UsageError, "^pbs eval: unexpected argument 'b'");
   ArgParser p = Parser();
   p.Parse({"s", "--repeat", "x"});
-  EXPECT_THROW_MSG(p.Integer("--repeat", 1), UsageError, "^pbs eval: --repeat expects an integer, got 'x'$");
+  EXPECT_THROW_MSG(p.Integer("--repeat", 1), UsageError,
+                   "^pbs eval: --repeat expects an integer, got 'x'$");
 }
 
 // The real executable: an unknown command or flag is one line on stderr and exit status 2.
@@ -60,7 +63,9 @@ TEST(PbsCommand, UnknownCommandAndFlagExitTwoWithOneLine) {
   EXPECT_EQ(RunPbs("evl", &err), 2);
   EXPECT_EQ(err, "pbs: unknown command 'evl' (did you mean 'eval'?) (see pbs --help)\n");
   EXPECT_EQ(RunPbs("plugins --jsonn", &err), 2);
-  EXPECT_EQ(err, "pbs plugins: unknown flag '--jsonn' (did you mean '--json'?) (see pbs plugins --help)\n");
+  EXPECT_EQ(
+      err,
+      "pbs plugins: unknown flag '--jsonn' (did you mean '--json'?) (see pbs plugins --help)\n");
   EXPECT_EQ(RunPbs("plugins --config /no/such.json", &err), 2);
   EXPECT_EQ(err, "pbs plugins: /no/such.json: cannot open: No such file or directory\n");
 }
@@ -76,7 +81,8 @@ TEST(PbsCommand, EveryCommandExplainsItself) {
 
 TEST(PbsCommand, PluginsListsBuiltInsAsJson) {
   const std::string file = ::testing::TempDir() + "/plugins_list.json";
-  const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs plugins --json --kind base_map > " + file;
+  const std::string cmd =
+      std::string(PBS_BUILD_BIN_DIR) + "/pbs plugins --json --kind base_map > " + file;
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   FILE* f = std::fopen(file.c_str(), "r");
   ASSERT_TRUE(f);

@@ -19,8 +19,9 @@ TEST(JsonObject, UnknownKeySuggestsNearMiss) {
   const Json j = Json::parse(R"({"radius_m": 1, "radus": 2})");
   JsonObject o(j, "f.json", "/maps/0");
   EXPECT_EQ(o.Number("radius_m"), 1);
-  EXPECT_THROW_MSG(o.Finish(), Error,
-                   "^f\\.json: /maps/0/radus: unknown key 'radus' \\(did you mean 'radius_m'\\?\\)");
+  EXPECT_THROW_MSG(
+      o.Finish(), Error,
+      "^f\\.json: /maps/0/radus: unknown key 'radus' \\(did you mean 'radius_m'\\?\\)");
 }
 
 TEST(JsonObject, UnknownKeyWithoutNearMissListsExpected) {
@@ -34,7 +35,8 @@ TEST(JsonObject, WrongTypeAndRange) {
   const Json j = Json::parse(R"({"n": "five", "r": 12, "b": 1, "i": 1.5, "o": [1]})");
   JsonObject o(j, "f.json", "");
   EXPECT_THROW_MSG(o.Number("n"), Error, "^f\\.json: /n: expected a number, got string$");
-  EXPECT_THROW_MSG(o.Number("r", 0, 0, 10), Error, "^f\\.json: /r: 12 is out of range \\[0, 10\\]$");
+  EXPECT_THROW_MSG(o.Number("r", 0, 0, 10), Error,
+                   "^f\\.json: /r: 12 is out of range \\[0, 10\\]$");
   EXPECT_THROW_MSG(o.Bool("b", false), Error, "/b: expected true or false, got number");
   EXPECT_THROW_MSG(o.Integer("i"), Error, "/i: expected an integer, got 1.5");
   EXPECT_THROW_MSG(o.Object("o"), Error, "/o: expected an object, got array");

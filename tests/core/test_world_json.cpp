@@ -35,9 +35,15 @@ TEST(Situation, RoundTrips) {
 }
 
 TEST(Situation, OpponentOwnerAndFreeBall) {
-  auto w = WorldFromSituation(Json::parse(R"({"team": [{"id": 3, "x": 0, "y": 0}], "ball": {"x": 1, "y": 1, "owner": "opponent"}})"), "s");
+  auto w = WorldFromSituation(
+      Json::parse(
+          R"({"team": [{"id": 3, "x": 0, "y": 0}], "ball": {"x": 1, "y": 1, "owner": "opponent"}})"),
+      "s");
   EXPECT_EQ(w.ball.owner, sdk::BallOwner::kOpponent);
-  w = WorldFromSituation(Json::parse(R"({"team": [{"id": 3, "x": 0, "y": 0}], "ball": {"x": 1, "y": 1, "owner": null}})"), "s");
+  w = WorldFromSituation(
+      Json::parse(
+          R"({"team": [{"id": 3, "x": 0, "y": 0}], "ball": {"x": 1, "y": 1, "owner": null}})"),
+      "s");
   EXPECT_EQ(w.ball.owner, sdk::BallOwner::kNone);
   w = WorldFromSituation(Json::parse(R"({"team": [{"id": 3, "x": 0, "y": 0}]})"), "s");
   EXPECT_FALSE(w.ball.known);
@@ -45,14 +51,17 @@ TEST(Situation, OpponentOwnerAndFreeBall) {
 
 TEST(Situation, BadInputIsNamed) {
   auto bad = [](const char* text) { return WorldFromSituation(Json::parse(text), "s.json"); };
-  EXPECT_THROW_MSG(bad(R"({"team": [{"id": 2, "x": 0, "y": 0}], "ball": {"x": 0, "y": 0, "owner": 7}})"), Error,
-                   "^s\\.json: /ball/owner: robot 7 is not in /team$");
-  EXPECT_THROW_MSG(bad(R"({"team": [{"id": 2, "x": 350, "y": 0}]})"), Error,
-                   "^s\\.json: /team/0/x: position \\(350, 0\\) m is outside the field and its border");
-  EXPECT_THROW_MSG(bad(R"({"team": [{"id": 2, "x": 0, "y": 0}, {"id": 2, "x": 1, "y": 0}]})"), Error,
-                   "/team/1/id: robot id 2 appears twice");
-  EXPECT_THROW_MSG(bad(R"({"team": [], "refbox": {"command": "KIKOFF"}})"), Error,
-                   "/refbox/command: unknown RefBox command 'KIKOFF' \\(did you mean 'KICKOFF'\\?\\)");
+  EXPECT_THROW_MSG(
+      bad(R"({"team": [{"id": 2, "x": 0, "y": 0}], "ball": {"x": 0, "y": 0, "owner": 7}})"), Error,
+      "^s\\.json: /ball/owner: robot 7 is not in /team$");
+  EXPECT_THROW_MSG(
+      bad(R"({"team": [{"id": 2, "x": 350, "y": 0}]})"), Error,
+      "^s\\.json: /team/0/x: position \\(350, 0\\) m is outside the field and its border");
+  EXPECT_THROW_MSG(bad(R"({"team": [{"id": 2, "x": 0, "y": 0}, {"id": 2, "x": 1, "y": 0}]})"),
+                   Error, "/team/1/id: robot id 2 appears twice");
+  EXPECT_THROW_MSG(
+      bad(R"({"team": [], "refbox": {"command": "KIKOFF"}})"), Error,
+      "/refbox/command: unknown RefBox command 'KIKOFF' \\(did you mean 'KICKOFF'\\?\\)");
   EXPECT_THROW_MSG(bad(R"({"team": [], "refbox": {"command": "CORNER"}})"), Error,
                    "/refbox/team: the command CORNER needs \"team\": \"ours\" or \"theirs\"");
   EXPECT_THROW_MSG(bad(R"({"team": [{"id": 2, "x": 0, "y": 0, "heading": 1}]})"), Error,
@@ -82,8 +91,9 @@ TEST(Field, DefaultsAreMslAndOverridesStrict) {
   EXPECT_EQ(f.our_goal(), (sdk::Vec2{-11, 0}));
   const Json j = FieldToJson(f);
   EXPECT_DOUBLE_EQ(FieldFromJson(JsonObject(j, "f", "")).penalty_area_width_m, 6.5);
-  EXPECT_THROW_MSG(FieldFromJson(JsonObject(Json::parse(R"({"lenght_m": 20})"), "f.json", "/field")), Error,
-                   "f\\.json: /field/lenght_m: unknown key 'lenght_m' \\(did you mean 'length_m'\\?\\)");
+  EXPECT_THROW_MSG(
+      FieldFromJson(JsonObject(Json::parse(R"({"lenght_m": 20})"), "f.json", "/field")), Error,
+      "f\\.json: /field/lenght_m: unknown key 'lenght_m' \\(did you mean 'length_m'\\?\\)");
 }
 
 }  // namespace

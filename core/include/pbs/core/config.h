@@ -20,9 +20,9 @@ struct StrategyConfig {
   /// Parameter overrides by plugin name ("plugins": {"NAME": {"PARAM": VALUE}}).
   std::map<std::string, std::vector<ParamOverride>> plugin_params;
   sdk::Field field;
-  double cell_m = 0.1;                    ///< heat-map grid resolution
-  double target_tolerance = 1e-3;         ///< cells within this of the map's maximum are "at it"
-  std::string game_tree;                  ///< resolved paths ("" = not configured)
+  double cell_m = 0.1;             ///< heat-map grid resolution
+  double target_tolerance = 1e-3;  ///< cells within this of the map's maximum are "at it"
+  std::string game_tree;           ///< resolved paths ("" = not configured)
   std::string player_tree;
   std::string formations;
   /// Overrides for one plugin (empty when the config has none).

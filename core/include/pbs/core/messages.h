@@ -30,21 +30,21 @@ struct BallDetection {
 
 /// Another robot (teammate or opponent) one robot sees.
 struct SeenRobot {
-  sdk::Vec2 relative;       ///< robot frame, m
+  sdk::Vec2 relative;  ///< robot frame, m
   double confidence = 1;
 };
 
 /// Seed Table 3, plus what the lar-text datagram carries beyond it.
 struct Diagnostics {
-  double battery_pct = 100;        ///< robot battery (12 V pack)
-  double battery24_pct = 100;      ///< 24 V pack
-  double qc1_pct = 100;            ///< comms quality ESP32 <-> PC
-  double qcomni_pct = 100;         ///< comms quality omni camera
-  double capacitor_pct = 0;        ///< kick capacitors charge
-  double compass_deg = 0;          ///< CMPS14 bearing, 0..360
-  double linear_velocity = 0;      ///< 0..100 applied to the motors
-  double angular_velocity = 0;     ///< 0..100
-  double direction_deg = 0;        ///< movement direction, 0..360
+  double battery_pct = 100;     ///< robot battery (12 V pack)
+  double battery24_pct = 100;   ///< 24 V pack
+  double qc1_pct = 100;         ///< comms quality ESP32 <-> PC
+  double qcomni_pct = 100;      ///< comms quality omni camera
+  double capacitor_pct = 0;     ///< kick capacitors charge
+  double compass_deg = 0;       ///< CMPS14 bearing, 0..360
+  double linear_velocity = 0;   ///< 0..100 applied to the motors
+  double angular_velocity = 0;  ///< 0..100
+  double direction_deg = 0;     ///< movement direction, 0..360
   double dribbler_velocity_right = 0;
   double dribbler_velocity_left = 0;
   double dribbler_distance_right_mm = 0;

@@ -25,11 +25,11 @@ struct ParamOverride {
 
 /// What a manifest says of one plugin.
 struct Manifest {
-  std::string file;         ///< the manifest's path ("" for statically linked built-ins)
-  std::string name;         ///< unique among all plugins found
+  std::string file;  ///< the manifest's path ("" for statically linked built-ins)
+  std::string name;  ///< unique among all plugins found
   sdk::PluginKind kind = sdk::PluginKind::kBaseMap;
   std::string version;
-  std::string library;      ///< resolved path of the library ("" when static)
+  std::string library;  ///< resolved path of the library ("" when static)
   std::string description;
   std::vector<ParamOverride> parameters;
 };
@@ -38,10 +38,10 @@ struct Manifest {
 struct PluginInfo {
   Manifest manifest;
   bool loaded = false;
-  std::string implementation;          ///< the name its library registered
+  std::string implementation;  ///< the name its library registered
   std::uint32_t abi_major = 0, abi_minor = 0;
-  std::vector<sdk::ParamDecl> decls;   ///< declared in code
-  sdk::Params defaults;                ///< code defaults with the manifest's overrides applied
+  std::vector<sdk::ParamDecl> decls;  ///< declared in code
+  sdk::Params defaults;               ///< code defaults with the manifest's overrides applied
 };
 
 /// Where manifests are looked for, in order: the build's plugin folder, the install folder

@@ -66,7 +66,6 @@ const char* GitCommit();
 /// "pbs-YYYYMMDD-HHMMSS.pbslog" for the local time `unix_s`.
 std::string LogFileName(double unix_s);
 
-
 struct RecorderOptions {
   /// The log file to create. When empty, a new file LogFileName(now) in `folder`.
   std::string path{};

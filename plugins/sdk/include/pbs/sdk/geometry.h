@@ -22,7 +22,9 @@ struct Vec2 {
   double SquaredNorm() const { return x * x + y * y; }
 };
 
-inline double Distance(Vec2 a, Vec2 b) { return (a - b).Norm(); }
+inline double Distance(Vec2 a, Vec2 b) {
+  return (a - b).Norm();
+}
 
 /// Rotates v by angle_rad counter-clockwise.
 inline Vec2 Rotate(Vec2 v, double angle_rad) {
@@ -48,10 +50,10 @@ struct Pose {
 
 /// Field geometry (MSL defaults). Every length in metres; areas are measured from the goal line.
 struct Field {
-  double length_m = 22.0;               ///< goal line to goal line
-  double width_m = 14.0;                ///< side line to side line
-  double border_m = 1.0;                ///< floor outside the lines, inside the walls
-  double goal_width_m = 2.0;            ///< inner width of the goal mouth
+  double length_m = 22.0;     ///< goal line to goal line
+  double width_m = 14.0;      ///< side line to side line
+  double border_m = 1.0;      ///< floor outside the lines, inside the walls
+  double goal_width_m = 2.0;  ///< inner width of the goal mouth
   double goal_depth_m = 0.6;
   double penalty_area_length_m = 2.25;  ///< depth from the goal line
   double penalty_area_width_m = 6.5;
@@ -68,7 +70,9 @@ struct Field {
   /// Centre of the goal we defend (negative x).
   Vec2 our_goal() const { return {-half_length(), 0}; }
   /// True inside the field lines (the lines belong to the field).
-  bool Inside(Vec2 p) const { return std::abs(p.x) <= half_length() && std::abs(p.y) <= half_width(); }
+  bool Inside(Vec2 p) const {
+    return std::abs(p.x) <= half_length() && std::abs(p.y) <= half_width();
+  }
   /// True inside the field plus its border.
   bool InsideArena(Vec2 p) const {
     return std::abs(p.x) <= half_length() + border_m && std::abs(p.y) <= half_width() + border_m;

@@ -38,11 +38,16 @@ enum class PluginKind : std::uint8_t { kBaseMap, kFormula, kCondition, kSkill, k
 /// The manifest spelling of a kind: "base_map", "formula", "condition", "skill", "backend".
 inline const char* ToString(PluginKind kind) {
   switch (kind) {
-    case PluginKind::kBaseMap: return "base_map";
-    case PluginKind::kFormula: return "formula";
-    case PluginKind::kCondition: return "condition";
-    case PluginKind::kSkill: return "skill";
-    case PluginKind::kBackend: return "backend";
+    case PluginKind::kBaseMap:
+      return "base_map";
+    case PluginKind::kFormula:
+      return "formula";
+    case PluginKind::kCondition:
+      return "condition";
+    case PluginKind::kSkill:
+      return "skill";
+    case PluginKind::kBackend:
+      return "backend";
   }
   return "unknown";
 }
@@ -53,16 +58,19 @@ enum class ParamType : std::uint8_t { kNumber, kInteger, kBoolean };
 
 inline const char* ToString(ParamType type) {
   switch (type) {
-    case ParamType::kNumber: return "number";
-    case ParamType::kInteger: return "integer";
-    case ParamType::kBoolean: return "boolean";
+    case ParamType::kNumber:
+      return "number";
+    case ParamType::kInteger:
+      return "integer";
+    case ParamType::kBoolean:
+      return "boolean";
   }
   return "unknown";
 }
 
 /// One declared parameter: the code is the source of truth, JSON only overrides the default.
 struct ParamDecl {
-  std::string name;         ///< snake_case with a unit suffix where one applies: `radius_m`
+  std::string name;  ///< snake_case with a unit suffix where one applies: `radius_m`
   ParamType type = ParamType::kNumber;
   double default_value = 0;
   double min = 0;
@@ -74,17 +82,16 @@ struct ParamDecl {
 /// Shorthand for declaring a number parameter.
 inline ParamDecl Number(std::string name, double def, double min, double max, std::string unit,
                         std::string description) {
-  return {std::move(name), ParamType::kNumber, def, min, max, std::move(unit),
-          std::move(description)};
+  return {std::move(name), ParamType::kNumber,    def, min, max,
+          std::move(unit), std::move(description)};
 }
 inline ParamDecl Integer(std::string name, double def, double min, double max, std::string unit,
                          std::string description) {
-  return {std::move(name), ParamType::kInteger, def, min, max, std::move(unit),
-          std::move(description)};
+  return {std::move(name), ParamType::kInteger,   def, min, max,
+          std::move(unit), std::move(description)};
 }
 inline ParamDecl Boolean(std::string name, bool def, std::string description) {
-  return {std::move(name), ParamType::kBoolean, def ? 1.0 : 0.0, 0, 1, "1",
-          std::move(description)};
+  return {std::move(name), ParamType::kBoolean, def ? 1.0 : 0.0, 0, 1, "1", std::move(description)};
 }
 
 /// The resolved values of a plugin's parameters, in declaration order (code default, then the
@@ -150,30 +157,32 @@ inline std::vector<const PluginEntry*>& StaticPluginEntries() {
 #define PBS_DETAIL_CAT2(a, b) a##b
 #define PBS_DETAIL_CAT(a, b) PBS_DETAIL_CAT2(a, b)
 
-#define PBS_DETAIL_ENTRY_BODY(Class, name)                                            \
-  static const ::pbs::sdk::PluginEntry entry{                                         \
-      PBS_SDK_ABI_MAJOR, PBS_SDK_ABI_MINOR, name, Class::kKind,                       \
-      []() -> ::pbs::sdk::Plugin* { return new Class(); },                            \
-      [](::pbs::sdk::Plugin* p) { delete static_cast<Class*>(p); }};                  \
+#define PBS_DETAIL_ENTRY_BODY(Class, name)                           \
+  static const ::pbs::sdk::PluginEntry entry{                        \
+      PBS_SDK_ABI_MAJOR,                                             \
+      PBS_SDK_ABI_MINOR,                                             \
+      name,                                                          \
+      Class::kKind,                                                  \
+      []() -> ::pbs::sdk::Plugin* { return new Class(); },           \
+      [](::pbs::sdk::Plugin* p) { delete static_cast<Class*>(p); }}; \
   return &entry;
 
 #if defined(PBS_PLUGIN_STATIC)
 /// Registers `Class` as the plugin of this library. Built with PBS_PLUGIN_STATIC (unit tests
 /// link built-ins statically) it adds the entry to StaticPluginEntries() instead of exporting it.
-#define PBS_REGISTER_PLUGIN(Class, name)                                               \
-  namespace {                                                                         \
-  const ::pbs::sdk::PluginEntry* PBS_DETAIL_CAT(pbs_static_entry_, __LINE__)() {       \
-    PBS_DETAIL_ENTRY_BODY(Class, name)                                                \
-  }                                                                                   \
-  [[maybe_unused]] const bool PBS_DETAIL_CAT(pbs_static_registered_, __LINE__) =       \
-      (::pbs::sdk::StaticPluginEntries().push_back(                                   \
-           PBS_DETAIL_CAT(pbs_static_entry_, __LINE__)()),                             \
-       true);                                                                         \
+#define PBS_REGISTER_PLUGIN(Class, name)                                                           \
+  namespace {                                                                                      \
+  const ::pbs::sdk::PluginEntry* PBS_DETAIL_CAT(pbs_static_entry_, __LINE__)() {                   \
+    PBS_DETAIL_ENTRY_BODY(Class, name)                                                             \
+  }                                                                                                \
+  [[maybe_unused]] const bool PBS_DETAIL_CAT(pbs_static_registered_, __LINE__) =                   \
+      (::pbs::sdk::StaticPluginEntries().push_back(PBS_DETAIL_CAT(pbs_static_entry_, __LINE__)()), \
+       true);                                                                                      \
   }
 #else
-#define PBS_REGISTER_PLUGIN(Class, name)                                                       \
-  extern "C" __attribute__((visibility("default"))) const ::pbs::sdk::PluginEntry*             \
-  pbs_plugin_entry_v1() {                                                                      \
-    PBS_DETAIL_ENTRY_BODY(Class, name)                                                         \
+#define PBS_REGISTER_PLUGIN(Class, name)                                           \
+  extern "C" __attribute__((visibility("default"))) const ::pbs::sdk::PluginEntry* \
+  pbs_plugin_entry_v1() {                                                          \
+    PBS_DETAIL_ENTRY_BODY(Class, name)                                             \
   }
 #endif

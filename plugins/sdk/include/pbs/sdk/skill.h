@@ -30,8 +30,14 @@ namespace pbs::sdk {
 
 /// Skill ids of seed Table 4.
 enum SkillId : int {
-  kSkillStop = 0, kSkillMove = 1, kSkillAttack = 2, kSkillKick = 3, kSkillReceive = 4,
-  kSkillCover = 5, kSkillDefend = 6, kSkillControl = 7,
+  kSkillStop = 0,
+  kSkillMove = 1,
+  kSkillAttack = 2,
+  kSkillKick = 3,
+  kSkillReceive = 4,
+  kSkillCover = 5,
+  kSkillDefend = 6,
+  kSkillControl = 7,
 };
 
 /// What the base station sends one robot: a skill id and seven arguments (metres, radians and
@@ -47,11 +53,11 @@ struct SkillContext {
   const World* world = nullptr;
   const Field* field = nullptr;
   const PlaySummary* play = nullptr;
-  int robot_index = -1;       ///< into world->team
-  Vec2 target;                ///< the heat map's target for this robot
+  int robot_index = -1;  ///< into world->team
+  Vec2 target;           ///< the heat map's target for this robot
   bool has_target = false;
-  bool slow_approach = false; ///< first Attack of our set piece (seed 7.11)
-  bool has_cover = false;     ///< Cover: the opponent this robot covers and the point behind it
+  bool slow_approach = false;  ///< first Attack of our set piece (seed 7.11)
+  bool has_cover = false;      ///< Cover: the opponent this robot covers and the point behind it
   Vec2 cover_a;
   Vec2 cover_b;
   double aggressiveness = 0.5;
@@ -65,7 +71,7 @@ struct RobotView {
   Vec2 velocity;
   double time_s = 0;
   bool sees_ball = false;
-  Vec2 ball;                 ///< own detection when sees_ball
+  Vec2 ball;  ///< own detection when sees_ball
   Vec2 ball_velocity;
   bool holds_ball = false;
   std::span<const Vec2> obstacles;  ///< teammates and opponents it sees

@@ -15,16 +15,16 @@ enum class BallOwner : std::uint8_t { kNone, kOurs, kOpponent };
 
 struct Ball {
   Vec2 position;
-  Vec2 velocity;           ///< m/s
-  double z_m = 0;          ///< height of the ball's centre above the floor minus its radius
-  double confidence = 1;   ///< 0..1, fused
-  bool known = true;       ///< false when no robot has seen it recently
+  Vec2 velocity;          ///< m/s
+  double z_m = 0;         ///< height of the ball's centre above the floor minus its radius
+  double confidence = 1;  ///< 0..1, fused
+  bool known = true;      ///< false when no robot has seen it recently
   BallOwner owner = BallOwner::kNone;
-  int owner_id = -1;       ///< our robot's id when owner == kOurs
+  int owner_id = -1;  ///< our robot's id when owner == kOurs
 };
 
 struct TeamRobot {
-  int id = 0;              ///< shirt number, 1 is the goalkeeper by convention
+  int id = 0;  ///< shirt number, 1 is the goalkeeper by convention
   Pose pose;
   Vec2 velocity;
   bool goalkeeper = false;
@@ -39,10 +39,37 @@ struct Opponent {
 
 /// Every command of the RefBox protocol (version 2.x).
 enum class RefboxCommand : std::uint8_t {
-  kStart, kStop, kDropBall, kPark, kFirstHalf, kSecondHalf, kFirstHalfOvertime,
-  kSecondHalfOvertime, kHalfTime, kEndGame, kGameOver, kReset, kWelcome, kKickoff, kFreekick,
-  kGoalkick, kThrowin, kCorner, kPenalty, kGoal, kSubgoal, kRepair, kRepairEnd, kYellowCard,
-  kDoubleYellow, kRedCard, kSubstitution, kIsAlive, kEndPart, kTestmodeOn, kTestmodeOff,
+  kStart,
+  kStop,
+  kDropBall,
+  kPark,
+  kFirstHalf,
+  kSecondHalf,
+  kFirstHalfOvertime,
+  kSecondHalfOvertime,
+  kHalfTime,
+  kEndGame,
+  kGameOver,
+  kReset,
+  kWelcome,
+  kKickoff,
+  kFreekick,
+  kGoalkick,
+  kThrowin,
+  kCorner,
+  kPenalty,
+  kGoal,
+  kSubgoal,
+  kRepair,
+  kRepairEnd,
+  kYellowCard,
+  kDoubleYellow,
+  kRedCard,
+  kSubstitution,
+  kIsAlive,
+  kEndPart,
+  kTestmodeOn,
+  kTestmodeOff,
 };
 
 /// Which team a RefBox command is about.
