@@ -1,15 +1,21 @@
 // `pbs replay LOG`: plays a match log back without a window and prints the recorded decisions,
-// one JSON line per tick. Re-running the strategy on the recorded inputs (--config) goes through
-// RerunTicks() (pbs/core/replay.h) once the strategy tick is in the build.
+// one JSON line per tick. With --config it re-runs the strategy on the recorded inputs
+// (RerunTicks() with pbs::StationRerun) and reports the ticks that decide otherwise.
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <map>
 
 #include "commands.h"
 #include "pbs/core/cli.h"
+#include "pbs/core/config.h"
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
+#include "pbs/core/plugin_host.h"
 #include "pbs/core/recorder.h"
 #include "pbs/core/replay.h"
+#include "pbs/core/station.h"
+#include "pbs/core/strategy.h"
 
 namespace pbs::app {
 
@@ -30,6 +36,89 @@ std::string Hex(const std::string& bytes) {
   return out;
 }
 
+// --config: the strategy re-run on the recorded inputs, and where it decides otherwise.
+int Rerun(LogReader& reader, const ReplayOptions& options, const ArgParser& p) {
+  const StrategyConfig config = LoadStrategyConfig(p.Value("--config"));
+  PluginHost host;
+  PreparePluginHost(host, config);
+  Strategy strategy(config, host);
+  LogHeader header = reader.header();
+  if (p.Has("--network")) {
+    std::ifstream in(p.Value("--network"), std::ios::binary);
+    if (!in) throw Error(p.Value("--network") + ": cannot read the network config");
+    header.network_config_path = p.Value("--network");
+    header.network_config_text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  StationRerun rerun(header, strategy);
+  const bool json = p.Has("--json");
+  std::uint64_t leaf_changes = 0, play_changes = 0;
+  std::map<int, std::uint64_t> robot_ticks;
+  std::map<std::string, std::uint64_t> field_changes;
+  const RerunSummary s = RerunTicks(
+      reader, options, [&](const RecordedTick& in) { return rerun.Tick(in); },
+      [&](const RecordedTick& in, const std::string& decision, bool same) {
+        if (same) return;
+        const DecisionDiff diff = DiffDecisions(in.recorded_decision, decision);
+        leaf_changes += diff.game_leaf_changed;
+        play_changes += diff.play_changed;
+        for (const auto& r : diff.robots) {
+          ++robot_ticks[r.id];
+          for (const auto& f : r.changed) ++field_changes[f];
+        }
+        for (const auto& k : diff.other_keys) ++field_changes[k];
+        if (json) {
+          Json line{{"tick", in.index}, {"time_s", in.time_s}, {"diff", DiffToJson(diff)}};
+          std::cout << line.dump(-1, ' ', false, Json::error_handler_t::replace) << "\n";
+          return;
+        }
+        std::cout << "tick " << in.index << " at " << in.time_s << " s:";
+        if (diff.game_leaf_changed)
+          std::cout << " game leaf " << diff.game_leaf_recorded << " -> " << diff.game_leaf_fresh
+                    << ";";
+        if (diff.play_changed) std::cout << " play changed;";
+        for (const auto& r : diff.robots) {
+          std::cout << " robot " << r.id << ":";
+          for (const auto& f : r.changed) {
+            std::cout << " " << f;
+            if (f == "skill")
+              std::cout << " " << r.recorded.value("skill", std::string("-")) << " -> "
+                        << r.fresh.value("skill", std::string("-"));
+          }
+          std::cout << ";";
+        }
+        for (const auto& k : diff.other_keys) std::cout << " " << k << " changed;";
+        std::cout << "\n";
+      });
+  Json robots = Json::object();
+  for (const auto& [id, n] : robot_ticks) robots[std::to_string(id)] = n;
+  Json fields = Json::object();
+  for (const auto& [f, n] : field_changes) fields[f] = n;
+  Json summary{{"ticks", s.same + s.different},
+               {"same", s.same},
+               {"different", s.different},
+               {"game_leaf_changed", leaf_changes},
+               {"play_changed", play_changes},
+               {"robots_changed_ticks", robots},
+               {"changes", fields},
+               {"config", config.file},
+               {"recorded_config", header.strategy_config_path}};
+  if (!s.replay.tail_problem.empty()) summary["tail_problem"] = s.replay.tail_problem;
+  if (json) {
+    std::cout << Json{{"summary", summary}}.dump() << "\n";
+  } else {
+    std::cout << s.different << " of " << s.same + s.different
+              << " ticks decide otherwise (game leaf changed in " << leaf_changes << ", play in "
+              << play_changes << ")\n";
+    for (const auto& [id, n] : robot_ticks)
+      std::cout << "  robot " << id << ": " << n << " ticks changed\n";
+  }
+  if (!s.replay.tail_problem.empty())
+    std::cerr << "pbs replay: " << reader.path()
+              << ": the log ends early: " << s.replay.tail_problem << "; " << s.replay.ignored_bytes
+              << " bytes ignored\n";
+  return 0;
+}
+
 }  // namespace
 
 int RunReplay(const Args& args) {
@@ -46,10 +135,6 @@ int RunReplay(const Args& args) {
       .Switch("--json", "print JSON for machines (the output is JSON lines either way)")
       .Positionals(1, 1);
   if (!p.Parse(args)) return 0;
-  if (p.Has("--config"))
-    throw Error(
-        "re-running the strategy on a log needs the strategy tick, which is not in this "
-        "build yet (see docs/roadmap.md)");
   ReplayOptions options;
   options.speed = p.Number("--speed", 0);
   options.from_s = p.Number("--from", 0);
@@ -58,6 +143,7 @@ int RunReplay(const Args& args) {
   if (options.to_s < options.from_s) throw UsageError("pbs replay: --to is before --from");
   const std::string path = p.positionals()[0];
   LogReader reader(path);
+  if (p.Has("--config")) return Rerun(reader, options, p);
   const bool all = p.Has("--records");
   std::uint64_t bad = 0;
   const ReplaySummary summary = Replay(reader, options, [&](const LogRecord& r) {

@@ -1,14 +1,108 @@
+// `pbs station`: the base station without a window. Loads the network config and the strategy
+// config, connects to the RefBox, runs the strategy tick at the robots' rate on what they report,
+// sends their commands, records the match and prints the link state once a second. The loop
+// itself is pbs::Station (pbs/core/station.h), which the GUI wraps too.
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
 #include "commands.h"
 #include "pbs/core/cli.h"
+#include "pbs/core/config.h"
 #include "pbs/core/error.h"
+#include "pbs/core/link/network_config.h"
+#include "pbs/core/link/transport.h"
+#include "pbs/core/plugin_host.h"
+#include "pbs/core/refbox/client.h"
+#include "pbs/core/station.h"
+#include "pbs/core/strategy.h"
 
 namespace pbs::app {
 
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void OnStopSignal(int) {
+  g_stop.store(true);
+}
+
+}  // namespace
+
 int RunStation(const Args& args) {
-  ArgParser p("pbs station", "The base station loop without a window: loads the network config, connects to the RefBox, runs the strategy tick on what the robots report and sends their commands.", "[--network FILE] [--config FILE] [--refbox HOST:PORT] [--log FILE] [--json]");
-  p.Option("--config", "FILE", "strategy config").Option("--network", "FILE", "network config").Switch("--json", "print JSON for machines").Positionals(0, 1);
+  ArgParser p("pbs station",
+              "The base station loop without a window: loads the network config, connects to the "
+              "RefBox, runs the strategy tick on what the robots report, sends their commands and "
+              "records the match. Stops on Ctrl-C (SIGINT) or SIGTERM, flushing the log.",
+              "[--network FILE] [--config FILE] [--refbox HOST:PORT | --no-refbox] [--rate HZ] "
+              "[--log FILE | --log-dir DIR | --no-log] [--duration S] [--json]");
+  p.Option("--config", "FILE", "strategy config (default: the shipped config/strategy.json)")
+      .Option("--network", "FILE",
+              "network config (default: config/network/loopback.json of the share folder)")
+      .Option("--refbox", "HOST:PORT", "the RefBox (default: the network config's)")
+      .Switch("--no-refbox", "run without a RefBox (play goes on as after START)")
+      .Option("--rate", "HZ", "ticks per second (default 25, the robots' rate)")
+      .Option("--log", "FILE", "record the match into FILE")
+      .Option("--log-dir", "DIR", "record into a new dated file in DIR (default: .)")
+      .Switch("--no-log", "do not record")
+      .Option("--duration", "S", "stop by itself after S seconds")
+      .Switch("--loopback-only", "refuse to send anything outside 127.0.0.0/8 (tests)")
+      .Switch("--json", "print the status as one JSON object per line")
+      .Positionals(0, 0);
   if (!p.Parse(args)) return 0;
-  throw Error("this build of pbs does not include the robot link yet (see docs/roadmap.md)");
+  if (p.Has("--refbox") && p.Has("--no-refbox"))
+    throw UsageError("pbs station: --refbox and --no-refbox exclude each other");
+  if (p.Has("--no-log") && (p.Has("--log") || p.Has("--log-dir")))
+    throw UsageError("pbs station: --no-log excludes --log and --log-dir");
+  const double duration_s = p.Number("--duration", 0);
+  if (duration_s < 0) throw UsageError("pbs station: --duration expects seconds >= 0");
+
+  const std::string network_path =
+      p.Has("--network") ? p.Value("--network") : link::DefaultNetworkConfigPath();
+  const link::NetworkConfig network = link::LoadNetworkConfig(network_path);
+  const std::string config_path = p.Value("--config");
+  const StrategyConfig config = LoadStrategyConfigOrDefault(config_path);
+  PluginHost host;
+  PreparePluginHost(host, config);
+  Strategy strategy(config, host);
+
+  StationOptions options;
+  options.rate_hz = p.Number("--rate", 25);
+  options.use_refbox = !p.Has("--no-refbox");
+  if (p.Has("--refbox")) {
+    refbox::ClientOptions co;
+    refbox::ParseRefboxAddress(p.Value("--refbox"), &co);
+    options.refbox_host = co.host;
+    options.refbox_port = co.port;
+  }
+  options.record = !p.Has("--no-log");
+  options.log_path = p.Value("--log");
+  options.log_folder = p.Value("--log-dir", ".");
+  options.strategy_config_path = config.file;
+  options.network_config_path = network_path;
+
+  link::UdpNetwork udp(p.Has("--loopback-only"));
+  Station station(options, network, strategy, udp);
+  const bool json = p.Has("--json");
+  if (!json)
+    std::cout << "pbs station: " << network.robots.size() << " robots, codec " << network.codec
+              << ", network " << network_path << ", " << options.rate_hz << " Hz"
+              << (station.recorder() ? ", log " + station.recorder()->path() : ", no log")
+              << std::endl;
+
+  g_stop.store(false);
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
+  station.Run([] { return !g_stop.load(); }, duration_s,
+              [&](const StationStatus& s) {
+                if (json)
+                  std::cout << StatusToJson(s).dump() << std::endl;
+                else
+                  std::cout << FormatStatus(s) << std::flush;
+              });
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  return 0;
 }
 
 }  // namespace pbs::app

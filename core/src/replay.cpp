@@ -67,8 +67,8 @@ ReplaySummary Replay(LogReader& reader, const ReplayOptions& options,
 }
 
 ReplaySummary ForEachTickInput(LogReader& reader, const ReplayOptions& options,
-                               const std::function<void(const TickInput&)>& on_tick) {
-  TickInput tick;
+                               const std::function<void(const RecordedTick&)>& on_tick) {
+  RecordedTick tick;
   std::uint64_t index = 0;
   ReplaySummary summary = Replay(reader, options, [&](const LogRecord& r) {
     switch (r.type) {
@@ -83,7 +83,7 @@ ReplaySummary ForEachTickInput(LogReader& reader, const ReplayOptions& options,
         tick.time_s = r.time_s;
         tick.recorded_decision = r.payload;
         on_tick(tick);
-        tick = TickInput{};
+        tick = RecordedTick{};
         break;
       default:
         break;
@@ -95,13 +95,16 @@ ReplaySummary ForEachTickInput(LogReader& reader, const ReplayOptions& options,
 
 RerunSummary RerunTicks(
     LogReader& reader, const ReplayOptions& options, const TickFunction& tick,
-    const std::function<void(const TickInput&, const std::string&, bool)>& on_result) {
+    const std::function<void(const RecordedTick&, const std::string&, bool)>& on_result) {
   RerunSummary summary;
-  summary.replay = ForEachTickInput(reader, options, [&](const TickInput& input) {
+  summary.replay = ForEachTickInput(reader, options, [&](const RecordedTick& input) {
     const std::string decision = tick(input);
     // nlohmann::json (sorted keys), not the ordered Json: key order must not count.
-    const auto recorded = nlohmann::json::parse(input.recorded_decision, nullptr, false);
-    const auto fresh = nlohmann::json::parse(decision, nullptr, false);
+    auto recorded = nlohmann::json::parse(input.recorded_decision, nullptr, false);
+    auto fresh = nlohmann::json::parse(decision, nullptr, false);
+    // Stage timings differ from run to run by nature; they are not part of what was decided.
+    for (auto* j : {&recorded, &fresh})
+      if (j->is_object()) j->erase("timing_us");
     const bool same = (recorded.is_discarded() || fresh.is_discarded())
                           ? decision == input.recorded_decision
                           : recorded == fresh;

@@ -184,8 +184,8 @@ TEST(Replay, PlaysRecordsInOrderWithTheirTimes) {
   EXPECT_EQ(s.skipped, 3u);
 
   // Tick inputs: what came in since the last decision, and the decision.
-  std::vector<TickInput> ticks;
-  s = ForEachTickInput(reader, ReplayOptions{}, [&](const TickInput& t) { ticks.push_back(t); });
+  std::vector<RecordedTick> ticks;
+  s = ForEachTickInput(reader, ReplayOptions{}, [&](const RecordedTick& t) { ticks.push_back(t); });
   ASSERT_EQ(ticks.size(), 2u);
   EXPECT_EQ(s.ticks, 2u);
   EXPECT_EQ(ticks[0].index, 0u);
@@ -212,17 +212,17 @@ TEST(Replay, RerunFeedsEachTickAndComparesItsDecision) {
   std::vector<bool> results;
   const RerunSummary s = RerunTicks(
       reader, {},
-      [](const TickInput& in) {
+      [](const RecordedTick& in) {
         const std::string k = in.packets.at(0).payload;
         return std::string("{\"k\":") + k + ",\"skill\":\"" + (k == "2" ? "Kick" : "Move") + "\"}";
       },
-      [&](const TickInput&, const std::string&, bool same) { results.push_back(same); });
+      [&](const RecordedTick&, const std::string&, bool same) { results.push_back(same); });
   EXPECT_EQ(s.same, 3u);
   EXPECT_EQ(s.different, 1u);
   EXPECT_EQ(results, (std::vector<bool>{true, true, false, true}));
 }
 
-TEST(PbsReplay, PrintsOneDecisionLinePerTickAndSaysWhatARerunNeeds) {
+TEST(PbsReplay, PrintsOneDecisionLinePerTickAndNeedsAReadableConfigToRerun) {
   const std::string path = Fresh("cli_replay.pbslog");
   {
     Recorder rec({.path = path}, {});
@@ -246,9 +246,7 @@ TEST(PbsReplay, PrintsOneDecisionLinePerTickAndSaysWhatARerunNeeds) {
       ::testing::HasSubstr(
           R"({"time_s":0.06,"type":"packet","direction":"in","channel":"game","robot":2,"bytes_hex":"0001"})"));
   EXPECT_EQ(RunPbs("replay " + path + " --config x.json", &out, &err), 2);
-  EXPECT_EQ(err,
-            "pbs replay: re-running the strategy on a log needs the strategy tick, which is not in "
-            "this build yet (see docs/roadmap.md)\n");
+  EXPECT_THAT(err, ::testing::StartsWith("pbs replay: x.json"));
 
   // A log cut short by a crash replays up to its last whole record and says so.
   std::ifstream in(path, std::ios::binary);

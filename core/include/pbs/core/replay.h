@@ -39,7 +39,7 @@ ReplaySummary Replay(LogReader& reader, const ReplayOptions& options,
 
 /// What one strategy tick saw: every packet and RefBox message recorded since the previous
 /// decision, and the decision the recorded tick made.
-struct TickInput {
+struct RecordedTick {
   std::uint64_t index = 0;         ///< 0, 1, 2, ... in the log
   double time_s = 0;               ///< the decision record's time
   std::vector<LogRecord> packets;  ///< robot-link packets, both directions, in order
@@ -52,12 +52,12 @@ struct TickInput {
 /// events) re-runs the match; comparing its decision with recorded_decision shows what another
 /// config changes. Records after the last decision are not a tick and are not handed over.
 ReplaySummary ForEachTickInput(LogReader& reader, const ReplayOptions& options,
-                               const std::function<void(const TickInput&)>& on_tick);
+                               const std::function<void(const RecordedTick&)>& on_tick);
 
 /// The strategy tick as a re-run sees it: the inputs of one recorded tick in, the JSON text of
 /// the decision it makes out. The strategy tick provides one (with its own config and state);
 /// `pbs replay --config` is wired to it once the tick is in the build.
-using TickFunction = std::function<std::string(const TickInput& input)>;
+using TickFunction = std::function<std::string(const RecordedTick& input)>;
 
 struct RerunSummary {
   ReplaySummary replay;
@@ -66,18 +66,18 @@ struct RerunSummary {
 };
 
 /// Re-runs a log: every tick's inputs go to `tick`, and its decision is compared with the
-/// recorded one (as JSON values when both parse, so key order and spacing do not count; as
-/// text otherwise). `on_result` (optional) sees each tick with the new decision and whether it
-/// is the same.
+/// recorded one (as JSON values when both parse, so key order and spacing do not count, and
+/// without the top-level "timing_us", which no two runs share; as text otherwise). `on_result`
+/// (optional) sees each tick with the new decision and whether it is the same.
 ///
 /// @code
 ///   LogReader reader("match.pbslog");
-///   RerunSummary s = RerunTicks(reader, {}, [&](const TickInput& in) { return MyTick(in); });
+///   RerunSummary s = RerunTicks(reader, {}, [&](const RecordedTick& in) { return MyTick(in); });
 ///   std::cout << s.different << " of " << s.same + s.different << " ticks decide otherwise\n";
 /// @endcode
 RerunSummary RerunTicks(
     LogReader& reader, const ReplayOptions& options, const TickFunction& tick,
-    const std::function<void(const TickInput& input, const std::string& decision, bool same)>&
+    const std::function<void(const RecordedTick& input, const std::string& decision, bool same)>&
         on_result = nullptr);
 
 }  // namespace pbs

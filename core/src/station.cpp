@@ -1,0 +1,455 @@
+#include "pbs/core/station.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <iomanip>
+#include <sstream>
+#include <thread>
+
+#include "pbs/core/error.h"
+#include "pbs/core/link/transport.h"
+#include "pbs/core/refbox/client.h"
+#include "pbs/core/refbox/protocol.h"
+#include "pbs/core/refbox/world_state.h"
+#include "pbs/core/world_json.h"
+
+namespace pbs {
+
+namespace {
+
+double SteadyNowS() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+LogChannel ToLogChannel(link::PacketEvent::Channel c) {
+  return c == link::PacketEvent::Channel::kDebug ? LogChannel::kDebug : LogChannel::kGame;
+}
+
+// What the RefBox is told about our robots: where each is going and the skill it runs.
+refbox::WorldStateInput WorldStateFrom(const Decision& d) {
+  refbox::WorldStateInput in;
+  in.world = d.world;
+  in.intention = d.game_leaf;
+  for (const RobotDecision& r : d.robots) {
+    refbox::RobotIntent intent;
+    intent.id = r.id;
+    for (const sdk::TeamRobot& t : d.world.team)
+      if (t.id == r.id) intent.target = t.pose;
+    if (r.has_target) {
+      intent.target.x = r.target.x;
+      intent.target.y = r.target.y;
+    }
+    intent.intention = r.skill;
+    in.robots.push_back(intent);
+  }
+  return in;
+}
+
+}  // namespace
+
+std::vector<RefboxInput> ToRefboxInputs(const std::vector<refbox::RefboxEvent>& events) {
+  std::vector<RefboxInput> out;
+  out.reserve(events.size());
+  for (const refbox::RefboxEvent& e : events)
+    out.push_back(RefboxInput{e.command, e.team, e.robot_id.value_or(-1)});
+  return out;
+}
+
+std::string TeamAddressFor(std::uint32_t base_station) {
+  const std::string team = refbox::TeamAddressForPeer(link::FormatIpv4(base_station));
+  return team.empty() ? std::string(refbox::kLoopbackTeam) : team;
+}
+
+Station::Station(StationOptions options, link::NetworkConfig network_config, Strategy& strategy,
+                 link::Network& network)
+    : options_(std::move(options)),
+      network_config_(std::move(network_config)),
+      strategy_(strategy),
+      start_steady_s_(SteadyNowS()) {
+  if (!(options_.rate_hz > 0) || options_.rate_hz > 1000)
+    throw Error("the station's rate must be in (0, 1000] Hz, got " +
+                std::to_string(options_.rate_hz));
+  if (options_.record) {
+    RecorderOptions ro;
+    ro.path = options_.log_path;
+    ro.folder = options_.log_folder;
+    recorder_ = std::make_unique<Recorder>(
+        ro,
+        MakeLogHeader(options_.strategy_config_path, options_.network_config_path, "pbs station"));
+  }
+  link_ = std::make_unique<link::RobotLink>(network_config_, network, [this] { return Now(); });
+  if (recorder_) {
+    Recorder* rec = recorder_.get();
+    link_->SetPacketTap([rec](const link::PacketEvent& e) {
+      rec->Packet(e.outgoing ? LogDirection::kOut : LogDirection::kIn, ToLogChannel(e.channel),
+                  e.robot_id,
+                  std::string_view(reinterpret_cast<const char*>(e.bytes.data()), e.bytes.size()),
+                  e.time_s);
+    });
+  }
+  if (options_.use_refbox) {
+    refbox::ClientOptions co;
+    co.host = options_.refbox_host.empty() ? link::FormatIpv4(network_config_.refbox)
+                                           : options_.refbox_host;
+    co.port = options_.refbox_port != 0 ? options_.refbox_port : network_config_.refbox_port;
+    co.team_address = TeamAddressFor(network_config_.base_station);
+    if (recorder_) {
+      Recorder* rec = recorder_.get();
+      co.on_traffic = [rec, this](bool incoming, std::string_view text) {
+        rec->Refbox(incoming ? LogDirection::kIn : LogDirection::kOut, text, Now());
+      };
+    }
+    client_ = std::make_unique<refbox::Client>(co);
+    client_->Start();
+  }
+}
+
+Station::~Station() {
+  // The client's thread writes RefBox traffic into the log: stop it before the log closes.
+  if (client_) client_->Stop();
+  client_.reset();
+  if (recorder_) recorder_->Flush();
+}
+
+double Station::Now() const {
+  return SteadyNowS() - start_steady_s_;
+}
+
+const Decision& Station::Step() {
+  const double start_s = Now();
+  TickInput input;
+  input.time_s = start_s;
+  reports_.clear();
+  link_->Poll(reports_);
+  input.reports = reports_;
+  std::size_t events = 0;
+  if (client_) {
+    const std::vector<refbox::RefboxEvent> taken = client_->TakeEvents();
+    events = taken.size();
+    input.refbox = ToRefboxInputs(taken);
+  }
+  const Decision& d = strategy_.Tick(input);
+  for (const RobotCommand& c : strategy_.Commands())
+    if (network_config_.Find(c.robot_id)) link_->Send(c);
+  if (client_) client_->SetWorldState(WorldStateFrom(d));
+  if (recorder_) {
+    Json j = DecisionToJson(d, strategy_);
+    j[kRefboxEventsKey] = events;
+    recorder_->Decision(j.dump(-1, ' ', false, Json::error_handler_t::replace), Now());
+  }
+  ++ticks_;
+  ++period_ticks_;
+  refbox_events_ += events;
+  const double loop_us = (Now() - start_s) * 1e6;
+  tick_sum_us_ += d.timing.total;
+  tick_max_us_ = std::max(tick_max_us_, d.timing.total);
+  loop_sum_us_ += loop_us;
+  loop_max_us_ = std::max(loop_max_us_, loop_us);
+  return d;
+}
+
+void Station::Run(const std::function<bool()>& keep_running, double duration_s,
+                  const std::function<void(const StationStatus&)>& on_status) {
+  const double period_s = 1.0 / options_.rate_hz;
+  const double begin_s = Now();
+  double next_tick_s = begin_s;
+  double next_status_s = begin_s + 1.0;
+  auto done = [&] {
+    return (keep_running && !keep_running()) || (duration_s > 0 && Now() - begin_s >= duration_s);
+  };
+  while (!done()) {
+    const double now = Now();
+    if (now < next_tick_s) {
+      // Sleep in short slices so that a stop request is seen within a few milliseconds.
+      const double wait_s = std::min(next_tick_s - now, 0.01);
+      std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
+      continue;
+    }
+    if (now - next_tick_s >= period_s) {
+      ++late_ticks_;
+      next_tick_s = now;  // skip the missed ticks: a late command is no use to a robot
+    }
+    Step();
+    next_tick_s += period_s;
+    if (Now() >= next_status_s) {
+      if (on_status) on_status(TakeStatus());
+      next_status_s += 1.0;
+    }
+    // A changed tree file is picked up between ticks (a refusal keeps the old tree).
+    if (ticks_ % static_cast<std::uint64_t>(std::max(1.0, options_.rate_hz)) == 0) {
+      const std::string refusal = strategy_.ReloadTreesIfChanged();
+      if (!refusal.empty()) tree_reload_error_ = refusal;
+    }
+  }
+  if (recorder_) recorder_->Flush();
+  if (on_status) on_status(TakeStatus());
+}
+
+StationStatus Station::TakeStatus() {
+  StationStatus s;
+  s.time_s = Now();
+  s.ticks = ticks_;
+  s.period_ticks = period_ticks_;
+  if (period_ticks_ > 0) {
+    s.tick_mean_us = tick_sum_us_ / period_ticks_;
+    s.loop_mean_us = loop_sum_us_ / period_ticks_;
+  }
+  s.tick_max_us = tick_max_us_;
+  s.loop_max_us = loop_max_us_;
+  s.late_ticks = late_ticks_;
+  s.robots = link_->AllStats();
+  if (client_) {
+    s.refbox = refbox::ToString(client_->connection());
+    const refbox::RefboxState st = client_->state();
+    if (st.last_command) s.refbox_last_command = ToString(*st.last_command);
+  } else {
+    s.refbox = "off";
+  }
+  s.refbox_events = refbox_events_;
+  if (recorder_) {
+    s.log_path = recorder_->path();
+    s.log_records = recorder_->records();
+  }
+  s.game_leaf = strategy_.last().game_leaf;
+  s.tree_reload_error = tree_reload_error_;
+  period_ticks_ = 0;
+  tick_sum_us_ = tick_max_us_ = loop_sum_us_ = loop_max_us_ = 0;
+  return s;
+}
+
+Json StatusToJson(const StationStatus& s) {
+  Json robots = Json::array();
+  for (const link::RobotLinkStats& r : s.robots) {
+    Json drops = Json::object();
+    for (std::size_t i = 1; i < static_cast<std::size_t>(link::DropReason::kCount); ++i)
+      if (r.drops[i] > 0)
+        drops[link::DropReasonName(static_cast<link::DropReason>(i))] = r.drops[i];
+    robots.push_back({{"id", r.robot_id},
+                      {"state", link::LinkStateName(r.state)},
+                      {"age_s", r.age_s},
+                      {"rate_hz", r.rate_hz},
+                      {"received", r.received},
+                      {"accepted", r.accepted},
+                      {"lost", r.lost},
+                      {"loss_pct", r.loss_pct},
+                      {"comms_quality_pct", r.comms_quality_pct},
+                      {"drops", drops},
+                      {"commands_sent", r.commands_sent},
+                      {"commands_refused", r.commands_refused}});
+  }
+  Json j{{"time_s", s.time_s},
+         {"ticks", s.ticks},
+         {"period_ticks", s.period_ticks},
+         {"tick_us", {{"mean", s.tick_mean_us}, {"max", s.tick_max_us}}},
+         {"loop_us", {{"mean", s.loop_mean_us}, {"max", s.loop_max_us}}},
+         {"late_ticks", s.late_ticks},
+         {"game_leaf", s.game_leaf},
+         {"refbox",
+          {{"connection", s.refbox},
+           {"last_command",
+            s.refbox_last_command.empty() ? Json(nullptr) : Json(s.refbox_last_command)},
+           {"events", s.refbox_events}}},
+         {"log",
+          {{"path", s.log_path.empty() ? Json(nullptr) : Json(s.log_path)},
+           {"records", s.log_records}}},
+         {"robots", robots}};
+  if (!s.tree_reload_error.empty()) j["tree_reload_error"] = s.tree_reload_error;
+  return j;
+}
+
+std::string FormatStatus(const StationStatus& s) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(1);
+  o << "t=" << s.time_s << " s  ticks " << s.ticks << " (+" << s.period_ticks << ")  tick "
+    << s.tick_mean_us << " us mean / " << s.tick_max_us << " max  loop " << s.loop_mean_us << " / "
+    << s.loop_max_us << " us  late " << s.late_ticks << "  refbox " << s.refbox;
+  if (!s.refbox_last_command.empty()) o << " (" << s.refbox_last_command << ")";
+  o << "  leaf " << (s.game_leaf.empty() ? "-" : s.game_leaf);
+  o << "  log " << (s.log_path.empty() ? "off" : s.log_path) << "\n";
+  for (const link::RobotLinkStats& r : s.robots) {
+    o << "  robot " << r.robot_id << "  " << std::left << std::setw(10)
+      << link::LinkStateName(r.state) << std::right << " " << std::setw(5) << r.rate_hz
+      << " Hz  loss " << r.loss_pct << " %  dropped " << r.drops_total() << "  sent "
+      << r.commands_sent;
+    if (r.commands_refused > 0) o << "  refused " << r.commands_refused;
+    o << "\n";
+  }
+  if (!s.tree_reload_error.empty()) o << "  tree reload refused: " << s.tree_reload_error << "\n";
+  return o.str();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Diffs.
+
+namespace {
+
+const nlohmann::json& Member(const nlohmann::json& j, const char* key) {
+  static const nlohmann::json kNull;
+  if (!j.is_object()) return kNull;
+  auto it = j.find(key);
+  return it == j.end() ? kNull : *it;
+}
+
+std::map<int, nlohmann::json> RobotsById(const nlohmann::json& decision) {
+  std::map<int, nlohmann::json> out;
+  const nlohmann::json& robots = Member(decision, "robots");
+  if (!robots.is_array()) return out;
+  for (const auto& r : robots)
+    if (r.is_object() && r.contains("id") && r["id"].is_number_integer())
+      out[r["id"].get<int>()] = r;
+  return out;
+}
+
+std::string LeafOf(const nlohmann::json& decision) {
+  const nlohmann::json& leaf = Member(Member(decision, "game_tree"), "leaf");
+  return leaf.is_string() ? leaf.get<std::string>() : leaf.dump();
+}
+
+}  // namespace
+
+DecisionDiff DiffDecisions(const std::string& recorded_text, const std::string& fresh_text) {
+  DecisionDiff diff;
+  auto recorded = nlohmann::json::parse(recorded_text, nullptr, false);
+  auto fresh = nlohmann::json::parse(fresh_text, nullptr, false);
+  if (recorded.is_discarded() || fresh.is_discarded()) {
+    if (recorded_text != fresh_text) diff.other_keys.push_back("(not JSON)");
+    return diff;
+  }
+  diff.game_leaf_recorded = LeafOf(recorded);
+  diff.game_leaf_fresh = LeafOf(fresh);
+  diff.game_leaf_changed = diff.game_leaf_recorded != diff.game_leaf_fresh;
+  diff.play_changed = Member(recorded, "play") != Member(fresh, "play");
+  const auto a = RobotsById(recorded), b = RobotsById(fresh);
+  std::vector<int> ids;
+  for (const auto& [id, _] : a) ids.push_back(id);
+  for (const auto& [id, _] : b)
+    if (!a.count(id)) ids.push_back(id);
+  std::sort(ids.begin(), ids.end());
+  for (const int id : ids) {
+    DecisionDiff::Robot r;
+    r.id = id;
+    auto ia = a.find(id), ib = b.find(id);
+    r.recorded = ia == a.end() ? nlohmann::json() : ia->second;
+    r.fresh = ib == b.end() ? nlohmann::json() : ib->second;
+    if (r.recorded == r.fresh) continue;
+    for (const char* key : {"skill", "args", "target", "player_state"})
+      if (Member(r.recorded, key) != Member(r.fresh, key)) r.changed.push_back(key);
+    if (r.changed.empty()) r.changed.push_back("other");
+    diff.robots.push_back(std::move(r));
+  }
+  std::vector<std::string> keys;
+  for (const auto& [k, _] : recorded.items()) keys.push_back(k);
+  for (const auto& [k, _] : fresh.items())
+    if (!recorded.contains(k)) keys.push_back(k);
+  for (const std::string& k : keys) {
+    if (k == "timing_us" || k == "robots" || k == "play" || k == "game_tree") continue;
+    if (Member(recorded, k.c_str()) != Member(fresh, k.c_str())) diff.other_keys.push_back(k);
+  }
+  // The game tree's path and skills count with its leaf.
+  if (!diff.game_leaf_changed && Member(recorded, "game_tree") != Member(fresh, "game_tree"))
+    diff.other_keys.push_back("game_tree");
+  return diff;
+}
+
+Json DiffToJson(const DecisionDiff& diff) {
+  Json robots = Json::array();
+  for (const auto& r : diff.robots) {
+    Json rj{{"id", r.id}, {"changed", r.changed}};
+    for (const char* key : {"skill", "args", "target"}) {
+      if (std::find(r.changed.begin(), r.changed.end(), key) == r.changed.end()) continue;
+      rj[key] = {{"recorded", Json::parse(Member(r.recorded, key).dump())},
+                 {"now", Json::parse(Member(r.fresh, key).dump())}};
+    }
+    robots.push_back(std::move(rj));
+  }
+  Json j{{"game_leaf_changed", diff.game_leaf_changed}};
+  if (diff.game_leaf_changed)
+    j["game_leaf"] = {{"recorded", diff.game_leaf_recorded}, {"now", diff.game_leaf_fresh}};
+  j["play_changed"] = diff.play_changed;
+  j["robots"] = robots;
+  j["other"] = diff.other_keys;
+  return j;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Re-run.
+
+struct StationRerun::Impl {
+  Strategy& strategy;
+  link::NetworkConfig config;
+  link::MemoryNetwork network;
+  link::ManualClock clock;
+  std::unique_ptr<link::RobotLink> link;
+  std::map<int, std::unique_ptr<link::DatagramSocket>> senders;  // by robot id
+  refbox::Parser parser;
+  std::deque<refbox::RefboxEvent> pending;
+  std::vector<RobotReport> reports;
+
+  Impl(Strategy& s, link::NetworkConfig c)
+      : strategy(s), config(std::move(c)), parser(TeamAddressFor(config.base_station)) {
+    link = std::make_unique<link::RobotLink>(config, network, clock.clock());
+    // Each robot's reports come from where the config says it sends them, so the link's sender
+    // check passes as it did for the robot at the match.
+    for (const link::RobotAddress& a : config.robots)
+      senders[a.id] = network.Open({a.address, a.report_source_port});
+  }
+};
+
+StationRerun::StationRerun(const LogHeader& header, Strategy& strategy) {
+  if (header.network_config_text.empty())
+    throw Error("the log's header has no network config (not written by pbs station?)");
+  const std::string name =
+      header.network_config_path.empty() ? "(log header)" : header.network_config_path;
+  link::NetworkConfig config =
+      link::ParseNetworkConfig(ParseJson(header.network_config_text, name), name);
+  impl_ = std::make_unique<Impl>(strategy, std::move(config));
+  strategy.Reset();
+}
+
+StationRerun::~StationRerun() = default;
+
+std::string StationRerun::Tick(const RecordedTick& input) {
+  Impl& im = *impl_;
+  for (const LogRecord& r : input.refbox) {
+    if (r.direction != LogDirection::kIn) continue;
+    if (auto e = im.parser.Parse(r.payload)) im.pending.push_back(std::move(*e));
+  }
+  const auto recorded = nlohmann::json::parse(input.recorded_decision, nullptr, false);
+  const nlohmann::json& time = Member(recorded, "time");
+  const double tick_s = time.is_number() ? time.get<double>() : input.time_s;
+  // The station polled once per tick, so every report of the tick carries that poll's time.
+  double poll_s = tick_s;
+  bool any = false;
+  for (const LogRecord& r : input.packets) {
+    if (r.direction != LogDirection::kIn || r.channel != LogChannel::kGame) continue;
+    auto it = im.senders.find(r.robot_id);
+    if (it == im.senders.end()) continue;
+    if (!any) poll_s = r.time_s;
+    any = true;
+    it->second->SendTo(
+        std::span(reinterpret_cast<const std::uint8_t*>(r.payload.data()), r.payload.size()),
+        im.link->report_endpoint(r.robot_id));
+  }
+  im.clock.Set(poll_s);
+  im.reports.clear();
+  im.link->Poll(im.reports);
+  TickInput in;
+  in.time_s = tick_s;
+  in.reports = im.reports;
+  const nlohmann::json& n_json = Member(recorded, kRefboxEventsKey);
+  const std::size_t n = n_json.is_number_unsigned() ? n_json.get<std::size_t>() : im.pending.size();
+  std::vector<refbox::RefboxEvent> events;
+  for (std::size_t i = 0; i < n && !im.pending.empty(); ++i) {
+    events.push_back(std::move(im.pending.front()));
+    im.pending.pop_front();
+  }
+  in.refbox = ToRefboxInputs(events);
+  const Decision& d = im.strategy.Tick(in);
+  Json j = DecisionToJson(d, im.strategy);
+  j[kRefboxEventsKey] = events.size();
+  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+}  // namespace pbs

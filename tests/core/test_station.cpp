@@ -1,0 +1,626 @@
+// The base station loop (pbs::Station, `pbs station`) end to end: real UDP on loopback with fake
+// robots (RobotSide), the in-process RefBox emulator, the real strategy tick with the shipped
+// config, the recorder; and the re-run of its logs (pbs::StationRerun, `pbs replay --config`).
+// Nothing leaves the machine: every UdpNetwork here refuses destinations outside 127.0.0.0/8.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <regex>
+#include <set>
+#include <thread>
+
+#include "pbs/core/error.h"
+#include "pbs/core/link/robot_side.h"
+#include "pbs/core/link/transport.h"
+#include "pbs/core/plugin_host.h"
+#include "pbs/core/refbox/client.h"
+#include "pbs/core/refbox/protocol.h"
+#include "pbs/core/refbox/server.h"
+#include "pbs/core/station.h"
+#include "test_util.h"
+
+namespace pbs {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Own(const std::string& name) {
+  return std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + name;
+}
+
+std::string Fresh(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "pbs_station";
+  fs::create_directories(dir);
+  const fs::path p = dir / Own(name);
+  fs::remove(p);
+  return p.string();
+}
+
+std::string Source(const std::string& rel) {
+  return std::string(PBS_SOURCE_DIR) + "/" + rel;
+}
+
+int RunPbs(const std::string& args, std::string* out, std::string* err) {
+  const std::string o = Fresh("out.txt"), e = Fresh("err.txt");
+  const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs " + args + " >" + o + " 2>" + e;
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  *out = slurp(o);
+  *err = slurp(e);
+  return WEXITSTATUS(status);
+}
+
+// A network whose sockets keep a copy of every datagram they receive: what the robots got on the
+// wire, byte for byte.
+class TapNetwork final : public link::Network {
+ public:
+  explicit TapNetwork(link::Network& inner) : inner_(inner) {}
+  std::unique_ptr<link::DatagramSocket> Open(const link::Endpoint& local) override {
+    return std::make_unique<Socket>(inner_.Open(local), *this);
+  }
+  bool Wait(double timeout_s) override { return inner_.Wait(timeout_s); }
+  /// Datagrams received on a socket bound to `port`, oldest first.
+  std::vector<std::string> Received(std::uint16_t port) {
+    std::lock_guard lock(mu_);
+    return received_[port];
+  }
+  void Clear() {
+    std::lock_guard lock(mu_);
+    received_.clear();
+  }
+
+ private:
+  class Socket final : public link::DatagramSocket {
+   public:
+    Socket(std::unique_ptr<link::DatagramSocket> inner, TapNetwork& net)
+        : inner_(std::move(inner)), net_(net) {}
+    link::Endpoint local() const override { return inner_->local(); }
+    bool Receive(link::Datagram& out) override {
+      if (!inner_->Receive(out)) return false;
+      std::lock_guard lock(net_.mu_);
+      net_.received_[local().port].emplace_back(out.bytes.begin(), out.bytes.end());
+      return true;
+    }
+    bool SendTo(std::span<const std::uint8_t> bytes, const link::Endpoint& to) override {
+      return inner_->SendTo(bytes, to);
+    }
+
+   private:
+    std::unique_ptr<link::DatagramSocket> inner_;
+    TapNetwork& net_;
+  };
+  link::Network& inner_;
+  std::mutex mu_;
+  std::map<std::uint16_t, std::vector<std::string>> received_;
+};
+
+// Robot `id`'s report in a plausible situation: five robots spread over our half and the centre,
+// the ball ahead of robot 4, every robot seeing it.
+RobotReport ReportOf(int id) {
+  RobotReport r;
+  const double x = -4.5 + 1.4 * (id - 1), y = (id % 2 == 0 ? 1.2 : -1.0);
+  r.pose = {x, y, 0};
+  const sdk::Vec2 ball{0.8, 0.3};
+  r.ball.seen = true;
+  r.ball.relative = {ball.x - x, ball.y - y};
+  r.ball.confidence = 0.9;
+  r.opponents.push_back({{2.5 - x, -0.5 - y}, 0.8});
+  return r;
+}
+
+class FakeTeam {
+ public:
+  FakeTeam(const link::NetworkConfig& config, link::Network& network) {
+    for (const link::RobotAddress& a : config.robots)
+      robots_.push_back(std::make_unique<link::RobotSide>(config, a.id, network));
+    ids_.reserve(config.robots.size());
+    for (const link::RobotAddress& a : config.robots) ids_.push_back(a.id);
+  }
+  void Report() {
+    for (std::size_t i = 0; i < robots_.size(); ++i) robots_[i]->SendReport(ReportOf(ids_[i]));
+  }
+  /// The commands each robot received since the last call (decoded by its codec).
+  std::map<int, std::vector<RobotCommand>> Commands() {
+    std::map<int, std::vector<RobotCommand>> out;
+    for (std::size_t i = 0; i < robots_.size(); ++i) robots_[i]->PollCommands(out[ids_[i]]);
+    return out;
+  }
+  link::RobotSide& robot(std::size_t i) { return *robots_[i]; }
+  std::size_t size() const { return robots_.size(); }
+
+ private:
+  std::vector<std::unique_ptr<link::RobotSide>> robots_;
+  std::vector<int> ids_;
+};
+
+StrategyConfig ShippedConfig() {
+  return LoadStrategyConfig(Source("config/strategy.json"));
+}
+
+void Pause() {
+  std::this_thread::sleep_for(std::chrono::milliseconds(3));
+}
+
+// One tick with the robots: they report, the station steps, they take their commands.
+std::map<int, std::vector<RobotCommand>> TickWithRobots(Station& station, FakeTeam& team) {
+  team.Report();
+  Pause();  // loopback delivers within microseconds; this is margin
+  station.Step();
+  Pause();
+  return team.Commands();
+}
+
+// The scenario of a preset: five fake robots on the preset's own loopback ports, play, then a
+// RefBox STOP: every robot must then be told skill 0.
+void RunPreset(const std::string& preset, const std::string& codec) {
+  const std::string net_path = Source("config/network/" + preset);
+  const link::NetworkConfig net = link::LoadNetworkConfig(net_path);
+  ASSERT_EQ(net.codec, codec);
+  ASSERT_EQ(net.robots.size(), 5u);
+  for (const auto& a : net.robots) ASSERT_TRUE(link::IsLoopback(a.address)) << a.id;
+  ASSERT_TRUE(link::IsLoopback(net.base_station));
+
+  refbox::Server server({.port = 0});
+  const std::uint16_t port = server.Start();
+  PluginHost host;
+  host.AddStaticPlugins();
+  Strategy strategy(ShippedConfig(), host);
+  StationOptions options;
+  options.refbox_host = "127.0.0.1";
+  options.refbox_port = port;
+  options.log_path = Fresh("preset.pbslog");
+  options.strategy_config_path = Source("config/strategy.json");
+  options.network_config_path = net_path;
+
+  link::UdpNetwork station_udp(/*loopback_only=*/true);
+  link::UdpNetwork robot_udp(/*loopback_only=*/true);
+  TapNetwork robot_net(robot_udp);
+  FakeTeam team(net, robot_net);
+  Station station(options, net, strategy, station_udp);
+  ASSERT_TRUE(server.WaitForConnections(1, 5.0));
+
+  // Play: every robot gets a command each tick, and not everyone stands still.
+  std::map<int, std::vector<RobotCommand>> got;
+  for (int i = 0; i < 10; ++i) got = TickWithRobots(station, team);
+  std::set<int> skills;
+  for (const auto& a : net.robots) {
+    ASSERT_EQ(got[a.id].size(), 1u) << "robot " << a.id;
+    skills.insert(got[a.id][0].command.skill_id);
+  }
+  EXPECT_TRUE(skills.count(sdk::kSkillDefend)) << "the goalkeeper defends";
+  EXPECT_GE(skills.size(), 2u);
+  for (const auto& s : station.link().AllStats()) {
+    EXPECT_EQ(s.state, link::LinkState::kConnected) << s.robot_id;
+    EXPECT_EQ(s.commands_sent, 10u) << s.robot_id;
+    EXPECT_EQ(s.drops_total(), 0u) << s.robot_id;
+  }
+
+  // What crossed the wire is the robots' own format.
+  for (const auto& a : net.robots) {
+    const auto raw = robot_net.Received(a.command_port);
+    ASSERT_EQ(raw.size(), 10u) << "robot " << a.id;
+    for (const std::string& bytes : raw) {
+      if (codec == "lar-text") {
+        EXPECT_TRUE(std::regex_match(bytes, std::regex(R"(\[-?[0-9]+(, -?[0-9]+){7}\])"))) << bytes;
+      } else {
+        EXPECT_NE(bytes.front(), '[');  // binary, checked by the codec when decoded above
+      }
+    }
+  }
+
+  server.Send(sdk::RefboxCommand::kStop, "");
+  for (int i = 0; i < 200 && station.TakeStatus().refbox_last_command != "STOP"; ++i)
+    TickWithRobots(station, team);
+  ASSERT_EQ(station.TakeStatus().refbox_last_command, "STOP");
+  robot_net.Clear();
+  got = TickWithRobots(station, team);
+  for (const auto& a : net.robots) {
+    ASSERT_EQ(got[a.id].size(), 1u) << "robot " << a.id;
+    EXPECT_EQ(got[a.id][0].command.skill_id, sdk::kSkillStop) << "robot " << a.id;
+    const auto raw = robot_net.Received(a.command_port);
+    ASSERT_EQ(raw.size(), 1u);
+    if (codec == "lar-text") {
+      EXPECT_EQ(raw[0].substr(0, 4), "[0, ") << raw[0];
+    }
+  }
+  // The RefBox hears our world state with the robots' skills as intentions.
+  EXPECT_GT(server.stats().world_states_valid, 0u);
+  EXPECT_EQ(server.stats().world_states_invalid, 0u);
+}
+
+TEST(Station, LarTextSimPresetDrivesFiveRobotsInTheirTextFormat) {
+  RunPreset("lar-sim.json", "lar-text");
+}
+
+TEST(Station, NativeLoopbackPresetDrivesFiveRobots) {
+  RunPreset("loopback.json", "native");
+}
+
+TEST(Station, TheRealFieldPresetParsesAndIsNotLoopback) {
+  // lar-real.json is parsed only: no test sends to the field's addresses.
+  const link::NetworkConfig net = link::LoadNetworkConfig(Source("config/network/lar-real.json"));
+  EXPECT_EQ(net.codec, "lar-text");
+  EXPECT_EQ(net.robots.size(), 5u);
+  EXPECT_FALSE(link::IsLoopback(net.robots[0].address));
+  EXPECT_EQ(TeamAddressFor(net.base_station), "224.16.32.49");
+  EXPECT_EQ(TeamAddressFor(0x7F000001), refbox::kLoopbackTeam);
+  EXPECT_EQ(TeamAddressFor(0x0A000001), refbox::kLoopbackTeam);  // outside the /24 rule
+}
+
+// Free UDP ports on loopback, found by binding and releasing them (a config file names its
+// ports; tests run in parallel, so the presets' fixed ports are for the preset tests only).
+std::vector<std::uint16_t> FreePorts(std::size_t n) {
+  link::UdpNetwork udp(/*loopback_only=*/true);
+  std::vector<std::unique_ptr<link::DatagramSocket>> held;
+  std::vector<std::uint16_t> ports;
+  for (std::size_t i = 0; i < n; ++i) {
+    held.push_back(udp.Open({0x7F000001, 0}));
+    ports.push_back(held.back()->local().port);
+  }
+  return ports;
+}
+
+// Gives every base-station port of `c` that is 0 a free one.
+void FillStationPorts(link::NetworkConfig& c) {
+  const auto ports = FreePorts(2 * c.robots.size());
+  for (std::size_t i = 0; i < c.robots.size(); ++i) {
+    if (c.robots[i].report_port == 0) c.robots[i].report_port = ports[2 * i];
+    if (c.robots[i].debug_port == 0) c.robots[i].debug_port = ports[2 * i + 1];
+  }
+}
+
+// A network config written to a file (the log header keeps the file's text).
+std::string JsonOf(const link::NetworkConfig& c) {
+  Json robots = Json::array();
+  for (const auto& a : c.robots)
+    robots.push_back({{"id", a.id},
+                      {"address", link::FormatIpv4(a.address)},
+                      {"report_port", a.report_port},
+                      {"command_port", a.command_port},
+                      {"debug_port", a.debug_port},
+                      {"debug_robot_port", a.debug_robot_port}});
+  Json j{{"codec", c.codec},
+         {"base_station", {{"address", link::FormatIpv4(c.base_station)}}},
+         {"refbox", {{"address", "127.0.0.1"}, {"port", c.refbox_port}}},
+         {"robots", robots}};
+  return j.dump(2);
+}
+
+// Robots on free ports: they bind first, their ports go into the config file, the station binds
+// free report ports, and the robots are pointed at them.
+struct FreePortTeam {
+  FreePortTeam(const std::string& codec, link::Network& network, std::uint16_t refbox_port) {
+    link::NetworkConfig c;
+    c.codec = codec;
+    c.refbox_port = refbox_port;
+    for (int id = 1; id <= 5; ++id) {
+      link::RobotAddress a;
+      a.id = id;
+      a.address = 0x7F000001;
+      c.robots.push_back(a);
+    }
+    team = std::make_unique<FakeTeam>(c, network);
+    for (std::size_t i = 0; i < 5; ++i) {
+      c.robots[i].command_port = team->robot(i).command_endpoint().port;
+      c.robots[i].debug_robot_port = team->robot(i).debug_endpoint().port;
+    }
+    FillStationPorts(c);
+    path = Fresh("network.json");
+    std::ofstream(path) << JsonOf(c);
+    config = link::LoadNetworkConfig(path);
+  }
+  void Aim(Station& station) {
+    for (std::size_t i = 0; i < 5; ++i) {
+      const int id = config.robots[i].id;
+      team->robot(i).set_report_target(station.link().report_endpoint(id));
+      team->robot(i).set_debug_target(station.link().debug_endpoint(id));
+    }
+  }
+  std::string path;
+  link::NetworkConfig config;
+  std::unique_ptr<FakeTeam> team;
+};
+
+// A couple of seconds of the real loop (Station::Run at 25 Hz) with robots reporting at 25 Hz
+// from another thread and a referee: STOP, KICKOFF ours, START. Returns the log's path.
+std::string RecordShortMatch(const std::string& codec) {
+  refbox::Server server({.port = 0});
+  const std::uint16_t port = server.Start();
+  link::UdpNetwork udp(/*loopback_only=*/true);
+  FreePortTeam robots(codec, udp, port);
+  PluginHost host;
+  host.AddStaticPlugins();
+  Strategy strategy(ShippedConfig(), host);
+  StationOptions options;
+  options.log_path = Fresh("match.pbslog");
+  options.strategy_config_path = Source("config/strategy.json");
+  options.network_config_path = robots.path;
+  Station station(options, robots.config, strategy, udp);
+  robots.Aim(station);
+  EXPECT_TRUE(server.WaitForConnections(1, 5.0));
+
+  std::atomic<bool> done{false};
+  std::thread field([&] {
+    const auto t0 = std::chrono::steady_clock::now();
+    int step = 0;
+    while (!done) {
+      robots.team->Report();
+      robots.team->Commands();
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (step == 0 && t > 0.6) server.Send(sdk::RefboxCommand::kStop, ""), ++step;
+      if (step == 1 && t > 1.0)
+        server.Send(sdk::RefboxCommand::kKickoff, refbox::kLoopbackTeam), ++step;
+      if (step == 2 && t > 1.4) server.Send(sdk::RefboxCommand::kStart, ""), ++step;
+      std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    }
+  });
+  std::vector<StationStatus> statuses;
+  station.Run(nullptr, 2.2, [&](const StationStatus& s) { statuses.push_back(s); });
+  done = true;
+  field.join();
+  EXPECT_GE(statuses.size(), 3u);  // two periods and the final one
+  EXPECT_GE(statuses.back().ticks, 45u);
+  EXPECT_EQ(statuses.back().refbox_events, 4u);  // WELCOME and the three commands
+  EXPECT_EQ(statuses.back().refbox_last_command, "START");
+  return options.log_path;
+}
+
+TEST(Station, LogOfAShortRunReplaysToTheSameDecisions) {
+  const std::string log = RecordShortMatch("native");
+
+  LogReader reader(log);
+  EXPECT_EQ(reader.header().pbs_version, PbsVersion());
+  EXPECT_EQ(reader.header().git_commit, GitCommit());
+  EXPECT_EQ(reader.header().strategy_config_path, Source("config/strategy.json"));
+  EXPECT_NE(reader.header().strategy_config_text.find("\"formulas\""), std::string::npos);
+  EXPECT_NE(reader.header().network_config_text.find("\"codec\": \"native\""), std::string::npos);
+  EXPECT_EQ(reader.header().note, "pbs station");
+
+  // Everything is there: packets both ways, RefBox traffic both ways, a decision per tick.
+  std::map<std::pair<int, int>, int> kinds;
+  std::uint64_t events = 0;
+  for (LogRecord r; reader.Next(&r);) {
+    ++kinds[{static_cast<int>(r.type), static_cast<int>(r.direction)}];
+    if (r.type == LogRecordType::kDecision)
+      events += Json::parse(r.payload)[kRefboxEventsKey].get<int>();
+  }
+  EXPECT_TRUE(reader.tail_problem().empty());
+  EXPECT_GT((kinds[{2, 1}]), 150);  // reports in
+  EXPECT_GT((kinds[{2, 2}]), 150);  // commands out
+  EXPECT_EQ((kinds[{3, 1}]), 4);    // WELCOME, STOP, KICKOFF, START
+  EXPECT_GT((kinds[{3, 2}]), 10);   // world states at 12.5 Hz
+  EXPECT_GE((kinds[{4, 0}]), 45);
+  EXPECT_EQ(events, 4u);
+
+  // In process: the same config decides the same, tick by tick.
+  reader.Rewind();
+  PluginHost host;
+  host.AddStaticPlugins();
+  Strategy strategy(ShippedConfig(), host);
+  StationRerun rerun(reader.header(), strategy);
+  std::vector<std::string> phases;
+  const RerunSummary s = RerunTicks(
+      reader, {}, [&](const RecordedTick& in) { return rerun.Tick(in); },
+      [&](const RecordedTick& in, const std::string& fresh, bool same) {
+        EXPECT_TRUE(same) << "tick " << in.index << ": "
+                          << DiffToJson(DiffDecisions(in.recorded_decision, fresh)).dump();
+        const std::string phase = Json::parse(fresh)["phase"];
+        if (phases.empty() || phases.back() != phase) phases.push_back(phase);
+      });
+  EXPECT_EQ(s.different, 0u);
+  EXPECT_GE(s.same, 45u);
+  EXPECT_GE(phases.size(), 2u) << "the referee's commands changed the game phase";
+
+  // The command line says the same.
+  std::string out, err;
+  ASSERT_EQ(RunPbs("replay " + log + " --config " + Source("config/strategy.json") + " --json",
+                   &out, &err),
+            0)
+      << err;
+  const Json summary = Json::parse(out.substr(out.rfind("{\"summary\"")))["summary"];
+  EXPECT_EQ(summary["different"], 0) << out;
+  EXPECT_EQ(summary["same"], s.same);
+  ASSERT_EQ(RunPbs("replay " + log + " --config " + Source("config/strategy.json"), &out, &err), 0);
+  EXPECT_THAT(out,
+              ::testing::HasSubstr("0 of " + std::to_string(s.same) + " ticks decide otherwise"));
+
+  // Another formula parameter: the decisions change, and the replay says where.
+  const std::string changed = Fresh("changed.json");
+  std::ofstream(changed)
+      << Json{{"formulas", {{"pass", "pass_probability"}, {"goal", "goal_probability"}}},
+              {"plugins", {{"pass_probability", {{"best_distance_m", 1.0}}}}},
+              {"grid", {{"cell_m", 0.1}}},
+              {"trees",
+               {{"game", Source("trees/game.json")}, {"player", Source("trees/player.json")}}},
+              {"formations", Source("config/formations.json")}}
+             .dump(2);
+  ASSERT_EQ(RunPbs("replay " + log + " --config " + changed + " --json", &out, &err), 0) << err;
+  const Json changed_summary = Json::parse(out.substr(out.rfind("{\"summary\"")))["summary"];
+  EXPECT_GT(changed_summary["different"].get<int>(), 0) << out;
+  // The pass probabilities on the play's edges follow the formula's new peak.
+  EXPECT_GT(changed_summary["changes"]["edges"].get<int>(), 0) << out;
+  EXPECT_EQ(changed_summary["config"], changed);
+  const Json first = Json::parse(out.substr(0, out.find('\n')));
+  EXPECT_TRUE(first.contains("tick"));
+  EXPECT_EQ(first["diff"]["other"][0], "parameters") << first.dump();  // the formula's values
+}
+
+TEST(Station, LarTextLogReplaysAndACutLogReplaysUpToTheCut) {
+  const std::string log = RecordShortMatch("lar-text");
+  std::ifstream in(log, std::ios::binary);
+  const std::string bytes(std::istreambuf_iterator<char>(in), {});
+  const std::string cut = Fresh("cut.pbslog");
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() * 2 / 3 + 7);
+
+  std::uint64_t whole_ticks = 0;
+  for (const std::string& path : {log, cut}) {
+    LogReader reader(path);
+    PluginHost host;
+    host.AddStaticPlugins();
+    Strategy strategy(ShippedConfig(), host);
+    StationRerun rerun(reader.header(), strategy);
+    const RerunSummary s =
+        RerunTicks(reader, {}, [&](const RecordedTick& t) { return rerun.Tick(t); });
+    EXPECT_EQ(s.different, 0u) << path;
+    if (path == log) {
+      whole_ticks = s.same;
+      EXPECT_TRUE(s.replay.tail_problem.empty());
+    } else {
+      EXPECT_GT(s.same, whole_ticks / 2);
+      EXPECT_LT(s.same, whole_ticks);
+      EXPECT_THAT(s.replay.tail_problem, ::testing::HasSubstr("record at byte"));
+    }
+  }
+  std::string out, err;
+  ASSERT_EQ(RunPbs("replay " + cut + " --config " + Source("config/strategy.json"), &out, &err), 0);
+  EXPECT_THAT(out, ::testing::HasSubstr(" ticks decide otherwise"));
+  EXPECT_THAT(err, ::testing::HasSubstr("the log ends early: "));
+}
+
+TEST(StationReplay, ALogWithoutANetworkConfigIsRefused) {
+  const std::string path = Fresh("plain.pbslog");
+  {
+    Recorder rec({.path = path}, {});
+    rec.Decision("{}", 0.1);
+  }
+  LogReader reader(path);
+  PluginHost host;
+  host.AddStaticPlugins();
+  Strategy strategy(ShippedConfig(), host);
+  EXPECT_THROW_MSG(StationRerun(reader.header(), strategy), Error,
+                   "the log's header has no network config \\(not written by pbs station\\?\\)");
+  std::string out, err;
+  EXPECT_EQ(RunPbs("replay " + path + " --config " + Source("config/strategy.json"), &out, &err),
+            2);
+  EXPECT_THAT(err, ::testing::HasSubstr("the log's header has no network config"));
+}
+
+TEST(StationReplay, DiffNamesTheRobotsFieldsAndLeaf) {
+  const std::string a =
+      R"({"time": 1, "game_tree": {"leaf": "Attack", "path": []}, "play": {"path": [1]},
+          "robots": [{"id": 1, "skill": "Move", "args": [1, 2], "target": [0, 0]},
+                     {"id": 2, "skill": "Kick", "args": [3], "target": null}],
+          "timing_us": {"total": 10}})";
+  const std::string b =
+      R"({"time": 1, "game_tree": {"leaf": "Defend", "path": []}, "play": {"path": [1]},
+          "robots": [{"id": 1, "skill": "Move", "args": [1, 2], "target": [0, 0]},
+                     {"id": 2, "skill": "Receive", "args": [3], "target": [1, 1]}],
+          "timing_us": {"total": 99}})";
+  const DecisionDiff d = DiffDecisions(a, b);
+  EXPECT_TRUE(d.game_leaf_changed);
+  EXPECT_EQ(d.game_leaf_recorded, "Attack");
+  EXPECT_EQ(d.game_leaf_fresh, "Defend");
+  EXPECT_FALSE(d.play_changed);
+  ASSERT_EQ(d.robots.size(), 1u);
+  EXPECT_EQ(d.robots[0].id, 2);
+  EXPECT_EQ(d.robots[0].changed, (std::vector<std::string>{"skill", "target"}));
+  EXPECT_TRUE(d.other_keys.empty());  // timing_us never counts
+  const Json j = DiffToJson(d);
+  EXPECT_EQ(j["robots"][0]["skill"]["recorded"], "Kick");
+  EXPECT_EQ(j["robots"][0]["skill"]["now"], "Receive");
+  EXPECT_TRUE(DiffDecisions(a, a).empty());
+  EXPECT_EQ(DiffDecisions(a, "not json").other_keys, (std::vector<std::string>{"(not JSON)"}));
+}
+
+TEST(StationReplay, RefboxEventsBecomeTickInputs) {
+  refbox::RefboxEvent stop, sub;
+  stop.command = sdk::RefboxCommand::kStop;
+  sub.command = sdk::RefboxCommand::kSubstitution;
+  sub.team = sdk::TeamSide::kTheirs;
+  sub.robot_id = 3;
+  const auto in = ToRefboxInputs({stop, sub});
+  ASSERT_EQ(in.size(), 2u);
+  EXPECT_EQ(in[0].command, sdk::RefboxCommand::kStop);
+  EXPECT_EQ(in[0].robot_id, -1);
+  EXPECT_EQ(in[1].team, sdk::TeamSide::kTheirs);
+  EXPECT_EQ(in[1].robot_id, 3);
+}
+
+TEST(Station, RefusesABadRate) {
+  PluginHost host;
+  host.AddStaticPlugins();
+  Strategy strategy(ShippedConfig(), host);
+  link::MemoryNetwork net;
+  StationOptions options;
+  options.rate_hz = 0;
+  options.record = false;
+  options.use_refbox = false;
+  EXPECT_THROW_MSG(Station(options, link::NetworkConfig{}, strategy, net), Error,
+                   "the station's rate must be in \\(0, 1000\\] Hz, got 0.0+");
+}
+
+// The command: SIGTERM stops it cleanly with a whole log; --json prints a status object a line.
+TEST(PbsStation, StopsOnSigtermWithAWholeLogAndPrintsJsonStatus) {
+  link::NetworkConfig c;
+  c.codec = "native";
+  for (int id = 1; id <= 2; ++id) {
+    link::RobotAddress a;
+    a.id = id;
+    a.address = 0x7F000001;
+    c.robots.push_back(a);
+  }
+  const auto robot_ports = FreePorts(4);
+  for (std::size_t i = 0; i < 2; ++i) {
+    c.robots[i].command_port = robot_ports[2 * i];
+    c.robots[i].debug_robot_port = robot_ports[2 * i + 1];
+  }
+  FillStationPorts(c);
+  const std::string net = Fresh("net.json");
+  std::ofstream(net) << JsonOf(c);
+  const std::string log = Fresh("sigterm.pbslog"), out = Fresh("stdout.txt");
+  const std::string bin = std::string(PBS_BUILD_BIN_DIR) + "/pbs";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    if (!std::freopen(out.c_str(), "w", stdout)) std::_Exit(127);
+    ::execl(bin.c_str(), bin.c_str(), "station", "--network", net.c_str(), "--no-refbox",
+            "--loopback-only", "--json", "--log", log.c_str(), static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(2600));
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  int status = -1;
+  for (int i = 0; i < 200 && ::waitpid(pid, &status, WNOHANG) == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(WIFEXITED(status)) << "not stopped cleanly by SIGTERM";
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+
+  std::ifstream in(out);
+  std::vector<Json> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(Json::parse(line));
+  ASSERT_GE(lines.size(), 3u);  // two periods and the final status
+  EXPECT_EQ(lines[0]["refbox"]["connection"], "off");
+  EXPECT_EQ(lines[0]["robots"].size(), 2u);
+  EXPECT_EQ(lines[0]["robots"][0]["state"], "never_seen");
+  EXPECT_EQ(lines[0]["log"]["path"], log);
+  EXPECT_GT(lines.back()["ticks"].get<int>(), 50);
+  LogReader reader(log);
+  std::uint64_t decisions = 0;
+  for (LogRecord r; reader.Next(&r);) decisions += r.type == LogRecordType::kDecision;
+  EXPECT_TRUE(reader.tail_problem().empty());
+  EXPECT_EQ(decisions, lines.back()["ticks"].get<std::uint64_t>());
+}
+
+TEST(PbsStation, FlagErrors) {
+  std::string out, err;
+  EXPECT_EQ(RunPbs("station --refbox 1.2.3.4:5 --no-refbox", &out, &err), 2);
+  EXPECT_EQ(err, "pbs station: --refbox and --no-refbox exclude each other\n");
+  EXPECT_EQ(RunPbs("station --no-log --log x.pbslog", &out, &err), 2);
+  EXPECT_EQ(err, "pbs station: --no-log excludes --log and --log-dir\n");
+  EXPECT_EQ(RunPbs("station --network " + Fresh("missing.json"), &out, &err), 2);
+  EXPECT_THAT(err, ::testing::HasSubstr("missing.json"));
+}
+
+}  // namespace
+}  // namespace pbs
