@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <regex>
@@ -453,7 +454,40 @@ TEST(Station, LogOfAShortRunReplaysToTheSameDecisions) {
   EXPECT_EQ(changed_summary["config"], changed);
   const Json first = Json::parse(out.substr(0, out.find('\n')));
   EXPECT_TRUE(first.contains("tick"));
-  EXPECT_EQ(first["diff"]["other"][0], "parameters") << first.dump();  // the formula's values
+  const Json& other = first["diff"]["other"];  // the formula's values are in "parameters"
+  EXPECT_NE(std::find(other.begin(), other.end(), "parameters"), other.end()) << first.dump();
+
+  // Another player-tree weight (forward_field in every leaf): the field robots go elsewhere.
+  Json tree = LoadJsonFile(Source("trees/player.json"));
+  tree.erase("$schema");
+  std::function<void(Json&)> reweigh = [&](Json& node) {
+    if (node.is_object()) {
+      for (auto& [key, value] : node.items()) {
+        if (key == "weights" && value.is_object())
+          value["forward_field"] = 1.0;
+        else
+          reweigh(value);
+      }
+    } else if (node.is_array()) {
+      for (Json& item : node) reweigh(item);
+    }
+  };
+  reweigh(tree);
+  const std::string tree_path = Fresh("player.json"), weights = Fresh("weights.json");
+  std::ofstream(tree_path) << tree.dump(1);
+  std::ofstream(weights) << Json{{"formulas",
+                                  {{"pass", "pass_probability"}, {"goal", "goal_probability"}}},
+                                 {"grid", {{"cell_m", 0.1}}},
+                                 {"trees",
+                                  {{"game", Source("trees/game.json")}, {"player", tree_path}}},
+                                 {"formations", Source("config/formations.json")}}
+                                .dump(2);
+  ASSERT_EQ(RunPbs("replay " + log + " --config " + weights, &out, &err), 0) << err;
+  EXPECT_THAT(out,
+              ::testing::ContainsRegex("tick [0-9]+ at [0-9.]+ s: .*robot [2-5]: [a-z ]*target;"));
+  EXPECT_THAT(out, ::testing::ContainsRegex("[1-9][0-9]* of " + std::to_string(s.same) +
+                                            " ticks decide otherwise"));
+  EXPECT_THAT(out, ::testing::ContainsRegex("robot [2-5]: [1-9][0-9]* ticks changed"));
 }
 
 TEST(Station, LarTextLogReplaysAndACutLogReplaysUpToTheCut) {
