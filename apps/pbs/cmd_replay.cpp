@@ -127,7 +127,8 @@ int RunReplay(const Args& args) {
               "line per tick; with --config, re-runs the strategy on the recorded inputs.",
               "LOG [--speed X] [--from S] [--to S] [--records] [--config FILE]");
   p.Option("--config", "FILE", "strategy config to re-run the recorded inputs with")
-      .Option("--network", "FILE", "network config")
+      .Option("--network", "FILE",
+              "network config for a re-run (default: the one in the log header)")
       .Option("--speed", "X", "1 replays at the match's pace, 2 twice as fast; 0 (default) at once")
       .Option("--from", "S", "skip records before S seconds into the log")
       .Option("--to", "S", "stop after S seconds into the log")

@@ -538,6 +538,19 @@ TEST(StationReplay, ALogWithoutANetworkConfigIsRefused) {
   EXPECT_EQ(RunPbs("replay " + path + " --config " + Source("config/strategy.json"), &out, &err),
             2);
   EXPECT_THAT(err, ::testing::HasSubstr("the log's header has no network config"));
+  // --network supplies one (or replaces the header's).
+  const std::string missing = Fresh("missing.json");
+  EXPECT_EQ(RunPbs("replay " + path + " --config " + Source("config/strategy.json") +
+                       " --network " + missing,
+                   &out, &err),
+            2);
+  EXPECT_EQ(err, "pbs replay: " + missing + ": cannot read the network config\n");
+  ASSERT_EQ(RunPbs("replay " + path + " --config " + Source("config/strategy.json") +
+                       " --network " + Source("config/network/loopback.json") + " --json",
+                   &out, &err),
+            0)
+      << err;
+  EXPECT_THAT(out, ::testing::HasSubstr("\"ticks\":1,\"same\":0,\"different\":1"));
 }
 
 TEST(StationReplay, DiffNamesTheRobotsFieldsAndLeaf) {
