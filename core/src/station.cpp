@@ -5,6 +5,7 @@
 #include <cmath>
 #include <deque>
 #include <iomanip>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -28,7 +29,7 @@ LogChannel ToLogChannel(link::PacketEvent::Channel c) {
 }
 
 // What the RefBox is told about our robots: where each is going and the skill it runs.
-refbox::WorldStateInput WorldStateFrom(const Decision& d) {
+refbox::WorldStateInput WorldStateFrom(const Decision& d, const std::map<int, double>& battery) {
   refbox::WorldStateInput in;
   in.world = d.world;
   in.intention = d.game_leaf;
@@ -42,6 +43,7 @@ refbox::WorldStateInput WorldStateFrom(const Decision& d) {
       intent.target.y = r.target.y;
     }
     intent.intention = r.skill;
+    if (auto it = battery.find(r.id); it != battery.end()) intent.battery_pct = it->second;
     in.robots.push_back(intent);
   }
   return in;
@@ -124,6 +126,7 @@ const Decision& Station::Step() {
   reports_.clear();
   link_->Poll(reports_);
   input.reports = reports_;
+  for (const RobotReport& r : reports_) battery_pct_[r.robot_id] = r.diagnostics.battery_pct;
   std::size_t events = 0;
   if (client_) {
     const std::vector<refbox::RefboxEvent> taken = client_->TakeEvents();
@@ -133,7 +136,7 @@ const Decision& Station::Step() {
   const Decision& d = strategy_.Tick(input);
   for (const RobotCommand& c : strategy_.Commands())
     if (network_config_.Find(c.robot_id)) link_->Send(c);
-  if (client_) client_->SetWorldState(WorldStateFrom(d));
+  if (client_) client_->SetWorldState(WorldStateFrom(d, battery_pct_));
   if (recorder_) {
     Json j = DecisionToJson(d, strategy_);
     j[kRefboxEventsKey] = events;

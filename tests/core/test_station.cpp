@@ -117,6 +117,7 @@ RobotReport ReportOf(int id) {
   r.ball.relative = {ball.x - x, ball.y - y};
   r.ball.confidence = 0.9;
   r.opponents.push_back({{2.5 - x, -0.5 - y}, 0.8});
+  r.diagnostics.battery_pct = 80 + id;
   return r;
 }
 
@@ -172,8 +173,20 @@ void RunPreset(const std::string& preset, const std::string& codec) {
   for (const auto& a : net.robots) ASSERT_TRUE(link::IsLoopback(a.address)) << a.id;
   ASSERT_TRUE(link::IsLoopback(net.base_station));
 
-  refbox::Server server({.port = 0});
+  std::mutex world_states_mu;
+  std::vector<std::string> world_states;
+  refbox::ServerOptions server_options;
+  server_options.port = 0;
+  server_options.on_world_state = [&](const refbox::WorldStateReport& w) {
+    std::lock_guard lock(world_states_mu);
+    world_states.push_back(w.text);
+  };
+  refbox::Server server(server_options);
   const std::uint16_t port = server.Start();
+  auto last_world_state = [&] {
+    std::lock_guard lock(world_states_mu);
+    return world_states.empty() ? std::string() : world_states.back();
+  };
   PluginHost host;
   host.AddStaticPlugins();
   Strategy strategy(ShippedConfig(), host);
@@ -220,6 +233,12 @@ void RunPreset(const std::string& preset, const std::string& codec) {
     }
   }
 
+  // The RefBox hears our world state: the robots' skills as their intentions, their batteries.
+  for (int i = 0; i < 200 && last_world_state().find("Defend") == std::string::npos; ++i)
+    TickWithRobots(station, team);
+  EXPECT_THAT(last_world_state(), ::testing::HasSubstr("\"intention\":\"Defend\""));
+  EXPECT_THAT(last_world_state(), ::testing::HasSubstr("\"batteryLevel\":81.000"));
+
   server.Send(sdk::RefboxCommand::kStop, "");
   for (int i = 0; i < 200 && station.TakeStatus().refbox_last_command != "STOP"; ++i)
     TickWithRobots(station, team);
@@ -235,7 +254,10 @@ void RunPreset(const std::string& preset, const std::string& codec) {
       EXPECT_EQ(raw[0].substr(0, 4), "[0, ") << raw[0];
     }
   }
-  // The RefBox hears our world state with the robots' skills as intentions.
+  for (int i = 0;
+       i < 200 && last_world_state().find("\"intention\":\"Defend\"") != std::string::npos; ++i)
+    TickWithRobots(station, team);
+  EXPECT_THAT(last_world_state(), ::testing::HasSubstr("\"intention\":\"Stop\""));
   EXPECT_GT(server.stats().world_states_valid, 0u);
   EXPECT_EQ(server.stats().world_states_invalid, 0u);
 }

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -128,6 +129,7 @@ class Station {
   std::unique_ptr<link::RobotLink> link_;
   std::unique_ptr<refbox::Client> client_;
   std::vector<RobotReport> reports_;
+  std::map<int, double> battery_pct_;  // each robot's last reported battery, for the RefBox
   std::uint64_t ticks_ = 0, late_ticks_ = 0, refbox_events_ = 0;
   int period_ticks_ = 0;
   double tick_sum_us_ = 0, tick_max_us_ = 0, loop_sum_us_ = 0, loop_max_us_ = 0;
