@@ -10,6 +10,6 @@ add_executable(pbs
   pbs/cmd_replay.cpp
   pbs/cmd_log.cpp
 )
-target_link_libraries(pbs PRIVATE pbs::core)
+target_link_libraries(pbs PRIVATE pbs::core pbs::sim)
 add_dependencies(pbs pbs_all_plugins)
 install(TARGETS pbs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

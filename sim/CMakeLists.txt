@@ -12,6 +12,8 @@ add_library(pbs_sim STATIC
   src/sim_world.cpp
   src/perception.cpp
   src/robot_runner.cpp
+  src/referee.cpp
+  src/match.cpp
   $<TARGET_OBJECTS:pbs_sim_simbody>
 )
 add_library(pbs::sim ALIAS pbs_sim)

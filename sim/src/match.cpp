@@ -1,0 +1,450 @@
+#include "pbs/sim/match.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "pbs/core/error.h"
+#include "pbs/core/link/clock.h"
+#include "pbs/core/link/codec.h"
+#include "pbs/core/link/network_config.h"
+#include "pbs/core/link/robot_link.h"
+#include "pbs/core/link/robot_side.h"
+#include "pbs/core/link/transport.h"
+#include "pbs/core/plugin_host.h"
+#include "pbs/core/recorder.h"
+#include "pbs/core/refbox/protocol.h"
+#include "pbs/core/strategy.h"
+#include "pbs/sim/perception.h"
+#include "pbs/sim/robot_runner.h"
+
+namespace pbs::sim {
+namespace {
+
+// Each team's RefBox address: team 0 is the base station on loopback; team 1 the next one.
+constexpr const char* kTeamAddress[kTeams] = {refbox::kLoopbackTeam, "224.16.32.128"};
+
+/// The in-memory network of a match: the loopback preset's robots and ports, with the codec of
+/// the options (the memory network has no kernel, so the ports are just names).
+link::NetworkConfig MatchNetwork(const std::string& codec) {
+  Json j = {{"codec", codec}, {"base_station", {{"address", "127.0.0.1"}}}};
+  Json robots = Json::array();
+  for (int id = 1; id <= kRobotsPerTeam; ++id)
+    robots.push_back({{"id", id},
+                      {"address", "127.0.0.1"},
+                      {"report_port", 23000 + 10 * id},
+                      {"command_port", 23100 + 10 * id},
+                      {"debug_port", 23200 + id},
+                      {"debug_robot_port", 23210 + id}});
+  j["robots"] = robots;
+  return link::ParseNetworkConfig(j, "(match network)");
+}
+
+double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+}  // namespace
+
+const char* ToString(OpponentKind kind) {
+  switch (kind) {
+    case OpponentKind::kPbs:
+      return "pbs";
+    case OpponentKind::kBallChaser:
+      return "ball-chaser";
+    case OpponentKind::kStatic:
+      return "static";
+  }
+  return "?";
+}
+
+double MatchStats::possession_pct(int team) const {
+  const double a = teams[0].possession_s, b = teams[1].possession_s;
+  if (a + b <= 0) return 50;
+  return 100 * (team == 0 ? a : b) / (a + b);
+}
+
+struct Match::Impl {
+  struct PendingPass {
+    bool active = false;
+    int team = 0, receiver = 0;
+  };
+
+  Impl(const MatchOptions& o, PluginHost& ours_host, PluginHost& theirs_host)
+      : options(Checked(o)),
+        world(SimConfig{}, o.seed),
+        eyes(MakePerception(o), world.config(), o.seed * 2654435761u + 1),
+        runner(world, eyes, LoadSkills(ours_host)),
+        referee(RefereeOptions(o), world.config()),
+        net_config(MatchNetwork(o.codec)),
+        link(net_config, network, clock.clock()),
+        parsers{refbox::Parser(kTeamAddress[0]), refbox::Parser(kTeamAddress[1])} {
+    options.referee = referee.config();
+    strategies[0] = std::make_unique<Strategy>(options.ours, ours_host);
+    if (options.opponent == OpponentKind::kPbs)
+      strategies[1] = std::make_unique<Strategy>(options.theirs, theirs_host);
+    for (int id = 1; id <= kRobotsPerTeam; ++id) {
+      sides.push_back(std::make_unique<link::RobotSide>(net_config, id, network));
+      sides.back()->set_report_target(link.report_endpoint(id));
+    }
+    if (options.recorder) {
+      link.SetPacketTap([this](const link::PacketEvent& e) {
+        options.recorder->Packet(
+            e.outgoing ? LogDirection::kOut : LogDirection::kIn,
+            e.channel == link::PacketEvent::Channel::kDebug ? LogChannel::kDebug
+                                                            : LogChannel::kGame,
+            e.robot_id,
+            std::string_view(reinterpret_cast<const char*>(e.bytes.data()), e.bytes.size()),
+            clock.now());
+      });
+    }
+    steps_per_tick = std::max<int>(
+        1, static_cast<int>(std::lround(1.0 / options.tick_hz / world.config().step_s)));
+  }
+
+  static const MatchOptions& Checked(const MatchOptions& o) {
+    if (!(o.duration_s > 0) || !std::isfinite(o.duration_s))
+      throw Error("match: the duration must be a positive number of seconds");
+    if (o.half_s < 0 || o.half_s > o.duration_s)
+      throw Error("match: a half must be between 0 and the duration");
+    if (!(o.tick_hz > 0) || o.tick_hz > 200)
+      throw Error("match: the tick rate must be in (0, 200] Hz");
+    link::MakeCodec(o.codec);  // throws for an unknown codec, with a suggestion
+    return o;
+  }
+  static PerceptionConfig MakePerception(const MatchOptions& o) {
+    PerceptionConfig p;
+    p.noise = o.perception_noise;
+    return p;
+  }
+  static RefereeConfig RefereeOptions(const MatchOptions& o) {
+    RefereeConfig r = o.referee;
+    r.duration_s = o.duration_s;
+    r.half_s = o.half_s;
+    return r;
+  }
+
+  // --- one physics step's bookkeeping -----------------------------------------------------
+  void CountStep(double step_s) {
+    const SimState& s = world.State();
+    const bool playing = referee.playing();
+    if (playing) {
+      stats.in_play_s += step_s;
+      if (s.ball.holder_team >= 0)
+        stats.teams[static_cast<std::size_t>(s.ball.holder_team)].possession_s += step_s;
+    }
+    if (!playing) pass.active = false;  // a stoppage ends a pass in flight
+    if (pass.active && s.ball.holder_team >= 0) {
+      if (s.ball.holder_team == pass.team && s.ball.holder_id == pass.receiver)
+        ++stats.teams[static_cast<std::size_t>(pass.team)].passes_completed;
+      pass.active = false;
+    }
+    for (int t = 0; t < kTeams; ++t)
+      for (int id = 1; id <= kRobotsPerTeam; ++id) {
+        if (!s.robot(t, id).kicked) continue;
+        TeamStats& ts = stats.teams[static_cast<std::size_t>(t)];
+        ++ts.kicks;
+        const sdk::SkillCommand& c = runner.command(t, id);
+        if (c.skill_id != sdk::kSkillKick) continue;
+        if (c.args[2] != 0) {
+          ++ts.shots;
+        } else {
+          ++ts.passes_tried;
+          pass = {true, t,
+                  receivers[static_cast<std::size_t>(t)][static_cast<std::size_t>(id - 1)]};
+        }
+      }
+  }
+
+  // --- RefBox messages --------------------------------------------------------------------
+  void DeliverRefbox(double t) {
+    for (auto& in : refbox_in) in.clear();
+    for (const RefereeCall& call : calls) {
+      const std::string target = call.team < 0 ? "" : kTeamAddress[call.team];
+      const std::string text = refbox::CommandMessage(call.command, target);
+      std::string framed = text;
+      framed.push_back('\0');
+      for (int team = 0; team < kTeams; ++team) {
+        if (team == 0 && options.recorder) options.recorder->Refbox(LogDirection::kIn, text, t);
+        messages.clear();
+        framers[static_cast<std::size_t>(team)].Feed(framed, &messages);
+        for (const std::string& m : messages) {
+          ++stats.refbox_messages;
+          auto event = parsers[static_cast<std::size_t>(team)].Parse(m);
+          if (!event) {
+            ++stats.refbox_rejected;
+            continue;
+          }
+          RefboxInput in{event->command, event->team, event->robot_id.value_or(-1)};
+          refbox_in[static_cast<std::size_t>(team)].push_back(in);
+        }
+      }
+    }
+    calls.clear();
+  }
+
+  // --- the teams --------------------------------------------------------------------------
+  void NoteReceivers(int team, const Decision& d) {
+    auto& rec = receivers[static_cast<std::size_t>(team)];
+    rec.fill(0);
+    for (std::size_t i = 0; i < d.robots.size(); ++i) {
+      const RobotDecision& r = d.robots[i];
+      if (r.command.skill_id != sdk::kSkillKick || r.command.args[2] != 0) continue;
+      const int pos = d.play.PathPosition(static_cast<int>(i));
+      if (pos < 0 || pos + 1 >= static_cast<int>(d.play.path.size())) continue;
+      const int next = d.play.path[static_cast<std::size_t>(pos + 1)];
+      if (next == sdk::kGoalNode || next < 0 || next >= static_cast<int>(d.world.team.size()))
+        continue;
+      if (r.id >= 1 && r.id <= kRobotsPerTeam)
+        rec[static_cast<std::size_t>(r.id - 1)] = d.world.team[static_cast<std::size_t>(next)].id;
+    }
+  }
+
+  const Decision& TimedTick(int team, const TickInput& in) {
+    const auto a = std::chrono::steady_clock::now();
+    const Decision& d = strategies[static_cast<std::size_t>(team)]->Tick(in);
+    tick_us.push_back(static_cast<float>(Seconds(a, std::chrono::steady_clock::now()) * 1e6));
+    stats.ticks++;
+    return d;
+  }
+
+  void TickOurs(double t) {
+    for (const SimReport& r : pending)
+      if (r.team == 0) sides[static_cast<std::size_t>(r.report.robot_id - 1)]->SendReport(r.report);
+    clock.Set(t);
+    TickInput in;
+    in.time_s = t;
+    in.refbox = refbox_in[0];
+    link.Poll(in.reports);
+    stats.reports_delivered += in.reports.size();
+    const Decision& d = TimedTick(0, in);
+    NoteReceivers(0, d);
+    const double dt = 1.0 / options.tick_hz;
+    stats.phase_s[ToString(d.phase)] += dt;
+    stats.leaf_s[d.game_leaf.empty() ? "(none)" : d.game_leaf] += dt;
+    if (options.recorder) options.recorder->Decision(DecisionToJson(d, *strategies[0]).dump(), t);
+    for (const RobotCommand& c : strategies[0]->Commands()) link.Send(c);
+    for (auto& side : sides) {
+      commands.clear();
+      side->PollCommands(commands);
+      for (const RobotCommand& c : commands) {
+        runner.SetCommand(0, c.robot_id, c.command);
+        ++stats.commands_delivered;
+      }
+    }
+  }
+
+  void TickTheirs(double t) {
+    if (options.opponent == OpponentKind::kPbs) {
+      TickInput in;
+      in.time_s = t;
+      in.refbox = refbox_in[1];
+      for (const SimReport& r : pending)
+        if (r.team == 1) {
+          in.reports.push_back(r.report);
+          in.reports.back().time_s = t;
+        }
+      const Decision& d = TimedTick(1, in);
+      NoteReceivers(1, d);
+      for (const RobotCommand& c : strategies[1]->Commands())
+        runner.SetCommand(1, c.robot_id, c.command);
+      return;
+    }
+    // The baselines know the truth (they are yardsticks, not strategies) and obey the referee
+    // by standing still whenever play is stopped.
+    const SimState& s = world.State();
+    const sdk::Vec2 ball = ToTeamFrame(1, s.ball.position.xy());
+    const double goal_x = world.config().field.half_length();
+    for (int id = 1; id <= kRobotsPerTeam; ++id) {
+      sdk::SkillCommand c{};
+      if (options.opponent == OpponentKind::kBallChaser && referee.playing()) {
+        if (s.robot(1, id).holds_ball)
+          c = {sdk::kSkillKick, {goal_x, 0, 1, 0, 0, 0, 0}};
+        else
+          c = {sdk::kSkillAttack, {ball.x, ball.y, 0, 0, 0, 0, 0}};
+      }
+      if (c.skill_id != runner.command(1, id).skill_id || c.args != runner.command(1, id).args)
+        runner.SetCommand(1, id, c);
+    }
+  }
+
+  bool Tick() {
+    if (referee.finished()) return false;
+    const auto wall0 = std::chrono::steady_clock::now();
+    const double step_s = world.config().step_s;
+    pending.clear();
+    for (int k = 0; k < steps_per_tick; ++k) {
+      referee.Update(world, calls);
+      if (referee.finished()) break;
+      runner.Advance(step_s, &pending);
+      CountStep(step_s);
+    }
+    const double t = world.State().time_s;
+    DeliverRefbox(t);
+    if (!referee.finished()) {
+      TickOurs(t);
+      TickTheirs(t);
+    }
+    stats.sim_s = t;
+    stats.wall_s += Seconds(wall0, std::chrono::steady_clock::now());
+    if (referee.finished()) Finish();
+    return !referee.finished();
+  }
+
+  void Finish() {
+    for (int t = 0; t < kTeams; ++t)
+      stats.teams[static_cast<std::size_t>(t)].goals = referee.score()[static_cast<std::size_t>(t)];
+    stats.throw_ins = referee.throw_ins();
+    stats.corners = referee.corners();
+    stats.goal_kicks = referee.goal_kicks();
+    stats.drop_balls = referee.drop_balls();
+    std::uint64_t drops = 0;
+    for (const auto& s : link.AllStats()) drops += s.drops_total();
+    for (const auto& side : sides)
+      for (std::uint64_t n : side->drops()) drops += n;
+    stats.link_drops = drops;
+    if (!tick_us.empty()) {
+      double sum = 0;
+      for (float v : tick_us) sum += v;
+      stats.tick_mean_us = sum / static_cast<double>(tick_us.size());
+      std::vector<float> sorted = tick_us;
+      const std::size_t k = std::min(sorted.size() - 1, sorted.size() * 99 / 100);
+      std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k),
+                       sorted.end());
+      stats.tick_p99_us = sorted[k];
+      stats.tick_max_us = *std::max_element(tick_us.begin(), tick_us.end());
+    }
+  }
+
+  MatchOptions options;
+  SimWorld world;
+  Perception eyes;
+  SimRobotRunner runner;
+  Referee referee;
+  link::NetworkConfig net_config;
+  link::MemoryNetwork network;
+  link::ManualClock clock;
+  link::RobotLink link;
+  std::vector<std::unique_ptr<link::RobotSide>> sides;
+  std::array<std::unique_ptr<Strategy>, kTeams> strategies;
+  std::array<refbox::Framer, kTeams> framers;
+  std::array<refbox::Parser, kTeams> parsers;
+  std::array<std::vector<RefboxInput>, kTeams> refbox_in;
+  std::array<std::array<int, kRobotsPerTeam>, kTeams> receivers{};
+  std::vector<RefereeCall> calls;
+  std::vector<std::string> messages;
+  std::vector<SimReport> pending;
+  std::vector<RobotCommand> commands;
+  std::vector<float> tick_us;
+  PendingPass pass;
+  MatchStats stats;
+  int steps_per_tick = 8;
+};
+
+Match::Match(const MatchOptions& options, PluginHost& ours, PluginHost& theirs)
+    : impl_(std::make_unique<Impl>(options, ours, theirs)) {}
+Match::~Match() = default;
+bool Match::Tick() {
+  return impl_->Tick();
+}
+void Match::Run() {
+  while (impl_->Tick()) {
+  }
+}
+bool Match::finished() const {
+  return impl_->referee.finished();
+}
+const SimState& Match::state() const {
+  return impl_->world.State();
+}
+const MatchStats& Match::stats() const {
+  return impl_->stats;
+}
+const Referee& Match::referee() const {
+  return impl_->referee;
+}
+const Decision* Match::decision(int team) const {
+  const auto& s = impl_->strategies[static_cast<std::size_t>(team)];
+  return s && impl_->stats.ticks > 0 ? &s->last() : nullptr;
+}
+const MatchOptions& Match::options() const {
+  return impl_->options;
+}
+
+Json MatchStatsToJson(const MatchStats& s, const MatchOptions& o) {
+  Json teams = Json::array();
+  for (int t = 0; t < kTeams; ++t) {
+    const TeamStats& ts = s.teams[static_cast<std::size_t>(t)];
+    teams.push_back({{"team", t},
+                     {"player", t == 0 ? "pbs" : ToString(o.opponent)},
+                     {"goals", ts.goals},
+                     {"possession_pct", s.possession_pct(t)},
+                     {"possession_s", ts.possession_s},
+                     {"kicks", ts.kicks},
+                     {"shots", ts.shots},
+                     {"passes_tried", ts.passes_tried},
+                     {"passes_completed", ts.passes_completed}});
+  }
+  Json phases = Json::object(), leaves = Json::object();
+  for (const auto& [k, v] : s.phase_s) phases[k] = v;
+  for (const auto& [k, v] : s.leaf_s) leaves[k] = v;
+  return {{"seed", o.seed},
+          {"codec", o.codec},
+          {"opponent", ToString(o.opponent)},
+          {"duration_s", o.duration_s},
+          {"score", {s.teams[0].goals, s.teams[1].goals}},
+          {"teams", teams},
+          {"sim_s", s.sim_s},
+          {"in_play_s", s.in_play_s},
+          {"wall_s", s.wall_s},
+          {"real_time_factor", s.real_time_factor()},
+          {"ticks", s.ticks},
+          {"tick_mean_us", s.tick_mean_us},
+          {"tick_p99_us", s.tick_p99_us},
+          {"tick_max_us", s.tick_max_us},
+          {"phase_s", phases},
+          {"game_leaf_s", leaves},
+          {"restarts",
+           {{"throw_ins", s.throw_ins},
+            {"corners", s.corners},
+            {"goal_kicks", s.goal_kicks},
+            {"drop_balls", s.drop_balls}}},
+          {"refbox_messages", s.refbox_messages},
+          {"refbox_rejected", s.refbox_rejected},
+          {"reports_delivered", s.reports_delivered},
+          {"commands_delivered", s.commands_delivered},
+          {"link_drops", s.link_drops}};
+}
+
+std::string FormatMatchStats(const MatchStats& s, const MatchOptions& o) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1);
+  out << "PBS " << s.teams[0].goals << " : " << s.teams[1].goals << " " << ToString(o.opponent)
+      << "   (seed " << o.seed << ", " << s.sim_s << " s simulated, codec " << o.codec << ")\n";
+  out << "                     PBS   " << ToString(o.opponent) << "\n";
+  auto row = [&](const char* name, auto f) {
+    out << "  " << std::left << std::setw(18) << name << std::right << std::setw(6) << f(0)
+        << std::setw(8) << f(1) << "\n";
+  };
+  row("possession %", [&](int t) { return s.possession_pct(t); });
+  row("shots", [&](int t) { return s.teams[static_cast<std::size_t>(t)].shots; });
+  row("passes tried", [&](int t) { return s.teams[static_cast<std::size_t>(t)].passes_tried; });
+  row("passes completed",
+      [&](int t) { return s.teams[static_cast<std::size_t>(t)].passes_completed; });
+  row("kicks", [&](int t) { return s.teams[static_cast<std::size_t>(t)].kicks; });
+  out << "  restarts: " << s.throw_ins << " throw-ins, " << s.corners << " corners, "
+      << s.goal_kicks << " goal kicks, " << s.drop_balls << " dropped balls; in play "
+      << s.in_play_s << " s\n";
+  out << "  PBS time per game phase:";
+  for (const auto& [k, v] : s.phase_s) out << " " << k << " " << v << " s;";
+  out << "\n  PBS time per game-tree leaf:";
+  for (const auto& [k, v] : s.leaf_s) out << " " << k << " " << v << " s;";
+  out << "\n  strategy tick: mean " << s.tick_mean_us << " us, p99 " << s.tick_p99_us << " us ("
+      << s.ticks << " ticks)\n";
+  out << "  real-time factor " << s.real_time_factor() << "x (" << s.wall_s << " s wall)\n";
+  return out.str();
+}
+
+}  // namespace pbs::sim
