@@ -27,6 +27,9 @@ class Move : public sdk::Skill {
     out = sdk::Actuation{};
     out.velocity_m_s = DriveTo(me, target, cmd.args[5] != 0 ? p[kSlowSpeed] : p[kMaxSpeed]);
     out.angular_velocity_rad_s = TurnTo(me, Heading(me.pose.position(), face));
+    // A holder told to Move (the game tree's Ball/!Shoot/!Pass leaf) carries the ball to its
+    // target: with the dribbler off the ball would drop off at the first step.
+    out.dribble = me.holds_ball;
   }
 };
 

@@ -179,14 +179,6 @@ TEST(EvalCli, BadSituationIsOneLineOnStderrAndExitTwo) {
   EXPECT_THAT(missing.err, ::testing::HasSubstr("nope.json: cannot open"));
 }
 
-TEST(EvalCli, MatchPrintsTheDemoDecision) {
-  const CliRun r = Pbs("match");
-  ASSERT_EQ(r.status, 0) << r.err;
-  const Json d = Json::parse(r.out);
-  EXPECT_EQ(d["play"]["path"].front(), 2);
-  EXPECT_GT(d["play"]["probability"].get<double>(), 0.0);
-}
-
 TEST(SituationStream, OneDocumentOrJsonLinesWithLabels) {
   std::vector<std::string> labels;
   auto collect = [&](const Json&, const std::string& label) { labels.push_back(label); };

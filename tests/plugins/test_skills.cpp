@@ -121,6 +121,14 @@ TEST_F(Skills, MoveDrivesTowardsTargetAndStopsThere) {
   EXPECT_NEAR(out.velocity_m_s.Norm(), 0, 1e-9);
 }
 
+TEST_F(Skills, MoveKeepsTheDribblerOnOnlyWhileHoldingTheBall) {
+  sdk::SkillCommand cmd{1, {4, 0, 1, 4, 5, 0, 0}};
+  sdk::RobotView me = View({0, 0, 0});
+  EXPECT_FALSE(Step("move", me, cmd).dribble);
+  me.holds_ball = true;
+  EXPECT_TRUE(Step("move", me, cmd).dribble);
+}
+
 TEST_F(Skills, MoveBendsAroundAnObstacleOnTheWay) {
   const sdk::Vec2 obstacle{1.0, 0.05};
   sdk::RobotView v = View({0, 0, 0});

@@ -1,0 +1,230 @@
+// Whole simulated matches: goals against the ball chaser, statistics that add up, determinism
+// (the same seed gives the same log records, statistics and final state), both codecs on the
+// link, and `pbs match` on the command line.
+#include "pbs/sim/match.h"
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "pbs/core/config.h"
+#include "pbs/core/error.h"
+#include "pbs/core/plugin_host.h"
+#include "pbs/core/recorder.h"
+#include "pbs/core/strategy.h"
+#include "test_util.h"
+
+namespace pbs::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+MatchOptions Options(std::uint32_t seed, double duration_s, OpponentKind opponent) {
+  MatchOptions o;
+  o.seed = seed;
+  o.duration_s = duration_s;
+  o.opponent = opponent;
+  o.ours = LoadStrategyConfig(std::string(PBS_SOURCE_DIR) + "/config/strategy.json");
+  o.theirs = o.ours;
+  return o;
+}
+
+class MatchTest : public ::testing::Test {
+ protected:
+  void SetUp() override { host_.AddStaticPlugins(); }
+  PluginHost host_;
+};
+
+TEST_F(MatchTest, ShortMatchAgainstTheBallChaserHasGoalsAndStatisticsThatAddUp) {
+  Match match(Options(3, 120, OpponentKind::kBallChaser), host_, host_);
+  match.Run();
+  ASSERT_TRUE(match.finished());
+  EXPECT_FALSE(match.Tick());
+  const MatchStats& s = match.stats();
+  EXPECT_GT(s.teams[0].goals + s.teams[1].goals, 0);
+  EXPECT_EQ(s.teams[0].goals, match.referee().score()[0]);
+  EXPECT_EQ(s.teams[1].goals, match.referee().score()[1]);
+  EXPECT_NEAR(s.sim_s, 120, 0.05);
+  EXPECT_LE(s.in_play_s, s.sim_s);
+  EXPECT_LE(s.teams[0].possession_s + s.teams[1].possession_s, s.in_play_s + 1e-9);
+  EXPECT_NEAR(s.possession_pct(0) + s.possession_pct(1), 100, 1e-9);
+  double phases = 0, leaves = 0;
+  for (const auto& [k, v] : s.phase_s) phases += v;
+  for (const auto& [k, v] : s.leaf_s) leaves += v;
+  EXPECT_NEAR(phases, s.sim_s, 0.05);  // one tick per 1/25 s
+  EXPECT_NEAR(leaves, phases, 1e-6);
+  EXPECT_GT(s.phase_s.at("playing"), 60);
+  EXPECT_GT(s.phase_s.at("set_piece"), 2);  // at least the first kickoff's wait
+  for (const TeamStats& t : s.teams) {
+    EXPECT_LE(t.passes_completed, t.passes_tried);
+    EXPECT_LE(t.shots + t.passes_tried, t.kicks);
+  }
+  EXPECT_EQ(s.teams[1].passes_tried, 0);  // the ball chaser only shoots
+  EXPECT_GT(s.teams[1].shots, 0);
+  EXPECT_EQ(s.ticks, 3000u);  // 25 Hz for 120 s, PBS only
+  EXPECT_GT(s.tick_p99_us, 0);
+  EXPECT_GE(s.tick_p99_us, s.tick_mean_us * 0.5);
+  EXPECT_EQ(s.refbox_rejected, 0u);
+  EXPECT_EQ(s.link_drops, 0u);
+  EXPECT_GT(s.reports_delivered, 5u * 25 * 100);
+  EXPECT_EQ(s.commands_delivered, 5u * 3000);
+  const Json j = MatchStatsToJson(s, match.options());
+  EXPECT_EQ(j["score"][0], s.teams[0].goals);
+  EXPECT_EQ(j["teams"][1]["player"], "ball-chaser");
+  EXPECT_THAT(FormatMatchStats(s, match.options()), ::testing::HasSubstr("possession %"));
+}
+
+TEST_F(MatchTest, StaticOpponentNeverKicksNorHoldsTheBall) {
+  Match match(Options(2, 60, OpponentKind::kStatic), host_, host_);
+  match.Run();
+  const MatchStats& s = match.stats();
+  EXPECT_EQ(s.teams[1].kicks, 0);
+  EXPECT_EQ(s.teams[1].goals, 0);
+  EXPECT_EQ(s.teams[1].possession_s, 0);
+  EXPECT_GT(s.teams[0].possession_s, 0.5 * s.in_play_s);  // PBS gets and keeps the ball
+}
+
+struct Logged {
+  MatchStats stats;
+  SimState state;
+  std::vector<LogRecord> records;  ///< packets and RefBox messages
+  int decisions = 0;
+};
+
+Logged PlayLogged(const std::string& name, std::uint32_t seed, const std::string& codec,
+                  OpponentKind opponent) {
+  PluginHost host;
+  host.AddStaticPlugins();
+  const fs::path path = fs::path(::testing::TempDir()) / name;
+  fs::remove(path);
+  Logged out;
+  {
+    Recorder recorder({.path = path.string()}, LogHeader{});
+    MatchOptions o = Options(seed, 20, opponent);
+    o.codec = codec;
+    o.recorder = &recorder;
+    Match match(o, host, host);
+    match.Run();
+    out.stats = match.stats();
+    out.state = match.state();
+  }
+  LogReader reader(path.string());
+  for (LogRecord r; reader.Next(&r);) {
+    r.offset = 0;  // the header (its start time) may differ in length
+    if (r.type == LogRecordType::kDecision)
+      ++out.decisions;
+    else
+      out.records.push_back(r);
+  }
+  EXPECT_EQ(reader.tail_problem(), "");
+  return out;
+}
+
+bool SameBits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+TEST_F(MatchTest, SameSeedSameLogStatisticsAndFinalState) {
+  const Logged a = PlayLogged("a.pbslog", 5, "native", OpponentKind::kPbs);
+  const Logged b = PlayLogged("b.pbslog", 5, "native", OpponentKind::kPbs);
+  ASSERT_FALSE(a.records.empty());
+  EXPECT_EQ(a.records.size(), b.records.size());
+  EXPECT_TRUE(a.records == b.records);
+  EXPECT_EQ(a.decisions, 500);
+  EXPECT_EQ(a.decisions, b.decisions);
+  EXPECT_EQ(a.stats.teams[0].possession_s, b.stats.teams[0].possession_s);
+  EXPECT_EQ(a.stats.teams[0].kicks, b.stats.teams[0].kicks);
+  EXPECT_EQ(a.stats.leaf_s, b.stats.leaf_s);
+  EXPECT_TRUE(SameBits(a.state.ball.position.x, b.state.ball.position.x));
+  EXPECT_TRUE(SameBits(a.state.robot(1, 4).pose.y, b.state.robot(1, 4).pose.y));
+  // Both halves' kickoffs and STARTs were recorded as RefBox protocol messages.
+  int refbox = 0;
+  for (const LogRecord& r : a.records) refbox += r.type == LogRecordType::kRefbox;
+  EXPECT_GE(refbox, 6);
+  const Logged c = PlayLogged("c.pbslog", 6, "native", OpponentKind::kPbs);
+  EXPECT_FALSE(a.records == c.records);
+}
+
+TEST_F(MatchTest, LarTextCodecCarriesTheLinkToo) {
+  const Logged a = PlayLogged("lar.pbslog", 5, "lar-text", OpponentKind::kBallChaser);
+  EXPECT_EQ(a.stats.link_drops, 0u);
+  EXPECT_EQ(a.stats.commands_delivered, 5u * 500);
+  // The recorded report bytes are lar-text datagrams (text), not native ones.
+  bool text_report = false;
+  for (const LogRecord& r : a.records)
+    if (r.type == LogRecordType::kPacket && r.direction == LogDirection::kIn && !r.payload.empty())
+      text_report = text_report || r.payload.find("PBS") == std::string::npos;
+  EXPECT_TRUE(text_report);
+  EXPECT_NE(a.records.size(), 0u);
+}
+
+TEST_F(MatchTest, RefusesBadOptions) {
+  MatchOptions o = Options(1, 0, OpponentKind::kStatic);
+  EXPECT_THROW_MSG(Match(o, host_, host_), Error, "duration must be a positive");
+  o = Options(1, 10, OpponentKind::kStatic);
+  o.codec = "nativ";
+  EXPECT_THROW_MSG(Match(o, host_, host_), Error, "native");
+  o = Options(1, 10, OpponentKind::kStatic);
+  o.half_s = 20;
+  EXPECT_THROW_MSG(Match(o, host_, host_), Error, "a half must be between");
+}
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+CliRun Pbs(const std::string& args) {
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const fs::path err = fs::path(::testing::TempDir()) / ("pbs_match_" + name + ".err");
+  const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs " + args + " 2>" + err.string();
+  CliRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err);
+  r.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
+  return r;
+}
+
+TEST(MatchCli, HelpAndBadFlagsExitTwo) {
+  CliRun r = Pbs("match --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_THAT(r.out, ::testing::HasSubstr("--opponent"));
+  EXPECT_THAT(r.out, ::testing::HasSubstr("--matches"));
+  r = Pbs("match --seeed 3");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, ::testing::HasSubstr("did you mean '--seed'"));
+  r = Pbs("match --opponent ball-chasr");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, ::testing::HasSubstr("did you mean 'ball-chaser'"));
+  r = Pbs("match --codec lar");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, ::testing::HasSubstr("expected native or lar-text"));
+  r = Pbs("match --duration -5");
+  EXPECT_EQ(r.status, 2);
+  r = Pbs("match --matches 2 --log x.pbslog");
+  EXPECT_EQ(r.status, 2);
+}
+
+TEST(MatchCli, JsonTotalsOfSeededMatches) {
+  const CliRun r = Pbs("match --opponent static --duration 20 --matches 2 --seed 4 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  ASSERT_EQ(j["matches"].size(), 2u);
+  EXPECT_EQ(j["matches"][1]["seed"], 5);
+  const Json& t = j["totals"];
+  EXPECT_EQ(t["wins"].get<int>() + t["draws"].get<int>() + t["losses"].get<int>(), 2);
+  int gf = 0;
+  for (const Json& m : j["matches"]) gf += m["score"][0].get<int>();
+  EXPECT_EQ(t["goals_for"], gf);
+  EXPECT_EQ(t["goal_difference"], t["goals_for"].get<int>() - t["goals_against"].get<int>());
+  EXPECT_GT(t["real_time_factor"].get<double>(), 0);
+}
+
+}  // namespace
+}  // namespace pbs::sim
