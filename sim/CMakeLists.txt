@@ -14,9 +14,17 @@ add_library(pbs_sim STATIC
   src/robot_runner.cpp
   src/referee.cpp
   src/match.cpp
+  src/sim_session.cpp
   $<TARGET_OBJECTS:pbs_sim_simbody>
 )
 add_library(pbs::sim ALIAS pbs_sim)
 target_include_directories(pbs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pbs_sim PUBLIC pbs::core PRIVATE SimTKsimbody)
+
+# The `sim` backend plugin: the world in-process for the GUI and tests. It carries its own copy
+# of pbs::sim, core and the built-in skills (static libraries' symbols kept private).
+pbs_add_plugin(pbs_backend_sim SOURCES plugin/sim_backend.cpp MANIFEST plugin/sim.json)
+target_link_libraries(pbs_backend_sim PRIVATE pbs_sim pbs_builtin_plugins)
+target_link_options(pbs_backend_sim PRIVATE -Wl,--exclude-libs,ALL)
+add_dependencies(pbs_all_plugins pbs_backend_sim)

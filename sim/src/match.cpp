@@ -19,6 +19,7 @@
 #include "pbs/core/strategy.h"
 #include "pbs/sim/perception.h"
 #include "pbs/sim/robot_runner.h"
+#include "pbs/sim/sim_session.h"
 
 namespace pbs::sim {
 namespace {
@@ -252,22 +253,7 @@ struct Match::Impl {
         runner.SetCommand(1, c.robot_id, c.command);
       return;
     }
-    // The baselines know the truth (they are yardsticks, not strategies) and obey the referee
-    // by standing still whenever play is stopped.
-    const SimState& s = world.State();
-    const sdk::Vec2 ball = ToTeamFrame(1, s.ball.position.xy());
-    const double goal_x = world.config().field.half_length();
-    for (int id = 1; id <= kRobotsPerTeam; ++id) {
-      sdk::SkillCommand c{};
-      if (options.opponent == OpponentKind::kBallChaser && referee.playing()) {
-        if (s.robot(1, id).holds_ball)
-          c = {sdk::kSkillKick, {goal_x, 0, 1, 0, 0, 0, 0}};
-        else
-          c = {sdk::kSkillAttack, {ball.x, ball.y, 0, 0, 0, 0, 0}};
-      }
-      if (c.skill_id != runner.command(1, id).skill_id || c.args != runner.command(1, id).args)
-        runner.SetCommand(1, id, c);
-    }
+    BaselineCommands(options.opponent, world.State(), world.config(), 1, referee.playing(), runner);
   }
 
   bool Tick() {
