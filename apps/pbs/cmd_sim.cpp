@@ -1,14 +1,140 @@
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <thread>
+
 #include "commands.h"
 #include "pbs/core/cli.h"
 #include "pbs/core/error.h"
+#include "pbs/core/json.h"
+#include "pbs/core/link/network_config.h"
+#include "pbs/core/link/robot_side.h"
+#include "pbs/core/link/transport.h"
+#include "pbs/core/plugin_host.h"
+#include "pbs/core/refbox/protocol.h"
+#include "pbs/core/refbox/server.h"
+#include "pbs/sim/sim_session.h"
 
 namespace pbs::app {
 
 int RunSim(const Args& args) {
-  ArgParser p("pbs sim", "The simulator as its own process, in real time, speaking the robots' UDP protocol.", "[--network FILE] [--seed N] [--opponent KIND]");
-  p.Option("--config", "FILE", "strategy config").Option("--network", "FILE", "network config").Switch("--json", "print JSON for machines").Positionals(0, 1);
+  ArgParser p("pbs sim",
+              "The simulator as its own process, in real time: our five robots speak the robot "
+              "link over UDP where the network config puts real robots, so `pbs station` drives "
+              "them as it would drive real ones; the opponent team is driven in-process.",
+              "[--network FILE] [--seed N] [--opponent ball-chaser|static] [--duration SECONDS] "
+              "[--referee] [--json]");
+  p.Option("--network", "FILE", "network config (default config/network/loopback.json)")
+      .Option("--seed", "N", "random seed (default 1)")
+      .Option("--opponent", "KIND", "ball-chaser (default) or static")
+      .Option("--duration", "SECONDS", "stop after this long (default: run until killed)")
+      .Switch("--referee",
+              "run the automatic referee and serve its commands as a RefBox (TCP, the network "
+              "config's refbox port) to the base stations that connect")
+      .Switch("--json", "print the closing figures as JSON");
   if (!p.Parse(args)) return 0;
-  throw Error("this build of pbs does not include the simulator yet (see docs/roadmap.md)");
+  const link::NetworkConfig net = link::LoadNetworkConfigOrDefault(p.Value("--network"));
+  sim::SimSessionOptions o;
+  const long seed = p.Integer("--seed", 1);
+  if (seed < 0 || seed > 0xFFFFFFFFL) throw UsageError("--seed: expected 0 .. 4294967295");
+  o.seed = static_cast<std::uint32_t>(seed);
+  const std::string opponent = p.Value("--opponent", "ball-chaser");
+  if (opponent == "ball-chaser")
+    o.opponent = sim::OpponentKind::kBallChaser;
+  else if (opponent == "static")
+    o.opponent = sim::OpponentKind::kStatic;
+  else
+    throw UsageError("--opponent: expected ball-chaser or static, not '" + opponent + "'" +
+                     DidYouMean(opponent, {"ball-chaser", "static"}));
+  const double duration_s = p.Number("--duration", 0);
+  if (duration_s < 0) throw UsageError("--duration: expected a positive number of seconds");
+  o.referee = p.Has("--referee");
+  if (o.referee) o.referee_config.duration_s = duration_s > 0 ? duration_s : 1200;
+
+  PluginHost host;
+  host.ScanDefaultDirs();
+  sim::SimSession session(o, sim::LoadSkills(host));
+  link::UdpNetwork udp;
+  std::vector<std::unique_ptr<link::RobotSide>> robots;
+  for (int id = 1; id <= sim::kRobotsPerTeam; ++id) {
+    if (!net.Find(id))
+      throw Error(net.file + ": /robots: no robot " + std::to_string(id) +
+                  " (the simulator has five)");
+    robots.push_back(std::make_unique<link::RobotSide>(net, id, udp));
+  }
+  std::unique_ptr<refbox::Server> refbox_server;
+  const std::string our_team = refbox::TeamAddressForPeer(link::FormatIpv4(net.base_station));
+  if (o.referee) {
+    refbox::ServerOptions so;
+    so.bind_address = link::FormatIpv4(net.refbox);
+    so.port = net.refbox_port;
+    refbox_server = std::make_unique<refbox::Server>(so);
+    refbox_server->Start();
+  }
+  std::cerr << "pbs sim: " << net.robots.size() << " robots (" << net.codec << ") from "
+            << (net.file.empty() ? "the default network" : net.file) << ", opponent " << opponent
+            << (o.referee ? ", referee on RefBox port " + std::to_string(net.refbox_port) : "")
+            << "\n";
+
+  // Real time: the world is advanced to the wall clock in 5 ms slices; reports go out as the
+  // robots' 25 Hz frames come due, commands are read as they arrive.
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  std::vector<RobotReport> reports;
+  std::vector<RobotCommand> commands;
+  std::uint64_t sent = 0, received = 0, calls_sent = 0;
+  const double slice_s = 0.005;
+  while (duration_s <= 0 || session.now_s() < duration_s - 1e-9) {
+    const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+    if (session.now_s() + slice_s > wall_s) {
+      udp.Wait(session.now_s() + slice_s - wall_s);
+    }
+    for (auto& r : robots) {
+      commands.clear();
+      r->PollCommands(commands);
+      for (const RobotCommand& c : commands) {
+        session.SetCommand(c.robot_id, c.command);
+        ++received;
+      }
+      r->ServicePid();
+    }
+    const double now_wall = std::chrono::duration<double>(Clock::now() - start).count();
+    if (session.now_s() + slice_s <= now_wall + 1e-9) {
+      reports.clear();
+      session.Advance(slice_s, reports);
+      for (const RobotReport& r : reports) {
+        robots[static_cast<std::size_t>(r.robot_id - 1)]->SendReport(r);
+        ++sent;
+      }
+      for (const sim::RefereeCall& call : session.TakeRefereeCalls()) {
+        const std::string target = call.team < 0    ? ""
+                                   : call.team == 0 ? our_team
+                                                    : std::string("224.16.32.254");
+        refbox_server->Send(call.command, target);
+        ++calls_sent;
+      }
+    }
+  }
+  if (refbox_server) refbox_server->Stop();
+  std::uint64_t drops = 0;
+  for (const auto& r : robots)
+    for (std::uint64_t n : r->drops()) drops += n;
+  const sim::SimState& s = session.state();
+  if (p.Has("--json")) {
+    Json j = {{"sim_s", s.time_s},
+              {"reports_sent", sent},
+              {"commands_received", received},
+              {"undecodable_received", drops},
+              {"refbox_commands_sent", calls_sent},
+              {"codec", net.codec}};
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << "pbs sim: " << s.time_s << " s simulated; " << sent << " reports sent, "
+              << received << " commands received, " << drops << " undecodable datagrams"
+              << (o.referee ? ", " + std::to_string(calls_sent) + " RefBox commands sent" : "")
+              << "\n";
+  }
+  return 0;
 }
 
 }  // namespace pbs::app
