@@ -1,18 +1,23 @@
 // Defend (skill 6, seed 7.3): the goalkeeper's only skill. It stands on an arc of radius
 // `arc_radius_m` around our goal's centre, on the line from there to the ball (so it covers the
 // goal from the ball); when the ball heads for the goal mouth it runs to where the ball will
-// cross its line, flat out. (B_x, B_y) is the fused ball, used when it does not see it.
+// cross its line, flat out; a loose ball close to the goal and to the keeper is cleared (it goes
+// for it and kicks it away once it faces the field). (B_x, B_y) is the fused ball, used when it
+// does not see it.
 #include "motion.h"
 
 namespace pbs::skills {
 
 class Defend : public sdk::Skill {
  public:
-  enum Param { kArcRadius, kSpeed };
+  enum Param { kArcRadius, kSpeed, kClearRadius };
   std::vector<sdk::ParamDecl> Parameters() const override {
     return {sdk::Number("arc_radius_m", 0.6, 0.3, 2, "m",
                         "distance of the keeper from the goal's centre"),
-            sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "top speed")};
+            sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "top speed"),
+            sdk::Number("clear_radius_m", 2.5, 0, 6, "m",
+                        "a loose ball this near the goal's centre and near the keeper is cleared "
+                        "(0: never)")};
   }
   int Id() const override { return sdk::kSkillDefend; }
   void Arguments(const sdk::SkillContext& ctx, const sdk::Params&,
@@ -45,6 +50,25 @@ class Defend : public sdk::Skill {
         spot = {line_x, ball.y + v.y * t};
         gain = 6.0;  // no gentle arrival: get there
       }
+    }
+    // A loose ball in front of the keeper, close to the goal, is cleared rather than watched:
+    // left there, attackers poke it in (matches against the ball chaser lost most goals so).
+    const sdk::Vec2 face =
+        me.pose.position() + sdk::Vec2{std::cos(me.pose.theta), std::sin(me.pose.theta)};
+    if (me.holds_ball) {
+      out.dribble = true;
+      if (face.x > me.pose.x + 0.2) out.kick_strength = 1;  // facing the field: kick it away
+      out.angular_velocity_rad_s = TurnTo(me, 0);
+      return;
+    }
+    if (me.sees_ball && ball.x > min_x && Distance(ball, goal) < p[kClearRadius] &&
+        Distance(ball, me.pose.position()) < 1.2) {
+      const sdk::Vec2 to_ball = ball - me.pose.position();
+      const double n = to_ball.Norm();
+      if (n > 1e-6) out.velocity_m_s = to_ball * (p[kSpeed] / n);
+      out.angular_velocity_rad_s = TurnTo(me, Heading(me.pose.position(), ball));
+      out.dribble = true;
+      return;
     }
     spot.x = std::max(spot.x, min_x);
     spot.y = std::clamp(spot.y, -half_mouth, half_mouth);

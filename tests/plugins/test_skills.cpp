@@ -173,6 +173,27 @@ TEST_F(Skills, DefendStaysBetweenBallAndGoalAndPredictsShots) {
   EXPECT_LT(out.velocity_m_s.y, -0.5);
 }
 
+TEST_F(Skills, DefendClearsALooseBallNearTheGoalAndKicksItAwayFacingTheField) {
+  sdk::RobotView v = View({-10.4, 0, 0});
+  v.field = &field_;
+  v.sees_ball = true;
+  v.ball = {-9.6, 0.5};  // loose, 1.5 m from the goal's centre, 0.9 m from the keeper
+  sdk::Actuation out = Step("defend", v, {6, {-9.6, 0.5, 0, 0, 0, 0, 0}});
+  EXPECT_GT(out.velocity_m_s.x, 1.0);  // goes for it
+  EXPECT_TRUE(out.dribble);
+  EXPECT_DOUBLE_EQ(out.kick_strength, 0);
+  v.ball = {-6, 0.5};  // far out: stays on its arc
+  out = Step("defend", v, {6, {-6, 0.5, 0, 0, 0, 0, 0}});
+  EXPECT_FALSE(out.dribble);
+  v.holds_ball = true;  // holding it, facing the field: kicks
+  out = Step("defend", v, {6, {-9.6, 0.5, 0, 0, 0, 0, 0}});
+  EXPECT_DOUBLE_EQ(out.kick_strength, 1.0);
+  v.pose.theta = 3.0;  // facing its own goal: turns first, no kick
+  out = Step("defend", v, {6, {-9.6, 0.5, 0, 0, 0, 0, 0}});
+  EXPECT_DOUBLE_EQ(out.kick_strength, 0);
+  EXPECT_NE(out.angular_velocity_rad_s, 0);
+}
+
 TEST_F(Skills, ControlFollowsDisplacementAndKicks) {
   const auto out = Step("control", View({0, 0, 0}), {7, {1, 0, 0, 2, 0, 0, 0}});
   EXPECT_GT(out.velocity_m_s.x, 1);
