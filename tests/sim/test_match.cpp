@@ -211,6 +211,17 @@ TEST(MatchCli, HelpAndBadFlagsExitTwo) {
   EXPECT_EQ(r.status, 2);
 }
 
+TEST(MatchCli, OpponentFromAStrategyConfigFilePlaysPbsWithThatConfig) {
+  const CliRun r = Pbs("match --duration 8 --json --codec lar-text --opponent " +
+                       std::string(PBS_SOURCE_DIR) + "/config/strategy.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  EXPECT_EQ(j["opponent"], "pbs");
+  EXPECT_EQ(j["codec"], "lar-text");
+  EXPECT_EQ(j["ticks"], 2 * 200);  // both teams tick at 25 Hz
+  EXPECT_EQ(j["link_drops"], 0);
+}
+
 TEST(MatchCli, JsonTotalsOfSeededMatches) {
   const CliRun r = Pbs("match --opponent static --duration 20 --matches 2 --seed 4 --json");
   ASSERT_EQ(r.status, 0) << r.err;
