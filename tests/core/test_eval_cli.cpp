@@ -75,7 +75,10 @@ TEST(EvalCli, PrintsTheDecisionWithTheKeysOfTheSpec) {
   }
   EXPECT_EQ(d["parameters"]["pass_probability"]["best_distance_m"], 5.0);
   EXPECT_EQ(d["parameters"]["pass_probability"]["deviation_m"], 8.0);
-  EXPECT_EQ(d["parameters"]["goal_probability"]["influence_factor"], 2.0);
+  // The shipped config shoots with the open-angle formula (a keeper on the goal's centre line
+  // would block every shot of the plain one).
+  EXPECT_EQ(d["parameters"]["goal_open_angle"]["robot_size_m"], 0.5);
+  EXPECT_FALSE(d["parameters"].contains("goal_probability"));
   EXPECT_TRUE(d["timing_us"].contains("play"));
   EXPECT_TRUE(d["timing_us"].contains("total"));
   EXPECT_FALSE(d["timing_us"].contains("mean_us"));

@@ -82,7 +82,8 @@ TEST_F(MatchTest, StaticOpponentNeverKicksNorHoldsTheBall) {
   EXPECT_EQ(s.teams[1].kicks, 0);
   EXPECT_EQ(s.teams[1].goals, 0);
   EXPECT_EQ(s.teams[1].possession_s, 0);
-  EXPECT_GT(s.teams[0].possession_s, 0.5 * s.in_play_s);  // PBS gets and keeps the ball
+  EXPECT_GT(s.teams[0].possession_s, 0);
+  EXPECT_GT(s.teams[0].goals, 0);  // PBS gets the ball and scores past a team that stands still
 }
 
 struct Logged {
