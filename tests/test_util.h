@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 /// Expects `statement` to throw an exception derived from `type` whose what() matches `regex`.
@@ -18,6 +19,19 @@
   } while (0)
 
 namespace pbs::test {
+/// `name` prefixed with the running test's name: ctest runs tests in parallel processes, so files
+/// of one test must not be another's.
+inline std::string OwnName(const std::string& name) {
+  return std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + name;
+}
+/// A path of this test's own in TempDir()/`folder` (created), with nothing at it yet.
+inline std::string FreshPath(const std::string& folder, const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / folder;
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path p = dir / OwnName(name);
+  std::filesystem::remove(p);
+  return p.string();
+}
 inline std::string DataPath(const std::string& rel) {
   return std::string(PBS_TEST_DATA_DIR) + "/" + rel;
 }

@@ -16,17 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A name of this test's own: ctest runs tests in parallel processes.
-std::string Own(const std::string& name) {
-  return std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + name;
-}
-
 std::string Fresh(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "pbs_recorder";
-  fs::create_directories(dir);
-  const fs::path p = dir / Own(name);
-  fs::remove(p);
-  return p.string();
+  return test::FreshPath("pbs_recorder", name);
 }
 
 std::string ReadAll(const std::string& path) {

@@ -15,17 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A name of this test's own: ctest runs tests in parallel processes.
-std::string Own(const std::string& name) {
-  return std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + name;
-}
-
 std::string Fresh(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "pbs_log_stats";
-  fs::create_directories(dir);
-  const fs::path p = dir / Own(name);
-  fs::remove(p);
-  return p.string();
+  return test::FreshPath("pbs_log_stats", name);
 }
 
 // Ten seconds at 25 Hz: robot 1 always there, robot 2 away from 3 s to 5 s (its sequence
@@ -115,8 +106,8 @@ TEST(LogStats, SequenceNumbersCountLossWhenADecoderIsGiven) {
 
 // The real `pbs` executable; returns the exit status, fills stdout and stderr.
 int RunPbs(const std::string& args, std::string* out, std::string* err) {
-  const std::string o = ::testing::TempDir() + "/" + Own("out.txt");
-  const std::string e = ::testing::TempDir() + "/" + Own("err.txt");
+  const std::string o = ::testing::TempDir() + "/" + test::OwnName("out.txt");
+  const std::string e = ::testing::TempDir() + "/" + test::OwnName("err.txt");
   const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs " + args + " >" + o + " 2>" + e;
   const int status = std::system(cmd.c_str());
   auto slurp = [](const std::string& path) {

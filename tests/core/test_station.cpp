@@ -33,16 +33,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Own(const std::string& name) {
-  return std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + name;
-}
-
 std::string Fresh(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "pbs_station";
-  fs::create_directories(dir);
-  const fs::path p = dir / Own(name);
-  fs::remove(p);
-  return p.string();
+  return test::FreshPath("pbs_station", name);
 }
 
 std::string Source(const std::string& rel) {
