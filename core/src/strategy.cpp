@@ -514,17 +514,28 @@ void Strategy::DecideFused(const sdk::World& world_in, const sdk::BallHistory& h
       r.has_target = true;
       r.target = world.team[static_cast<std::size_t>(i)].pose.position();
     }
-    if (game_.set_piece_team() != sdk::TeamSide::kOurs) {
-      // Their restart (or a drop ball): keep the distance the rules ask from the ball.
-      const double min_dist = game_params_.set_piece_distance_m;
-      sdk::Vec2 off = r.target - ball;
-      if (off.Norm() < min_dist) {
-        if (off.Norm() < 1e-6) off = world.team[static_cast<std::size_t>(i)].pose.position() - ball;
-        if (off.Norm() < 1e-6) off = {-1, 0};
-        r.target = ball + off * (min_dist / off.Norm());
+    // Their restart (or a drop ball): keep the distance the rules ask from the ball. At a
+    // kick-off everybody stays in our half and, but for our taker, outside the centre circle.
+    const bool kickoff = game_.set_piece() == sdk::RefboxCommand::kKickoff;
+    double keep =
+        game_.set_piece_team() != sdk::TeamSide::kOurs ? game_params_.set_piece_distance_m : 0.0;
+    if (kickoff) keep = std::max(keep, config_.field.centre_circle_radius_m);
+    const double max_x = kickoff ? -0.3 : 1e9;
+    sdk::Vec2 t = r.target;
+    t.x = std::min(t.x, max_x);
+    sdk::Vec2 off = t - ball;
+    if (off.Norm() < keep) {
+      if (off.Norm() < 1e-6) off = world.team[static_cast<std::size_t>(i)].pose.position() - ball;
+      if (off.Norm() < 1e-6) off = {-1, 0};
+      t = ball + off * (keep / off.Norm());
+      if (t.x > max_x) {
+        // Pushed over the half-way line: slide along it to the circle's edge instead.
+        t.x = max_x;
+        const double dy = std::sqrt(std::max(0.0, keep * keep - (t.x - ball.x) * (t.x - ball.x)));
+        t.y = ball.y + (t.y >= ball.y ? dy : -dy);
       }
     }
-    if (game_.set_piece() == sdk::RefboxCommand::kKickoff) r.target.x = std::min(r.target.x, -0.3);
+    r.target = t;
   }
 
   // The slow approach of our restart's first Attack (7.11): it stays with that robot while it

@@ -163,6 +163,65 @@ TEST_F(StrategyTest, OurSetPieceTakerWaitsThenAttacksSlowly) {
   EXPECT_EQ(attackers, 1);
 }
 
+TEST_F(StrategyTest, OurKickoffTakerAtTheBallOthersInOurHalf) {
+  sdk::World w = World(kDefence);
+  w.ball.owner = sdk::BallOwner::kNone;
+  w.ball.position = {0, 0};
+  w.game.command = RefboxCommand::kKickoff;
+  w.game.team = TeamSide::kOurs;
+  const Decision& d = strategy_->Decide(w);
+  int takers = 0;
+  for (const auto& r : d.robots) {
+    EXPECT_NE(r.command.skill_id, sdk::kSkillAttack);
+    if (r.id == 1) continue;
+    if (sdk::Distance(r.target, w.ball.position) < 0.5 + 1e-9) {
+      ++takers;
+      EXPECT_LT(r.target.x, 0);  // behind the ball, on our side
+    } else {
+      EXPECT_LE(r.target.x, -0.3 + 1e-9) << r.id;
+    }
+  }
+  EXPECT_EQ(takers, 1);
+}
+
+TEST_F(StrategyTest, DropBallWaitsThenIsContestedAtSpeed) {
+  sdk::World w = World(kDefence);
+  w.ball.owner = sdk::BallOwner::kNone;
+  w.game.command = RefboxCommand::kDropBall;
+  w.game.team = TeamSide::kBoth;
+  const Decision& d = strategy_->Decide(w);
+  EXPECT_EQ(d.phase, GamePhase::kSetPiece);
+  for (const auto& r : d.robots) {
+    EXPECT_NE(r.command.skill_id, sdk::kSkillAttack);
+    if (r.id != 1) {
+      EXPECT_GE(sdk::Distance(r.target, w.ball.position), 3.0 - 1e-9) << r.id;
+    }
+  }
+  w.game.command = RefboxCommand::kStart;
+  strategy_->Decide(w);
+  int attackers = 0;
+  for (const auto& r : strategy_->last().robots)
+    if (r.command.skill_id == sdk::kSkillAttack) {
+      ++attackers;
+      EXPECT_DOUBLE_EQ(r.command.args[2], 0.0);  // no slow approach: nobody's restart
+    }
+  EXPECT_EQ(attackers, 1);
+}
+
+TEST_F(StrategyTest, InformationalCommandsLeavePlayAlone) {
+  const Decision& before = strategy_->Decide(World(kDefence));
+  const int attack_before = before.robots[1].command.skill_id;
+  for (auto c : {RefboxCommand::kWelcome, RefboxCommand::kYellowCard, RefboxCommand::kRedCard,
+                 RefboxCommand::kRepair, RefboxCommand::kSubstitution, RefboxCommand::kIsAlive}) {
+    sdk::World w = World(kDefence);
+    w.game.command = c;
+    w.game.team = TeamSide::kTheirs;
+    const Decision& d = strategy_->Decide(w);
+    EXPECT_EQ(d.phase, GamePhase::kPlaying) << ToString(c);
+    EXPECT_EQ(d.robots[1].command.skill_id, attack_before) << ToString(c);
+  }
+}
+
 TEST_F(StrategyTest, ParkSendsEveryoneOffTheSideLine) {
   sdk::World w = World(kOffence);
   w.game.command = RefboxCommand::kPark;
