@@ -87,8 +87,6 @@ Strategy::Strategy(const StrategyConfig& config, PluginHost& host)
                   std::to_string(impl_->skills[i].plugin->Id()) + ", Table 4 makes it skill " +
                   std::to_string(i));
   }
-  FusionParams fp;
-  fusion_ = Fusion(fp);
 }
 
 Strategy::~Strategy() = default;
