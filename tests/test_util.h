@@ -3,9 +3,15 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
+#include <vector>
 
 /// Expects `statement` to throw an exception derived from `type` whose what() matches `regex`.
 #define EXPECT_THROW_MSG(statement, type, regex)                                          \
@@ -38,4 +44,36 @@ inline std::string DataPath(const std::string& rel) {
 inline std::string TestPluginDir(const std::string& rel) {
   return std::string(PBS_TEST_PLUGIN_DIR) + "/" + rel;
 }
+#ifdef PBS_BUILD_BIN_DIR
+/// What one run of the built `pbs` printed and returned.
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+  std::vector<std::string> out_lines() const { return Lines(out); }
+  std::vector<std::string> err_lines() const { return Lines(err); }
+  static std::vector<std::string> Lines(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    return lines;
+  }
+};
+
+/// Runs `pbs ARGS` (the build's binary) through the shell, standard output and error apart.
+inline CliRun RunPbs(const std::string& args) {
+  const std::filesystem::path err =
+      std::filesystem::path(::testing::TempDir()) / ("pbs_cli_" + OwnName("stderr.txt"));
+  const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs " + args + " 2>" + err.string();
+  CliRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err);
+  r.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
+  return r;
+}
+#endif
 }  // namespace pbs::test

@@ -171,25 +171,9 @@ TEST_F(MatchTest, RefusesBadOptions) {
   EXPECT_THROW_MSG(Match(o, host_, host_), Error, "a half must be between");
 }
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
+using test::CliRun;
 CliRun Pbs(const std::string& args) {
-  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const fs::path err = fs::path(::testing::TempDir()) / ("pbs_match_" + name + ".err");
-  const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs " + args + " 2>" + err.string();
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err);
-  r.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
-  return r;
+  return test::RunPbs(args);
 }
 
 TEST(MatchCli, HelpAndBadFlagsExitTwo) {
