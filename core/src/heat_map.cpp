@@ -274,6 +274,8 @@ const float* HeatMapEngine::StaticRuleProduct(const MapWeights& w) {
   if (!any) return nullptr;
   for (const auto& c : m.rule_cache)
     if (c.key == m.key) return c.values.data();
+  // Bounded like the influence cache: live tuning makes a new key per trackbar step.
+  if (m.rule_cache.size() >= Impl::kCacheEntries) m.rule_cache.erase(m.rule_cache.begin());
   Impl::Cached c;
   c.key = m.key;
   c.values.assign(static_cast<std::size_t>(grid_.size()), 1.0f);
