@@ -219,6 +219,7 @@ struct Match::Impl {
     in.time_s = t;
     in.refbox = refbox_in[0];
     link.Poll(in.reports);
+    last_reports = in.reports;
     stats.reports_delivered += in.reports.size();
     const Decision& d = TimedTick(0, in);
     NoteReceivers(0, d);
@@ -226,7 +227,12 @@ struct Match::Impl {
     stats.phase_s[ToString(d.phase)] += dt;
     stats.leaf_s[d.game_leaf.empty() ? "(none)" : d.game_leaf] += dt;
     if (options.recorder) options.recorder->Decision(DecisionToJson(d, *strategies[0]).dump(), t);
-    for (const RobotCommand& c : strategies[0]->Commands()) link.Send(c);
+    for (RobotCommand c : strategies[0]->Commands()) {
+      if (c.robot_id >= 1 && c.robot_id <= kRobotsPerTeam) {
+        if (const auto& m = manual[0][static_cast<std::size_t>(c.robot_id - 1)]) c.command = *m;
+      }
+      link.Send(c);
+    }
     for (auto& side : sides) {
       commands.clear();
       side->PollCommands(commands);
@@ -256,11 +262,18 @@ struct Match::Impl {
     BaselineCommands(options.opponent, world.State(), world.config(), 1, referee.playing(), runner);
   }
 
+  void ApplyManualTheirs() {
+    for (int id = 1; id <= kRobotsPerTeam; ++id)
+      if (const auto& m = manual[1][static_cast<std::size_t>(id - 1)]) runner.SetCommand(1, id, *m);
+  }
+
   bool Tick() {
     if (referee.finished()) return false;
     const auto wall0 = std::chrono::steady_clock::now();
     const double step_s = world.config().step_s;
     pending.clear();
+    for (const RefereeCall& call : manual_calls) referee.Manual(world, call, calls);
+    manual_calls.clear();
     for (int k = 0; k < steps_per_tick; ++k) {
       referee.Update(world, calls);
       if (referee.finished()) break;
@@ -272,6 +285,7 @@ struct Match::Impl {
     if (!referee.finished()) {
       TickOurs(t);
       TickTheirs(t);
+      ApplyManualTheirs();
     }
     stats.sim_s = t;
     stats.wall_s += Seconds(wall0, std::chrono::steady_clock::now());
@@ -320,6 +334,9 @@ struct Match::Impl {
   std::array<std::vector<RefboxInput>, kTeams> refbox_in;
   std::array<std::array<int, kRobotsPerTeam>, kTeams> receivers{};
   std::vector<RefereeCall> calls;
+  std::vector<RefereeCall> manual_calls;  // from SendRefbox, taken at the next tick
+  std::array<std::array<std::optional<sdk::SkillCommand>, kRobotsPerTeam>, kTeams> manual{};
+  std::vector<RobotReport> last_reports;
   std::vector<std::string> messages;
   std::vector<SimReport> pending;
   std::vector<RobotCommand> commands;
@@ -357,6 +374,28 @@ const Decision* Match::decision(int team) const {
 }
 const MatchOptions& Match::options() const {
   return impl_->options;
+}
+
+Strategy* Match::strategy(int team) {
+  if (team < 0 || team >= kTeams) return nullptr;
+  return impl_->strategies[static_cast<std::size_t>(team)].get();
+}
+link::RobotLink& Match::link() {
+  return impl_->link;
+}
+const std::vector<RobotReport>& Match::reports() const {
+  return impl_->last_reports;
+}
+void Match::SendRefbox(sdk::RefboxCommand command, int team) {
+  impl_->manual_calls.push_back({impl_->world.State().time_s, command, team < 0 ? -1 : team});
+}
+void Match::SetManualCommand(int team, int id, std::optional<sdk::SkillCommand> command) {
+  if (team < 0 || team >= kTeams || id < 1 || id > kRobotsPerTeam)
+    throw Error("match: no robot " + std::to_string(id) + " in team " + std::to_string(team));
+  impl_->manual[static_cast<std::size_t>(team)][static_cast<std::size_t>(id - 1)] = command;
+}
+const sdk::SkillCommand& Match::command(int team, int id) const {
+  return impl_->runner.command(team, id);
 }
 
 Json MatchStatsToJson(const MatchStats& s, const MatchOptions& o) {

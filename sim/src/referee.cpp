@@ -97,6 +97,54 @@ void Referee::ClearRadius(SimWorld& world) {
   }
 }
 
+void Referee::Manual(SimWorld& world, const RefereeCall& call, std::vector<RefereeCall>& out) {
+  if (phase_ == Phase::kOver) return;
+  const SimState& s = world.State();
+  const double t = s.time_s;
+  const RefboxCommand c = call.command;
+  Call(t, c, call.team, out);
+  switch (c) {
+    case RefboxCommand::kStart:
+      if (phase_ == Phase::kBefore) return;  // the first Update starts the match as usual
+      ClearRadius(world);
+      set_piece_team_ = -1;
+      phase_ = Phase::kPlaying;
+      goals_seen_ = s.last_goal.count;
+      outs_seen_ = s.last_out.count;
+      last_touch_change_s_ = t;
+      last_touch_team_ = s.ball.last_touch_team;
+      last_touch_id_ = s.ball.last_touch_id;
+      return;
+    case RefboxCommand::kGoal:
+      if (call.team == 0 || call.team == 1) ++score_[static_cast<std::size_t>(call.team)];
+      break;
+    case RefboxCommand::kEndGame:
+    case RefboxCommand::kGameOver:
+      phase_ = Phase::kOver;
+      return;
+    case RefboxCommand::kKickoff:
+      world.PlaceBall({0, 0, 0});
+      set_piece_ball_ = {0, 0};
+      set_piece_team_ = call.team;
+      break;
+    case RefboxCommand::kFreekick:
+    case RefboxCommand::kGoalkick:
+    case RefboxCommand::kThrowin:
+    case RefboxCommand::kCorner:
+    case RefboxCommand::kPenalty:
+    case RefboxCommand::kDropBall:
+      set_piece_ball_ = s.ball.position.xy();
+      set_piece_team_ = c == RefboxCommand::kDropBall ? -1 : call.team;
+      break;
+    case RefboxCommand::kStop:
+    case RefboxCommand::kPark:
+      break;
+    default:
+      return;  // informational (halves, welcome, ...): the game goes on as it was
+  }
+  if (phase_ != Phase::kBefore) phase_ = Phase::kManual;
+}
+
 void Referee::Update(SimWorld& world, std::vector<RefereeCall>& out) {
   const SimState& s = world.State();
   const double t = s.time_s;
@@ -128,6 +176,11 @@ void Referee::Update(SimWorld& world, std::vector<RefereeCall>& out) {
       Call(t, RefboxCommand::kEndGame, -1, out);
       phase_ = Phase::kOver;
     }
+    return;
+  }
+  if (phase_ == Phase::kManual) {
+    goals_seen_ = s.last_goal.count;  // a person referees: nothing is called until START
+    outs_seen_ = s.last_out.count;
     return;
   }
   if (s.last_goal.count != goals_seen_) {

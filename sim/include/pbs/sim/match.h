@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,10 @@
 #include "pbs/sim/sim_world.h"
 
 namespace pbs {
+namespace link {
+class RobotLink;
+}
+struct RobotReport;
 class PluginHost;
 class Recorder;
 class Strategy;
@@ -124,6 +129,25 @@ class Match {
   /// The last decision of a PBS team (null for a baseline or before the first tick).
   const Decision* decision(int team) const;
   const MatchOptions& options() const;
+
+  // --- for the GUI (a base station watching and steering the match) ---------------------
+  /// The strategy of a PBS team (null for a baseline).
+  Strategy* strategy(int team);
+  /// Team 0's end of the robot link: per-robot link figures and the PID debug channel.
+  link::RobotLink& link();
+  /// Team 0's reports the last tick took (decoded from the link, diagnostics included).
+  const std::vector<RobotReport>& reports() const;
+  /// A RefBox command from a person (the GUI's buttons) for `team` (0, 1; -1 both): on the next
+  /// Tick it reaches both teams as a RefBox protocol message, like the referee's own calls, and
+  /// the referee hands the game to the person until START (Referee::Manual).
+  void SendRefbox(sdk::RefboxCommand command, int team);
+  /// Replaces robot `id` of `team`'s command from the next Tick on, until cleared with nullopt:
+  /// the Skills tab and people playing with the Control skill. Team 0's goes out through the
+  /// robot link in place of the strategy's command; team 1's goes to its robot directly.
+  /// Throws pbs::Error for a team or id that does not exist.
+  void SetManualCommand(int team, int id, std::optional<sdk::SkillCommand> command);
+  /// The command robot `id` of `team` is executing now (whoever decided it).
+  const sdk::SkillCommand& command(int team, int id) const;
 
   struct Impl;
 

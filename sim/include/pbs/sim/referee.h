@@ -63,6 +63,16 @@ class Referee {
   };
   Restart RestartFor(const OutEvent& out) const;
 
+  /// A command from a person at the RefBox (the GUI's RefBox buttons), taken before the next
+  /// Update and appended to `out` like the referee's own calls. STOP (and PARK, or a set piece)
+  /// hands the game to the person: nothing restarts by itself and balls out or in a goal are not
+  /// called until START, which gives the game back to the automatic referee (robots too near
+  /// the ball at a set piece are moved out first). KICKOFF also puts the ball on the centre spot,
+  /// GOAL counts a goal for the team, END_GAME ends the match. Team -1 is both.
+  void Manual(SimWorld& world, const RefereeCall& call, std::vector<RefereeCall>& out);
+  /// True while a person holds the game (after a manual STOP or set piece, until START).
+  bool manual() const { return phase_ == Phase::kManual; }
+
   const std::array<int, kTeams>& score() const { return score_; }
   bool finished() const { return phase_ == Phase::kOver; }
   /// True between START and the next STOP.
@@ -77,7 +87,7 @@ class Referee {
   int drop_balls() const { return counts_[3]; }
 
  private:
-  enum class Phase { kBefore, kWaitStart, kPlaying, kGoalPause, kOver };
+  enum class Phase { kBefore, kWaitStart, kPlaying, kGoalPause, kManual, kOver };
   void Call(double t, sdk::RefboxCommand c, int team, std::vector<RefereeCall>& out);
   void Kickoff(SimWorld& world, int team, std::vector<RefereeCall>& out);
   void SetPiece(SimWorld& world, sdk::RefboxCommand c, int team, sdk::Vec2 ball,
