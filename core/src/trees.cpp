@@ -496,6 +496,12 @@ TreeReload TreeSource::Reload() {
   return result;
 }
 
+void TreeSource::Replace(const std::string& text) {
+  auto tree = Tree::Parse(text, path_, kind_, options_);  // throws before anything changes
+  std::lock_guard<std::mutex> lock(mutex_);
+  tree_ = std::move(tree);
+}
+
 TreeReload TreeSource::ReloadIfChanged() {
   {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -171,6 +171,12 @@ class TreeSource {
   TreeReload Reload();
   /// Reload() when the file's modification time or size changed since the last attempt.
   TreeReload ReloadIfChanged();
+  /// Parses `text` as this source's file (same kind and options; errors name path()) and swaps
+  /// it in without touching the disk, for live tuning. The new tree has a new serial, so the
+  /// strategy rebuilds what it derived from the old one. The file's stamp is left as it was:
+  /// a later ReloadIfChanged() still picks up a change on disk (and then drops this text).
+  /// Refused: throws pbs::Error with Tree::Parse's message and the old tree stays.
+  void Replace(const std::string& text);
   const std::string& path() const { return path_; }
   /// The error of the last refused reload ("" after a successful one).
   std::string last_error() const;
