@@ -57,6 +57,11 @@ struct Strategy::Impl {
   std::vector<RobotMapInput> map_inputs;
   std::vector<int> map_robot;  // per map input: team index
   std::vector<int> zone_of;    // per team index: zone index or -1
+
+  // MapOf(): the weights of an overriding state, and whether the engine's results are the
+  // override's rather than the tick's.
+  MapWeights override_weights;
+  bool maps_overridden = false;
 };
 
 Strategy::Strategy(const StrategyConfig& config, PluginHost& host)
@@ -104,8 +109,64 @@ void Strategy::Reset() {
   im.restart_first_owner = -1;
 }
 
+void Strategy::RestoreTickMaps() {
+  Impl& im = *impl_;
+  if (!im.maps_overridden) return;
+  if (!im.map_inputs.empty()) maps_->Compute(decision_.world, im.map_inputs);
+  im.maps_overridden = false;
+}
+
+bool Strategy::MapOf(int robot_id, const std::string& state, MapSnapshot& out) {
+  Impl& im = *impl_;
+  const TreeLeaf* leaf = nullptr;
+  std::shared_ptr<const Tree> tree;
+  if (!state.empty()) {
+    tree = player_tree_->tree();
+    leaf = tree->FindLeaf(state);
+    if (!leaf) {
+      std::vector<std::string> names;
+      for (const auto& l : tree->leaves()) names.push_back(l.name);
+      throw Error(player_tree_->path() + ": unknown player state '" + state + "'" +
+                  DidYouMean(state, names));
+    }
+  }
+  std::size_t k = 0;
+  while (k < im.map_inputs.size() &&
+         decision_.robots[static_cast<std::size_t>(im.map_robot[k])].id != robot_id)
+    ++k;
+  if (k == im.map_inputs.size()) return false;
+  const std::size_t cells = static_cast<std::size_t>(maps_->grid().size());
+  out.grid = maps_->grid();
+  if (!leaf) {
+    RestoreTickMaps();
+    const RobotDecision& r = decision_.robots[static_cast<std::size_t>(im.map_robot[k])];
+    const float* values = maps_->final_map(static_cast<int>(k));
+    out.values.assign(values, values + cells);
+    out.has_target = r.has_target;
+    out.target = r.target;
+    out.player_state = r.player_state;
+    return true;
+  }
+  // The leaf's weights are in the tree's base-map order, which is the engine's (the trees are
+  // loaded with the engine's names).
+  im.override_weights =
+      MapWeights(std::vector<float>(leaf->map_weights.begin(), leaf->map_weights.end()));
+  const RobotMapInput input{im.map_inputs[k].robot_index, &im.override_weights,
+                            im.map_inputs[k].anchors};
+  im.maps_overridden = true;  // from here the engine holds the override's results
+  maps_->Compute(decision_.world, std::span<const RobotMapInput>(&input, 1));
+  const float* values = maps_->final_map(0);
+  out.values.assign(values, values + cells);
+  const TargetResult& tr = maps_->target(0);
+  out.has_target = tr.found;
+  out.target = tr.target;
+  out.player_state = leaf->name;
+  return true;
+}
+
 void Strategy::WriteMaps(const std::string& dir, bool detail) {
   Impl& im = *impl_;
+  RestoreTickMaps();
   std::vector<float> contribution;
   for (std::size_t k = 0; k < im.map_inputs.size(); ++k) {
     const RobotDecision& r = decision_.robots[static_cast<std::size_t>(im.map_robot[k])];
@@ -441,6 +502,7 @@ void Strategy::DecideFused(const sdk::World& world_in, const sdk::BallHistory& h
     im.weights_serial = player_tree->serial();
   }
   im.anchors.assign(static_cast<std::size_t>(n), sdk::RobotAnchors{});
+  im.maps_overridden = false;  // this tick composes its own maps (or has none)
   im.map_inputs.clear();
   im.map_robot.clear();
   if (!stopped && !parked) {

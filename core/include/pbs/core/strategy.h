@@ -31,6 +31,7 @@
 #include "pbs/core/game_state.h"
 #include "pbs/core/json.h"
 #include "pbs/core/messages.h"
+#include "pbs/sdk/base_map.h"
 #include "pbs/sdk/play.h"
 #include "pbs/sdk/world.h"
 
@@ -89,6 +90,16 @@ struct Decision {
   StageTimes timing;
 };
 
+/// One robot's heat map as the GUI draws it.
+struct MapSnapshot {
+  sdk::GridSpec grid;  ///< of the engine (pbs/sdk/base_map.h)
+  std::vector<float>
+      values;  ///< grid cells in the engine's layout (rows x cols), values in [-1, 1]
+  bool has_target = false;
+  sdk::Vec2 target;
+  std::string player_state;  ///< the state whose weights made it
+};
+
 /// Tick behaviour that is not a plugin's parameter (from the strategy config's "tick" section).
 struct TickParams {
   double cover_aggressiveness = 0.75;  ///< Cover's A argument
@@ -123,6 +134,20 @@ class Strategy {
   /// with `detail` also `robot-<id>-<map>.*`, each base map's weighted contribution.
   void WriteMaps(const std::string& dir, bool detail);
 
+  /// One robot's heat map, for the GUI. `state` empty: a copy of the map robot `robot_id` had in
+  /// the last tick, with the tick's target (as WriteMaps exports it: after the set-piece and park
+  /// constraints). Otherwise: the map it would have now in player state `state` (that leaf's
+  /// weights in the current player tree), with the same world and anchors the last tick gave it
+  /// (zone, pass partner, grab point) and the heat map's own target. Returns false when the robot
+  /// had no map in the last tick (goalkeeper, stopped, parked, unknown id). Throws pbs::Error
+  /// "TREE: unknown player state 'X' (did you mean 'Y'?)" for an unknown state.
+  ///
+  /// Does not change the last decision. An override reuses the engine, so the next call without
+  /// a state (or WriteMaps) composes the tick's maps again first, with the engine's parameters
+  /// as they are then; nothing of this runs in a tick. Not to be called during Tick() from
+  /// another thread.
+  bool MapOf(int robot_id, const std::string& state, MapSnapshot& out);
+
   /// Reloads the trees if their files changed (for a running base station and the GUI). Returns
   /// "" or the refusal of a file (the old tree is kept).
   std::string ReloadTreesIfChanged();
@@ -138,6 +163,8 @@ class Strategy {
  private:
   struct Impl;
   void DecideFused(const sdk::World& world, const sdk::BallHistory& history);
+  /// Composes the last tick's maps again when an override of MapOf() has replaced them.
+  void RestoreTickMaps();
 
   StrategyConfig config_;
   PluginHost& host_;
