@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "pbs/core/config.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/strategy.h"
+#include "pbs/core/trees.h"
 
 namespace {
 
@@ -70,6 +72,35 @@ BENCHMARK(BM_Tick)
     ->Args({11, 11, 10})
     ->Args({5, 5, 5})
     ->Unit(benchmark::kMicrosecond);
+
+// Strategy::MapOf for the GUI: mode 0 copies the tick's map; mode 1 composes another player
+// state's map; mode 2 does that and then the tick's map, which composes every robot's map again.
+void BM_MapOf(benchmark::State& state) {
+  const int mode = static_cast<int>(state.range(0));
+  pbs::StrategyConfig config =
+      pbs::LoadStrategyConfig(std::string(PBS_SOURCE_DIR) + "/config/strategy.json");
+  pbs::PluginHost host;
+  host.AddStaticPlugins();
+  pbs::Strategy strategy(config, host);
+  const auto ticks = Ticks(5, 5, 1, 11);
+  const pbs::Decision& d = strategy.Tick(ticks[0]);
+  const int id = d.robots[1].id;
+  const std::string other =
+      strategy.player_tree().tree()->leaves()[0].name == d.robots[1].player_state
+          ? strategy.player_tree().tree()->leaves()[1].name
+          : strategy.player_tree().tree()->leaves()[0].name;
+  pbs::MapSnapshot snap;
+  if (!strategy.MapOf(id, "", snap)) {
+    state.SkipWithError("robot has no map");
+    return;
+  }
+  for (auto _ : state) {
+    if (mode >= 1) strategy.MapOf(id, other, snap);
+    if (mode != 1) strategy.MapOf(id, "", snap);
+    benchmark::DoNotOptimize(snap.values.data());
+  }
+}
+BENCHMARK(BM_MapOf)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -175,6 +175,30 @@ TEST_F(MapOfTest, StateOverrideUsesItsWeightsAndTheTicksAnchors) {
   fs::remove_all(dir);
 }
 
+TEST_F(MapOfTest, OverridesDoNotChangeTheNextTicks) {
+  auto decisions = [&](bool ask) {
+    PluginHost host;
+    host.AddStaticPlugins();
+    Strategy s(config_, host);
+    sdk::World world = World(kOffence);
+    std::string out;
+    for (int tick = 0; tick < 3; ++tick) {
+      Json j = DecisionToJson(s.Decide(world), s);
+      j.erase("timing_us");
+      out += j.dump() + "\n";
+      if (ask) {
+        MapSnapshot m;
+        for (const auto& leaf : s.player_tree().tree()->leaves()) s.MapOf(3, leaf.name, m);
+        s.MapOf(4, "", m);
+      }
+      world.time_s += 0.04;
+      world.team[2].pose.x += 0.1;
+    }
+    return out;
+  };
+  EXPECT_EQ(decisions(true), decisions(false));
+}
+
 TEST_F(MapOfTest, UnknownStateThrowsWithASuggestion) {
   strategy_->Decide(World(kOffence));
   MapSnapshot s;
