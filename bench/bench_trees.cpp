@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "pbs/core/plugin_host.h"
+#include "pbs/core/tree_edit.h"
 #include "pbs/core/trees.h"
 
 namespace {
@@ -111,6 +112,21 @@ void BM_LoadPlayerTree(benchmark::State& state) {
         Tree::Load(std::string(PBS_SOURCE_DIR) + "/trees/player.json", TreeKind::kPlayer, o));
 }
 BENCHMARK(BM_LoadPlayerTree)->Unit(benchmark::kMicrosecond);
+
+// One trackbar step of live tuning: TreeWeightEditor::SetWeight on the shipped player tree (in
+// memory only: the file is read once and never written), which re-validates the whole tree.
+void BM_SetWeight(benchmark::State& state) {
+  Fixture f;
+  TreeOptions o{&f.host, f.player->base_maps(), nullptr};
+  TreeSource source(std::string(PBS_SOURCE_DIR) + "/trees/player.json", TreeKind::kPlayer, o);
+  TreeWeightEditor editor(source);
+  int step = 0;
+  for (auto _ : state) {
+    editor.SetWeight("OurBall/InPath/MyBall/Goal", "forward_field", (++step % 100) / 100.0);
+    benchmark::DoNotOptimize(source.tree().get());
+  }
+}
+BENCHMARK(BM_SetWeight)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
