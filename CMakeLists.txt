@@ -69,6 +69,7 @@ add_subdirectory(plugins)
 add_subdirectory(maps)
 add_subdirectory(trees)
 add_subdirectory(sim)
+add_subdirectory(gui)
 add_subdirectory(apps)
 
 if(PBS_BUILD_TESTS)

@@ -13,3 +13,9 @@ add_executable(pbs
 target_link_libraries(pbs PRIVATE pbs::core pbs::sim)
 add_dependencies(pbs pbs_all_plugins)
 install(TARGETS pbs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The base station window.
+add_executable(pbs-gui pbs-gui/main.cpp)
+target_link_libraries(pbs-gui PRIVATE pbs::gui pbs::core pbs::sim)
+add_dependencies(pbs-gui pbs_all_plugins)
+install(TARGETS pbs-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -8,6 +8,9 @@ add_subdirectory(plugins)
 if(TARGET pbs_sim)
   add_subdirectory(sim)
 endif()
+if(TARGET pbs_gui)
+  add_subdirectory(gui)
+endif()
 
 file(GLOB_RECURSE unit_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plugins/test_*.cpp

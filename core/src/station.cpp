@@ -115,6 +115,13 @@ Station::~Station() {
   if (recorder_) recorder_->Flush();
 }
 
+void Station::SetManualCommand(int id, std::optional<sdk::SkillCommand> command) {
+  if (command)
+    manual_[id] = *command;
+  else
+    manual_.erase(id);
+}
+
 double Station::Now() const {
   return SteadyNowS() - start_steady_s_;
 }
@@ -134,8 +141,11 @@ const Decision& Station::Step() {
     input.refbox = ToRefboxInputs(taken);
   }
   const Decision& d = strategy_.Tick(input);
-  for (const RobotCommand& c : strategy_.Commands())
-    if (network_config_.Find(c.robot_id)) link_->Send(c);
+  for (RobotCommand c : strategy_.Commands()) {
+    if (!network_config_.Find(c.robot_id)) continue;
+    if (auto m = manual_.find(c.robot_id); m != manual_.end()) c.command = m->second;
+    link_->Send(c);
+  }
   if (client_) client_->SetWorldState(WorldStateFrom(d, battery_pct_));
   if (recorder_) {
     Json j = DecisionToJson(d, strategy_);

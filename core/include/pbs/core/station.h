@@ -14,6 +14,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -115,6 +116,12 @@ class Station {
   double Now() const;
   link::RobotLink& link() { return *link_; }
   Strategy& strategy() { return strategy_; }
+  /// From the next Step on, robot `id` is sent `command` in place of the strategy's, until
+  /// cleared with nullopt (the GUI's Skills tab and the Control skill). The decision record
+  /// still holds what the strategy decided.
+  void SetManualCommand(int id, std::optional<sdk::SkillCommand> command);
+  /// The reports the last Step took (the newest of each robot that sent one).
+  const std::vector<RobotReport>& reports() const { return reports_; }
   /// nullptr when not recording / without a RefBox.
   Recorder* recorder() { return recorder_.get(); }
   refbox::Client* refbox() { return client_.get(); }
@@ -129,7 +136,8 @@ class Station {
   std::unique_ptr<link::RobotLink> link_;
   std::unique_ptr<refbox::Client> client_;
   std::vector<RobotReport> reports_;
-  std::map<int, double> battery_pct_;  // each robot's last reported battery, for the RefBox
+  std::map<int, sdk::SkillCommand> manual_;  // by robot id
+  std::map<int, double> battery_pct_;        // each robot's last reported battery, for the RefBox
   std::uint64_t ticks_ = 0, late_ticks_ = 0, refbox_events_ = 0;
   int period_ticks_ = 0;
   double tick_sum_us_ = 0, tick_max_us_ = 0, loop_sum_us_ = 0, loop_max_us_ = 0;

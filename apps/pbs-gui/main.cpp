@@ -1,0 +1,157 @@
+// `pbs-gui`: the base station window. By default it opens on the embedded simulated match (PBS
+// against a second PBS), so a new user sees PBS play at once; `--backend udp` drives real robots
+// or `pbs sim` through the network config. `--screenshots DIR` saves every tab after a few
+// simulated seconds and exits (the pictures in docs/screenshots/ come from it).
+#include <QApplication>
+#include <QDir>
+#include <QRegularExpression>
+#include <QScreen>
+#include <QTabWidget>
+#include <QTimer>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "pbs/core/cli.h"
+#include "pbs/core/error.h"
+#include "pbs/gui/main_window.h"
+#include "pbs/gui/runner.h"
+#include "pbs/gui/source.h"
+
+namespace {
+
+struct Size {
+  int w = 0, h = 0;
+};
+
+Size ParseSize(const std::string& v) {
+  Size s;
+  char x = 0;
+  if (std::sscanf(v.c_str(), "%d%c%d", &s.w, &x, &s.h) != 3 || x != 'x' || s.w < 320 || s.h < 240 ||
+      s.w > 7680 || s.h > 4320)
+    throw pbs::UsageError("--size: expected WIDTHxHEIGHT such as 1920x1080, not '" + v + "'");
+  return s;
+}
+
+int Run(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  pbs::ArgParser p(
+      "pbs-gui",
+      "The base station window: the match on the field, the robots' information boxes, the "
+      "strategy's trees and heat maps with live tuning, skills and PID by hand, the local RefBox.",
+      "[--backend sim|udp] [--config FILE] [--network FILE] [--refbox HOST:PORT] [--seed N] "
+      "[--opponent KIND] [--log-dir DIR | --no-log] [--size WxH] [--screenshots DIR]");
+  p.Option("--backend", "KIND",
+           "sim (default): the embedded simulated match; udp: robots or `pbs sim` over UDP")
+      .Option("--config", "FILE", "strategy config (default: the shipped config/strategy.json)")
+      .Option("--network", "FILE", "network config for --backend udp (default: loopback)")
+      .Option("--refbox", "HOST:PORT",
+              "a real RefBox for --backend udp (default: the window's own RefBox emulator)")
+      .Option("--seed", "N", "seed of the embedded match (default 1)")
+      .Option("--opponent", "KIND", "the embedded match's opponent: pbs, ball-chaser, static")
+      .Option("--duration", "S", "length of the embedded match in simulated seconds (default 1200)")
+      .Option("--speed", "X",
+              "embedded match speed, 1 = real time (default 1; 0 as fast as it goes)")
+      .Option("--log-dir", "DIR", "record the match into a new dated log in DIR (default: .)")
+      .Switch("--no-log", "do not record")
+      .Option("--robot-commit", "HASH",
+              "the code version the robots should run (default: the one most robots report)")
+      .Switch("--mute", "start with the spoken alerts muted")
+      .Option("--size", "WxH", "window size (default: most of the screen)")
+      .Option("--screenshots", "DIR",
+              "run the embedded match for --at seconds, save every tab as PNG into DIR, exit")
+      .Option("--at", "S", "simulated seconds before --screenshots (default 30)")
+      .Positionals(0, 0);
+  if (!p.Parse(args)) return 0;
+  const std::string backend = p.Value("--backend", "sim");
+  if (backend != "sim" && backend != "udp")
+    throw pbs::UsageError("--backend: expected sim or udp, not '" + backend + "'" +
+                          pbs::DidYouMean(backend, {"sim", "udp"}));
+  if (p.Has("--no-log") && p.Has("--log-dir")) throw pbs::UsageError("--no-log excludes --log-dir");
+  const bool screenshots = p.Has("--screenshots");
+  const double speed = p.Number("--speed", 1);
+  if (speed < 0 || speed > 1000) throw pbs::UsageError("--speed: expected 0 .. 1000");
+  const long seed = p.Integer("--seed", 1);
+  if (seed < 0 || seed > 0xFFFFFFFFL) throw pbs::UsageError("--seed: expected 0 .. 4294967295");
+  Size size;
+  if (p.Has("--size")) size = ParseSize(p.Value("--size"));
+
+  std::unique_ptr<pbs::gui::Source> source;
+  if (backend == "sim") {
+    pbs::gui::SimSourceOptions o;
+    o.seed = static_cast<std::uint32_t>(seed);
+    o.opponent = p.Value("--opponent", "pbs");
+    o.duration_s = p.Number("--duration", 1200);
+    if (!(o.duration_s > 0)) throw pbs::UsageError("--duration: expected seconds > 0");
+    o.config_path = p.Value("--config");
+    o.record = !p.Has("--no-log") && !screenshots;
+    o.log_folder = p.Value("--log-dir", ".");
+    source = pbs::gui::MakeSimSource(o);
+  } else {
+    if (p.Has("--opponent") || p.Has("--seed") || screenshots)
+      throw pbs::UsageError("--opponent, --seed and --screenshots are for --backend sim");
+    pbs::gui::StationSourceOptions o;
+    o.config_path = p.Value("--config");
+    o.network_path = p.Value("--network");
+    o.refbox = p.Value("--refbox");
+    o.record = !p.Has("--no-log");
+    o.log_folder = p.Value("--log-dir", ".");
+    source = pbs::gui::MakeStationSource(o);
+  }
+
+  QApplication app(argc, argv);
+  pbs::gui::Runner runner(std::move(source));
+  pbs::gui::WindowOptions wo;
+  wo.expected_commit = p.Value("--robot-commit");
+  wo.speech = !screenshots;
+  pbs::gui::MainWindow window(runner, wo);
+  if (p.Has("--mute")) window.SetMuted(true);
+  if (size.w > 0) {
+    window.resize(size.w, size.h);
+  } else if (QScreen* screen = app.primaryScreen()) {
+    const QRect r = screen->availableGeometry();
+    window.resize(r.width() * 9 / 10, r.height() * 9 / 10);
+  }
+  window.show();
+
+  if (screenshots) {
+    // Deterministic: tick the match on this thread to the moment, then grab every tab.
+    const double at_s = p.Number("--at", 30);
+    const QString dir = QString::fromStdString(p.Value("--screenshots"));
+    if (!QDir().mkpath(dir)) throw pbs::Error("--screenshots: cannot create " + dir.toStdString());
+    for (int i = 0; i < static_cast<int>(at_s * 25) && runner.Step(); ++i) {
+    }
+    const QString suffix = size.w > 0 ? QString("-%1x%2").arg(size.w).arg(size.h) : QString();
+    for (int i = 0; i < window.tabs()->count(); ++i) {
+      window.tabs()->setCurrentIndex(i);
+      runner.Refresh();
+      window.Pump();
+      app.processEvents();
+      QString name = window.tabs()->tabText(i).section(' ', 1).toLower();
+      name.replace(QRegularExpression("[^a-z0-9]+"), "-");
+      const QString file = dir + "/" + name + suffix + ".png";
+      if (!window.grab().save(file)) throw pbs::Error("cannot write " + file.toStdString());
+      std::cout << file.toStdString() << "\n";
+    }
+    return 0;
+  }
+  runner.SetSpeed(speed);
+  runner.Start();
+  return app.exec();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const pbs::UsageError& e) {
+    std::cerr << "pbs-gui: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "pbs-gui: " << e.what() << "\n";
+    return 1;
+  }
+}

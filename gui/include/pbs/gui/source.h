@@ -1,0 +1,138 @@
+// Where the GUI's pictures come from: a Source runs the base station's loop (the embedded
+// simulated match, a Station on UDP, or a log played back) and fills Frames, the plain snapshots
+// every tab draws from. A Frame holds only what the core computed (the decision record as its
+// JSON, the robots' reports, the link figures, the RefBox state, the heat map asked for): the
+// GUI shows it and sends commands back through the Source; no strategy logic lives in gui/.
+// No Qt here: sources run on the runner's worker thread (runner.h) and in tests without a window.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pbs/core/json.h"
+#include "pbs/core/link/robot_link.h"
+#include "pbs/core/messages.h"
+#include "pbs/core/strategy.h"
+#include "pbs/sdk/geometry.h"
+#include "pbs/sdk/skill.h"
+#include "pbs/sdk/world.h"
+
+namespace pbs {
+class TreeWeightEditor;
+}
+
+namespace pbs::gui {
+
+/// What the window shows now, so a source computes only that (a tab renders only what it shows).
+struct ViewRequest {
+  int selected_robot = 1;  ///< 1..5
+  bool want_map = false;   ///< the Heat Maps tab is visible
+  /// Show the selected robot's map in this player state instead of its own ("" for its own).
+  std::string map_state;
+};
+
+/// One opponent robot as the simulator knows it (the simulator's truth; only the embedded
+/// match has it, and only people playing against PBS use it).
+struct TruthRobot {
+  int team = 0, id = 0;
+  sdk::Pose pose;
+};
+
+/// One moment of the base station, as the window draws it.
+struct Frame {
+  std::uint64_t serial = 0;  ///< counts frames of one source; 0: nothing yet
+  std::string source;        ///< "sim", "udp", "replay"
+  double time_s = 0;         ///< of the tick (simulated time in the embedded match)
+  sdk::Field field;
+  /// The decision record of the tick as JSON: DecisionToJson plus the station's keys (the same
+  /// text a log records). Null before the first tick.
+  Json decision;
+  /// In replay with a re-run: the decision the current strategy makes on the same inputs.
+  Json rerun_decision;
+  /// The newest report of every robot heard from (kept when a robot goes quiet, so its box
+  /// shows the last diagnostics), in robot id order.
+  std::vector<RobotReport> reports;
+  std::vector<link::RobotLinkStats> link;  ///< per configured robot
+  std::array<link::PidStatus, 5> pid{};    ///< by robot id - 1 (empty without a debug channel)
+  // The RefBox.
+  std::string refbox_state;  ///< "embedded", "connected", "disconnected", "off", "replay"
+  std::string refbox_last_command;
+  std::array<int, 2> score{};  ///< ours, theirs
+  int half = 0;
+  double game_time_s = 0;  ///< since the match started
+  // The loop.
+  double tick_us = 0;             ///< the strategy tick (Decision::timing.total)
+  double loop_us = 0;             ///< a whole step of the source (physics included in the sim)
+  double real_time_factor = 0;    ///< simulated seconds per wall second (sim), 1 live
+  std::string log_path;           ///< "" when not recording
+  std::string tree_reload_error;  ///< the last refusal of an edited tree file
+  bool finished = false;          ///< the match or the log is over
+  /// The selected robot's heat map (ViewRequest::want_map), and for which robot.
+  bool has_map = false;
+  int map_robot = 0;
+  MapSnapshot map;
+  /// Manual commands in force (Skills tab, Control), by robot id - 1.
+  std::array<std::optional<sdk::SkillCommand>, 5> manual{};
+};
+
+/// The base station loop behind the window. Every method is called from one thread (the
+/// runner's worker), except where said.
+class Source {
+ public:
+  virtual ~Source() = default;
+  /// One tick (the robots' period). False once the match or the log is over.
+  virtual bool Step() = 0;
+  /// The snapshot of the last tick, with what `view` asks for.
+  virtual void Fill(Frame& frame, const ViewRequest& view) = 0;
+  /// Seconds between ticks at normal speed.
+  virtual double period_s() const { return 0.04; }
+
+  /// Our strategy (trees, maps, live tuning); null where there is none.
+  virtual Strategy* strategy() = 0;
+  /// The tuning editor of our player tree (null without a strategy).
+  virtual TreeWeightEditor* weights() { return nullptr; }
+  /// A RefBox command from the GUI's buttons, for team 0 (ours), 1 (theirs) or -1 (both).
+  /// Sent through the RefBox protocol (the emulator's TCP server for a station). Returns "" or
+  /// why it cannot be sent.
+  virtual std::string SendRefbox(sdk::RefboxCommand command, int team) = 0;
+  /// Replaces the strategy's command of our robot `id` until cleared (nullopt); `team` 1 drives
+  /// an opponent robot (the embedded match only). Returns "" or why not.
+  virtual std::string SetManualCommand(int team, int id,
+                                       std::optional<sdk::SkillCommand> command) = 0;
+  /// The robot link's PID debug channel (null where there is none).
+  virtual link::RobotLink* link() { return nullptr; }
+  /// F12: forget every robot's link state.
+  virtual void ResetCommunication() {}
+  /// F6 / Esc: flush and close the log. Returns its path ("" when not recording).
+  virtual std::string CloseLog() { return ""; }
+};
+
+/// The embedded default: the in-process simulated match (PBS against `opponent`).
+struct SimSourceOptions {
+  std::uint32_t seed = 1;
+  std::string opponent = "pbs";  ///< "pbs", "ball-chaser", "static"
+  double duration_s = 1200;
+  std::string config_path;  ///< "" for the shipped config
+  std::string codec = "native";
+  bool record = false;
+  std::string log_folder = ".";
+};
+/// Throws pbs::Error for a bad option or config.
+std::unique_ptr<Source> MakeSimSource(const SimSourceOptions& options);
+
+/// `--backend udp`: a Station on UDP (real robots or `pbs sim`), with the RefBox emulator the
+/// RefBox buttons speak through, or a real RefBox at `refbox`.
+struct StationSourceOptions {
+  std::string config_path;
+  std::string network_path;
+  std::string refbox;  ///< "HOST:PORT" of a real RefBox; "" runs the local emulator
+  bool record = true;
+  std::string log_folder = ".";
+};
+std::unique_ptr<Source> MakeStationSource(const StationSourceOptions& options);
+
+}  // namespace pbs::gui
