@@ -608,6 +608,47 @@ TEST(StationReplay, RefboxEventsBecomeTickInputs) {
   EXPECT_EQ(in[1].robot_id, 3);
 }
 
+// The GUI's Skills tab: a manual command replaces the strategy's for one robot until cleared,
+// on the wire; the others keep the strategy's.
+TEST(Station, ManualCommandReplacesTheStrategysForOneRobotUntilCleared) {
+  PluginHost host;
+  host.AddStaticPlugins();
+  Strategy strategy(ShippedConfig(), host);
+  link::MemoryNetwork net;
+  link::NetworkConfig config;
+  for (int id = 1; id <= 3; ++id) {
+    link::RobotAddress a;
+    a.id = id;
+    a.address = 0x7F000001;
+    a.report_port = static_cast<std::uint16_t>(24000 + id);
+    a.command_port = static_cast<std::uint16_t>(24100 + id);
+    a.debug_port = static_cast<std::uint16_t>(24200 + id);
+    a.debug_robot_port = static_cast<std::uint16_t>(24300 + id);
+    config.robots.push_back(a);
+  }
+  FakeTeam team(config, net);
+  StationOptions options;
+  options.record = false;
+  options.use_refbox = false;
+  Station station(options, config, strategy, net);
+  sdk::SkillCommand manual;
+  manual.skill_id = sdk::kSkillMove;
+  manual.args = {1.5, -2.0, 1, 3.0, 0, 0, 0};
+  station.SetManualCommand(2, manual);
+  auto got = TickWithRobots(station, team);
+  ASSERT_EQ(got[2].size(), 1u);
+  EXPECT_EQ(got[2][0].command.skill_id, sdk::kSkillMove);
+  EXPECT_NEAR(got[2][0].command.args[0], 1.5, 1e-3);
+  EXPECT_NEAR(got[2][0].command.args[1], -2.0, 1e-3);
+  EXPECT_NEAR(got[2][0].command.args[3], 3.0, 1e-3);
+  ASSERT_EQ(got[1].size(), 1u);
+  EXPECT_EQ(got[1][0].command.skill_id, strategy.last().robots[0].command.skill_id);
+  station.SetManualCommand(2, std::nullopt);
+  got = TickWithRobots(station, team);
+  ASSERT_EQ(got[2].size(), 1u);
+  EXPECT_EQ(got[2][0].command.skill_id, strategy.last().robots[1].command.skill_id);
+}
+
 TEST(Station, RefusesABadRate) {
   PluginHost host;
   host.AddStaticPlugins();
