@@ -53,7 +53,13 @@ FieldWidget::FieldWidget(QWidget* parent) : QWidget(parent) {
 
 void FieldWidget::SetFrame(std::shared_ptr<const Frame> frame) {
   frame_ = std::move(frame);
-  if (frame_) field_ = frame_->field;
+  if (frame_) {
+    const sdk::Field& f = frame_->field;
+    if (f.length_m != field_.length_m || f.width_m != field_.width_m ||
+        f.border_m != field_.border_m)
+      lines_ = QImage();  // another field: its lines are drawn again
+    field_ = f;
+  }
   if (show_heat_) RebuildHeatImage();
   update();
 }
@@ -128,6 +134,37 @@ void FieldWidget::RebuildHeatImage() {
   }
 }
 
+void FieldWidget::DrawLines(QPainter& lp, const QColor& colour) const {
+  const double s = Scale();
+  const sdk::Field& f = field_;
+  const double hl = f.half_length(), hw = f.half_width();
+  QPen line(colour, std::max(1.0, f.line_width_m * s));
+  lp.setPen(line);
+  lp.setBrush(Qt::NoBrush);
+  auto rect_m = [&](double x0, double y0, double x1, double y1) {
+    return QRectF(ToWidget({x0, y1}), ToWidget({x1, y0}));
+  };
+  lp.drawRect(rect_m(-hl, -hw, hl, hw));
+  lp.drawLine(ToWidget({0, -hw}), ToWidget({0, hw}));
+  const double cr = f.centre_circle_radius_m * s;
+  lp.drawEllipse(ToWidget({0, 0}), cr, cr);
+  for (double side : {-1.0, 1.0}) {
+    const double gx = side * hl;
+    lp.drawRect(
+        rect_m(std::min(gx, gx - side * f.penalty_area_length_m), -f.penalty_area_width_m / 2,
+               std::max(gx, gx - side * f.penalty_area_length_m), f.penalty_area_width_m / 2));
+    lp.drawRect(rect_m(std::min(gx, gx - side * f.goal_area_length_m), -f.goal_area_width_m / 2,
+                      std::max(gx, gx - side * f.goal_area_length_m), f.goal_area_width_m / 2));
+    lp.drawEllipse(ToWidget({gx - side * f.penalty_mark_distance_m, 0}), 2.5, 2.5);
+    // The goal: ours (negative x) blue, theirs red.
+    QPen goal(side < 0 ? kOurs : kTheirs, std::max(2.0, 0.08 * s));
+    lp.setPen(goal);
+    lp.drawRect(rect_m(std::min(gx, gx + side * f.goal_depth_m), -f.goal_width_m / 2,
+                      std::max(gx, gx + side * f.goal_depth_m), f.goal_width_m / 2));
+    lp.setPen(line);
+  }
+}
+
 void FieldWidget::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.setRenderHint(QPainter::Antialiasing);
@@ -146,32 +183,17 @@ void FieldWidget::paintEvent(QPaintEvent*) {
     p.fillRect(arena, kGrass);
   }
 
-  // Lines (MSL geometry).
-  QPen line(QColor(255, 255, 255, show_heat_ ? 150 : 230), std::max(1.0, f.line_width_m * s));
-  p.setPen(line);
-  p.setBrush(Qt::NoBrush);
-  auto rect_m = [&](double x0, double y0, double x1, double y1) {
-    return QRectF(ToWidget({x0, y1}), ToWidget({x1, y0}));
-  };
-  p.drawRect(rect_m(-hl, -hw, hl, hw));
-  p.drawLine(ToWidget({0, -hw}), ToWidget({0, hw}));
-  const double cr = f.centre_circle_radius_m * s;
-  p.drawEllipse(ToWidget({0, 0}), cr, cr);
-  for (double side : {-1.0, 1.0}) {
-    const double gx = side * hl;
-    p.drawRect(
-        rect_m(std::min(gx, gx - side * f.penalty_area_length_m), -f.penalty_area_width_m / 2,
-               std::max(gx, gx - side * f.penalty_area_length_m), f.penalty_area_width_m / 2));
-    p.drawRect(rect_m(std::min(gx, gx - side * f.goal_area_length_m), -f.goal_area_width_m / 2,
-                      std::max(gx, gx - side * f.goal_area_length_m), f.goal_area_width_m / 2));
-    p.drawEllipse(ToWidget({gx - side * f.penalty_mark_distance_m, 0}), 2.5, 2.5);
-    // The goal: ours (negative x) blue, theirs red.
-    QPen goal(side < 0 ? kOurs : kTheirs, std::max(2.0, 0.08 * s));
-    p.setPen(goal);
-    p.drawRect(rect_m(std::min(gx, gx + side * f.goal_depth_m), -f.goal_width_m / 2,
-                      std::max(gx, gx + side * f.goal_depth_m), f.goal_width_m / 2));
-    p.setPen(line);
+  // The lines (MSL geometry) are the same picture every frame: drawn once per size.
+  const QColor line_colour(255, 255, 255, show_heat_ ? 150 : 230);
+  if (lines_.size() != size() || lines_colour_ != line_colour) {
+    lines_ = QImage(size(), QImage::Format_ARGB32_Premultiplied);
+    lines_.fill(Qt::transparent);
+    lines_colour_ = line_colour;
+    QPainter lp(&lines_);
+    lp.setRenderHint(QPainter::Antialiasing);
+    DrawLines(lp, line_colour);
   }
+  p.drawImage(0, 0, lines_);
   if (!frame_ || !frame_->decision.is_object()) return;
   const Json& d = frame_->decision;
   const DecisionView view(d);

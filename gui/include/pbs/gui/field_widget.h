@@ -6,6 +6,7 @@
 // two markers. Draws only what a Frame holds.
 #pragma once
 
+#include <QColor>
 #include <QImage>
 #include <QPointF>
 #include <QWidget>
@@ -13,6 +14,8 @@
 #include <optional>
 
 #include "pbs/gui/source.h"
+
+class QPainter;
 
 namespace pbs::gui {
 
@@ -51,6 +54,7 @@ class FieldWidget : public QWidget {
 
  private:
   void RebuildHeatImage();
+  void DrawLines(QPainter& painter, const QColor& colour) const;
   double Scale() const;
 
   std::shared_ptr<const Frame> frame_;
@@ -60,6 +64,8 @@ class FieldWidget : public QWidget {
   bool markers_enabled_ = false;
   std::optional<sdk::Vec2> markers_[2];
   QImage heat_image_;
+  QImage lines_;  // the field's lines at the widget's size (transparent elsewhere)
+  QColor lines_colour_;
   std::uint64_t heat_serial_ = 0;
 };
 
