@@ -59,11 +59,13 @@ struct CliRun {
   }
 };
 
-/// Runs `pbs ARGS` (the build's binary) through the shell, standard output and error apart.
-inline CliRun RunPbs(const std::string& args) {
+/// Runs `PROGRAM ARGS` (a binary of the build: "pbs", "pbs-gui") through the shell, standard
+/// output and error apart.
+inline CliRun RunBuilt(const std::string& program, const std::string& args) {
   const std::filesystem::path err =
       std::filesystem::path(::testing::TempDir()) / ("pbs_cli_" + OwnName("stderr.txt"));
-  const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs " + args + " 2>" + err.string();
+  const std::string cmd =
+      std::string(PBS_BUILD_BIN_DIR) + "/" + program + " " + args + " 2>" + err.string();
   CliRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -74,6 +76,10 @@ inline CliRun RunPbs(const std::string& args) {
   std::ifstream e(err);
   r.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
   return r;
+}
+/// Runs `pbs ARGS`.
+inline CliRun RunPbs(const std::string& args) {
+  return RunBuilt("pbs", args);
 }
 #endif
 }  // namespace pbs::test

@@ -147,7 +147,8 @@ int Run(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     return Run(argc, argv);
-  } catch (const pbs::UsageError& e) {
+  } catch (const pbs::Error& e) {
+    // A bad flag or a bad file (config, network config, log) is the user's to fix: exit 2.
     std::cerr << "pbs-gui: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -154,13 +154,13 @@ void FieldWidget::DrawLines(QPainter& lp, const QColor& colour) const {
         rect_m(std::min(gx, gx - side * f.penalty_area_length_m), -f.penalty_area_width_m / 2,
                std::max(gx, gx - side * f.penalty_area_length_m), f.penalty_area_width_m / 2));
     lp.drawRect(rect_m(std::min(gx, gx - side * f.goal_area_length_m), -f.goal_area_width_m / 2,
-                      std::max(gx, gx - side * f.goal_area_length_m), f.goal_area_width_m / 2));
+                       std::max(gx, gx - side * f.goal_area_length_m), f.goal_area_width_m / 2));
     lp.drawEllipse(ToWidget({gx - side * f.penalty_mark_distance_m, 0}), 2.5, 2.5);
     // The goal: ours (negative x) blue, theirs red.
     QPen goal(side < 0 ? kOurs : kTheirs, std::max(2.0, 0.08 * s));
     lp.setPen(goal);
     lp.drawRect(rect_m(std::min(gx, gx + side * f.goal_depth_m), -f.goal_width_m / 2,
-                      std::max(gx, gx + side * f.goal_depth_m), f.goal_width_m / 2));
+                       std::max(gx, gx + side * f.goal_depth_m), f.goal_width_m / 2));
     lp.setPen(line);
   }
 }

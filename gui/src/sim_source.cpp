@@ -62,7 +62,7 @@ class SimSource final : public Source {
     f.field = s.config().field;
     f.time_s = match_->state().time_s;
     if (const Decision* d = match_->decision(0)) {
-      f.decision = DecisionToJson(*d, s);
+      f.decision = DecisionToJson(*d, s, /*explain=*/true);  // opponents' influence lines
       f.tick_us = d->timing.total;
     }
     for (const auto& [id, r] : reports_) f.reports.push_back(r);

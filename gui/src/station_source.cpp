@@ -66,7 +66,7 @@ class StationSource final : public Source {
     const Decision& d = strategy_->last();
     f.time_s = d.time_s;
     if (ticks_ > 0) {
-      f.decision = DecisionToJson(d, *strategy_);
+      f.decision = DecisionToJson(d, *strategy_, /*explain=*/true);
       f.tick_us = d.timing.total;
     }
     for (const auto& [id, r] : reports_) f.reports.push_back(r);
