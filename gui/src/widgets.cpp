@@ -68,15 +68,23 @@ void RobotBoxWidget::paintEvent(QPaintEvent*) {
   if (!box_.player_state.empty()) head += "  " + QString::fromStdString(box_.player_state);
   p.drawText(title.adjusted(3, 0, 0, 0), Qt::AlignVCenter | Qt::AlignLeft,
              p.fontMetrics().elidedText(head, Qt::ElideRight, static_cast<int>(title.width())));
-  // Items in two columns, each on its own level's colour.
-  f.setPixelSize(base);
+  // Every item, in as few columns as let them all fit (the seed shows all of Table 3), each
+  // on its own level's colour.
+  const double top = title.bottom() + 3;
+  const double avail_h = r.bottom() - top - 2;
+  const int n = static_cast<int>(box_.items.size());
+  int cols = 2, line_h = 16;
+  for (cols = 2; cols < 5; ++cols) {
+    const int rows = (n + cols - 1) / cols;
+    line_h = rows > 0 ? static_cast<int>(avail_h / rows) : 16;
+    if (line_h >= 12 || (r.width() - 8) / (cols + 1) < 64) break;
+  }
+  line_h = std::min(line_h, base + 5);
+  f.setPixelSize(std::max(8, std::min(base, line_h - 3)));
   f.setBold(false);
   p.setFont(f);
-  const int line_h = base + 4;
-  const int cols = std::max(1, std::min(4, width() / 125));
   const double col_w = (r.width() - 8) / cols;
   int row = 0, col = 0;
-  const double top = title.bottom() + 3;
   for (const BoxItem& item : box_.items) {
     const QRectF cell(r.left() + 4 + col * col_w, top + row * line_h, col_w - 2, line_h - 1);
     if (cell.bottom() > r.bottom()) break;
