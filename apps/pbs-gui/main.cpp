@@ -8,6 +8,8 @@
 #include <QScreen>
 #include <QTabWidget>
 #include <QTimer>
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -21,6 +23,12 @@
 #include "pbs/gui/source.h"
 
 namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void OnStopSignal(int) {
+  g_stop.store(true);
+}
 
 struct Size {
   int w = 0, h = 0;
@@ -139,6 +147,14 @@ int Run(int argc, char** argv) {
   }
   runner.SetSpeed(speed);
   runner.Start();
+  // Ctrl-C or SIGTERM closes the window as F6 does: the log is flushed and named.
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
+  QTimer stop_poll;
+  QObject::connect(&stop_poll, &QTimer::timeout, [&] {
+    if (g_stop.load()) window.close();
+  });
+  stop_poll.start(50);
   return app.exec();
 }
 
