@@ -1,20 +1,476 @@
-// TEMPORARY scaffold, replaced by the real tab before this lands.
+// F3, Heat Maps (seed 8.1.3, Figure 65): the selected robot's final map coloured by eq 8.1 at
+// the grid's full resolution with its target marked, or the map it would have in any player
+// state (checkbox + dropdown); one trackbar per base-map weight of the shown state, changing the
+// strategy's tree live; Save writes the weights back to the tree's JSON. Every TreeWeightEditor
+// call runs on the runner's worker (as a posted action), because the strategy uses the tree
+// there; what the tab shows of the editor comes back in the Frame (Frame::Tuning).
+#include <QCheckBox>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QEvent>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QLinearGradient>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSlider>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <map>
+#include <mutex>
 
+#include "pbs/core/error.h"
+#include "pbs/core/tree_edit.h"
+#include "pbs/gui/field_widget.h"
 #include "pbs/gui/tabs.h"
 
 namespace pbs::gui {
 namespace {
+
+// How long a trackbar the user just moved keeps its own value against frames that were made
+// before the edit reached the worker (otherwise it would jump back for a moment).
+constexpr qint64 kHoldMs = 600;
+
+QString Weight(double w) {
+  return QString::number(w, 'f', std::abs(w * 100 - std::round(w * 100)) > 1e-9 ? 3 : 2);
+}
+
+// Eq 8.1 as a bar, -1 (blue) to +1 (red).
+class HeatLegend final : public QWidget {
+ public:
+  explicit HeatLegend(QWidget* parent) : QWidget(parent) {
+    setMinimumHeight(44);
+    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  }
+
+ protected:
+  void paintEvent(QPaintEvent*) override {
+    QPainter p(this);
+    const int text_h = fontMetrics().height();
+    const QRect bar(6, 2, width() - 12, height() - text_h - 6);
+    QLinearGradient g(bar.topLeft(), bar.topRight());
+    for (int i = 0; i <= 8; ++i) g.setColorAt(i / 8.0, HeatColor(-1.0f + i / 4.0f));
+    p.fillRect(bar, g);
+    p.setPen(palette().windowText().color());
+    p.drawRect(bar.adjusted(0, 0, -1, -1));
+    const int y = bar.bottom() + 2;
+    const QRect labels(bar.left(), y, bar.width(), text_h + 2);
+    p.drawText(labels, Qt::AlignLeft | Qt::AlignTop, tr("-1 avoid"));
+    p.drawText(labels, Qt::AlignHCenter | Qt::AlignTop, tr("0"));
+    p.drawText(labels, Qt::AlignRight | Qt::AlignTop, tr("+1 go"));
+  }
+};
+
+// What actions running on the worker tell the tab (results of saves and refused edits).
+struct Mailbox {
+  struct Note {
+    bool ok = true;
+    bool save = false;
+    std::string text;
+  };
+  std::mutex mu;
+  std::vector<Note> notes;
+  void Add(Note n) {
+    std::lock_guard lock(mu);
+    notes.push_back(std::move(n));
+  }
+  std::vector<Note> Take() {
+    std::lock_guard lock(mu);
+    std::vector<Note> out;
+    out.swap(notes);
+    return out;
+  }
+};
+
 class HeatMapTab final : public Tab {
  public:
-  explicit HeatMapTab(Controller& c) : Tab(c) {
-    (new QVBoxLayout(this))->addWidget(new QLabel("HeatMap", this));
+  explicit HeatMapTab(Controller& c) : Tab(c), mail_(std::make_shared<Mailbox>()) {
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+
+    auto* left = new QVBoxLayout;
+    notice_ = new QLabel(this);
+    notice_->setObjectName("heat-notice");
+    notice_->setWordWrap(true);
+    QFont bold = notice_->font();
+    bold.setBold(true);
+    bold.setPointSizeF(bold.pointSizeF() * 1.15);
+    notice_->setFont(bold);
+    left->addWidget(notice_);
+    field_ = new FieldWidget(this);
+    field_->setObjectName("heat-field");
+    field_->SetShowHeatMap(true);
+    field_->setMouseTracking(true);  // the value under the cursor
+    field_->installEventFilter(this);
+    left->addWidget(field_, 1);
+    layout->addLayout(left, 1);
+
+    auto* panel = new QWidget(this);
+    panel->setFixedWidth(360);
+    auto* side = new QVBoxLayout(panel);
+    side->setContentsMargins(4, 0, 4, 0);
+
+    auto* legend_box = new QGroupBox(tr("Eq 8.1"), panel);
+    auto* lb = new QVBoxLayout(legend_box);
+    lb->setContentsMargins(4, 2, 4, 2);
+    lb->addWidget(new HeatLegend(legend_box));
+    hover_ = new QLabel(tr("point at the map for its value"), legend_box);
+    hover_->setObjectName("heat-hover");
+    lb->addWidget(hover_);
+    side->addWidget(legend_box);
+
+    other_ = new QCheckBox(tr("Show another player state:"), panel);
+    other_->setObjectName("heat-other-state");
+    side->addWidget(other_);
+    states_ = new QComboBox(panel);
+    states_->setObjectName("heat-state");
+    states_->setEnabled(false);
+    states_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    states_->setMinimumContentsLength(20);
+    side->addWidget(states_);
+    connect(other_, &QCheckBox::toggled, this, [this](bool on) {
+      states_->setEnabled(on);
+      ViewChanged();
+    });
+    connect(states_, &QComboBox::currentTextChanged, this, [this] {
+      if (other_->isChecked()) ViewChanged();
+    });
+
+    weights_box_ = new QGroupBox(tr("Weights"), panel);
+    auto* wb = new QVBoxLayout(weights_box_);
+    wb->setContentsMargins(2, 2, 2, 2);
+    auto* scroll = new QScrollArea(weights_box_);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    auto* inner = new QWidget(scroll);
+    grid_ = new QGridLayout(inner);
+    grid_->setContentsMargins(2, 2, 2, 2);
+    grid_->setVerticalSpacing(1);
+    grid_->setColumnStretch(1, 1);
+    scroll->setWidget(inner);
+    wb->addWidget(scroll);
+    side->addWidget(weights_box_, 1);
+
+    auto* save_row = new QHBoxLayout;
+    save_ = new QPushButton(tr("Save to tree file"), panel);
+    save_->setObjectName("heat-save");
+    connect(save_, &QPushButton::clicked, this, [this] { Save(); });
+    save_row->addWidget(save_);
+    modified_ = new QLabel(panel);
+    modified_->setObjectName("heat-modified");
+    save_row->addWidget(modified_, 1);
+    side->addLayout(save_row);
+    result_ = new QLabel(panel);
+    result_->setObjectName("heat-result");
+    result_->setWordWrap(true);
+    result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    side->addWidget(result_);
+    file_ = new QLabel(panel);
+    file_->setObjectName("heat-file");
+    file_->setWordWrap(true);
+    QFont small = file_->font();
+    small.setPointSizeF(small.pointSizeF() * 0.85);
+    file_->setFont(small);
+    side->addWidget(file_);
+    layout->addWidget(panel);
+
+    connect(&controller_, &Controller::selectionChanged, this,
+            [this](int id) { field_->SetSelectedRobot(id); });
+    field_->SetSelectedRobot(controller_.selected_robot());
   }
-  void ShowFrame(const std::shared_ptr<const Frame>&) override {}
+
+  void AdjustView(ViewRequest& view) const override {
+    view.want_map = true;
+    view.map_state = other_->isChecked() ? states_->currentText().toStdString() : "";
+  }
+
+  void ShowFrame(const std::shared_ptr<const Frame>& frame) override {
+    frame_ = frame;
+    ++shown_serial_;
+    const Frame& f = *frame;
+    field_->SetSelectedRobot(controller_.selected_robot());
+    field_->SetFrame(frame);
+    const bool saved_now = TakeNotes();
+    ShowNotice(f);
+    const Frame::Tuning& t = f.tuning;
+    UpdateStates(t.player_states);
+    UpdateWeights(t);
+    // The file changed on disk while edits were unsaved: the editor dropped them.
+    if (last_dirty_ && t.available && !t.dirty && !saved_now && saves_pending_ == 0)
+      SetResult(false, tr("The tree file changed on disk: reloaded it, unsaved edits dropped."));
+    if (t.available) last_dirty_ = t.dirty;
+    modified_->setText(!t.available ? QString()
+                       : t.dirty    ? tr("● modified, not saved")
+                                    : tr("as in the file"));
+    modified_->setStyleSheet(t.dirty ? "color: #d06000; font-weight: bold;" : "color: gray;");
+    save_->setEnabled(t.available);
+    QString file = t.available ? QString::fromStdString(t.path) : QString::fromStdString(t.error);
+    if (!f.tree_reload_error.empty())
+      file = tr("The edited file is refused (the old tree is kept): %1")
+                 .arg(QString::fromStdString(f.tree_reload_error));
+    file_->setText(file);
+    file_->setStyleSheet(f.tree_reload_error.empty() && t.available ? "" : "color: #c00000;");
+    UpdateHover();
+  }
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (watched == field_) {
+      if (event->type() == QEvent::MouseMove) {
+        mouse_ = static_cast<QMouseEvent*>(event)->position();
+        has_mouse_ = true;
+        UpdateHover();
+      } else if (event->type() == QEvent::Leave) {
+        has_mouse_ = false;
+        UpdateHover();
+      }
+    }
+    return Tab::eventFilter(watched, event);
+  }
+
+ private:
+  struct Row {
+    std::string map;
+    QLabel* name = nullptr;
+    QSlider* slider = nullptr;
+    QLabel* value = nullptr;
+    qint64 held_until_ms = 0;  ///< the user's value wins over older frames until then
+  };
+
+  // Tells the runner what to compute now (the window only asks on tab or robot changes), and
+  // wakes a paused runner so the new map shows without a tick.
+  void ViewChanged() {
+    ViewRequest v = controller_.runner().view();
+    AdjustView(v);
+    controller_.runner().SetView(v);
+    controller_.Post([](Source&) {});
+  }
+
+  void ShowNotice(const Frame& f) {
+    const int id = controller_.selected_robot();
+    QString text;
+    bool problem = false;
+    if (f.has_map) {
+      const QString state = QString::fromStdString(f.map.player_state);
+      text = other_->isChecked() ? tr("Robot %1 as if in player state %2").arg(id).arg(state)
+                                 : tr("Robot %1, player state %2").arg(id).arg(state);
+      if (!f.map.has_target) text += tr(" (no target)");
+    } else if (!f.map_error.empty()) {
+      text = QString::fromStdString(f.map_error);
+      problem = true;
+    } else if (!f.decision.is_object()) {
+      text = tr("No tick yet: no heat map.");
+      problem = true;
+    } else {
+      text = tr("Robot %1 has no heat map now (the goalkeeper, or not on the field, stopped or "
+                "parked).")
+                 .arg(id);
+      problem = true;
+    }
+    notice_->setText(text);
+    notice_->setStyleSheet(problem ? "color: #c00000;" : "");
+  }
+
+  void UpdateStates(const std::vector<std::string>& states) {
+    if (states == states_shown_) return;
+    states_shown_ = states;
+    const QString current = states_->currentText();
+    const QSignalBlocker block(states_);
+    states_->clear();
+    for (const std::string& s : states) states_->addItem(QString::fromStdString(s));
+    const int i = states_->findText(current);
+    if (i >= 0) {
+      states_->setCurrentIndex(i);
+    } else if (other_->isChecked() && !current.isEmpty()) {
+      // The chosen state is gone from the reloaded tree: show the first one instead.
+      SetResult(false, tr("Player state %1 is no longer in the tree.").arg(current));
+      ViewChanged();
+    }
+  }
+
+  void RebuildRows(const std::vector<std::string>& maps) {
+    for (Row& r : rows_) {
+      delete r.name;
+      delete r.slider;
+      delete r.value;
+    }
+    rows_.clear();
+    QWidget* inner = grid_->parentWidget();
+    int line = 0;
+    for (const std::string& map : maps) {
+      Row r;
+      r.map = map;
+      r.name = new QLabel(QString::fromStdString(map), inner);
+      r.slider = new QSlider(Qt::Horizontal, inner);
+      r.slider->setObjectName(QString::fromStdString("heat-weight-" + map));
+      r.slider->setRange(0, 100);
+      r.slider->setSingleStep(1);
+      r.slider->setPageStep(10);
+      r.value = new QLabel(inner);
+      r.value->setObjectName(QString::fromStdString("heat-weight-value-" + map));
+      r.value->setMinimumWidth(r.value->fontMetrics().horizontalAdvance("0.000") + 4);
+      r.value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      grid_->addWidget(r.name, line, 0);
+      grid_->addWidget(r.slider, line, 1);
+      grid_->addWidget(r.value, line, 2);
+      const std::size_t index = rows_.size();
+      connect(r.slider, &QSlider::valueChanged, this, [this, index](int v) { Edited(index, v); });
+      rows_.push_back(r);
+      ++line;
+    }
+    maps_shown_ = maps;
+  }
+
+  void UpdateWeights(const Frame::Tuning& t) {
+    if (t.base_maps != maps_shown_) RebuildRows(t.base_maps);
+    const bool known = std::find(t.player_states.begin(), t.player_states.end(), t.shown_state) !=
+                       t.player_states.end();
+    shown_state_ = known ? t.shown_state : "";
+    weights_box_->setTitle(known ? tr("Weights of %1").arg(QString::fromStdString(t.shown_state))
+                           : t.shown_state.empty()
+                               ? tr("Weights (no player state to show)")
+                               : tr("Weights (%1 is not a player state of the tree)")
+                                     .arg(QString::fromStdString(t.shown_state)));
+    std::map<std::string, double> weights(t.shown_weights.begin(), t.shown_weights.end());
+    const qint64 now = clock_.isValid() ? clock_.elapsed() : 0;
+    for (Row& r : rows_) {
+      r.slider->setEnabled(known);
+      if (!known) {
+        r.value->setText("-");
+        continue;
+      }
+      const auto it = weights.find(r.map);
+      const double w = it == weights.end() ? 0.0 : it->second;
+      const int v = static_cast<int>(std::lround(w * 100));
+      if (v == r.slider->value()) r.held_until_ms = 0;  // the tree has the user's value now
+      if (r.slider->isSliderDown() || now < r.held_until_ms) continue;
+      const QSignalBlocker block(r.slider);
+      r.slider->setValue(v);
+      r.value->setText(Weight(w));
+      // A map the leaf does not name weighs 0: greyed, so the named ones stand out.
+      r.name->setStyleSheet(it == weights.end() ? "color: gray;" : "");
+    }
+  }
+
+  // A trackbar moved (by the user): the edit goes to the worker; the next tick uses it.
+  void Edited(std::size_t index, int v) {
+    if (index >= rows_.size() || shown_state_.empty()) return;
+    Row& r = rows_[index];
+    if (!clock_.isValid()) clock_.start();
+    r.held_until_ms = clock_.elapsed() + kHoldMs;
+    const double w = v / 100.0;
+    r.value->setText(Weight(w));
+    controller_.Post([mail = mail_, state = shown_state_, map = r.map, w](Source& s) {
+      try {
+        TreeWeightEditor* editor = s.weights();
+        if (!editor) throw Error("this source has no player tree to tune");
+        editor->SetWeight(state, map, w);
+      } catch (const std::exception& e) {
+        mail->Add({false, false, std::string("weight refused: ") + e.what()});
+        throw;  // the runner shows it in the status bar
+      }
+    });
+  }
+
+  void Save() {
+    ++saves_pending_;
+    controller_.Post([mail = mail_](Source& s) {
+      try {
+        TreeWeightEditor* editor = s.weights();
+        if (!editor) throw Error("this source has no player tree to tune");
+        editor->Save();
+        mail->Add({true, true, "saved the weights to " + editor->path()});
+      } catch (const std::exception& e) {
+        mail->Add({false, true, std::string("save failed: ") + e.what()});
+      }
+    });
+  }
+
+  // Shows what the worker's actions said; true when a save succeeded among them.
+  bool TakeNotes() {
+    bool saved = false;
+    for (const Mailbox::Note& n : mail_->Take()) {
+      if (n.save) {
+        saves_pending_ = std::max(0, saves_pending_ - 1);
+        saved = saved || n.ok;
+        controller_.Say(QString::fromStdString(n.text));
+      }
+      if (!n.ok)  // a refused edit: the trackbars show the tree's values again at once
+        for (Row& r : rows_) r.held_until_ms = 0;
+      SetResult(n.ok, QString::fromStdString(n.text));
+    }
+    return saved;
+  }
+
+  // Results of this frame are shown together (a refusal and what followed from it).
+  void SetResult(bool ok, const QString& text) {
+    if (result_serial_ != shown_serial_) {
+      result_serial_ = shown_serial_;
+      result_ok_ = true;
+      result_->clear();
+    }
+    result_ok_ = result_ok_ && ok;
+    result_->setText(result_->text().isEmpty() ? text : result_->text() + "\n" + text);
+    result_->setStyleSheet(result_ok_ ? "color: #007000;" : "color: #c00000;");
+  }
+
+  void UpdateHover() {
+    const Frame* f = frame_.get();
+    if (!has_mouse_ || !f || !f->has_map) {
+      hover_->setText(has_mouse_ ? tr("no map here") : tr("point at the map for its value"));
+      return;
+    }
+    const sdk::Vec2 p = field_->ToField(mouse_);
+    const sdk::GridSpec& g = f->map.grid;
+    const int c = static_cast<int>(std::floor((p.x - g.origin_x) / g.cell_m));
+    const int r = static_cast<int>(std::floor((p.y - g.origin_y) / g.cell_m));
+    if (c < 0 || r < 0 || c >= g.cols || r >= g.rows ||
+        f->map.values.size() != static_cast<std::size_t>(g.rows) * g.cols) {
+      hover_->setText(tr("x %1 m, y %2 m: off the grid").arg(p.x, 0, 'f', 2).arg(p.y, 0, 'f', 2));
+      return;
+    }
+    const float v = f->map.values[static_cast<std::size_t>(r) * g.cols + c];
+    hover_->setText(tr("x %1 m, y %2 m: %3")
+                        .arg(p.x, 0, 'f', 2)
+                        .arg(p.y, 0, 'f', 2)
+                        .arg(static_cast<double>(v), 0, 'f', 3));
+  }
+
+  std::shared_ptr<Mailbox> mail_;
+  std::shared_ptr<const Frame> frame_;
+  FieldWidget* field_ = nullptr;
+  QLabel* notice_ = nullptr;
+  QLabel* hover_ = nullptr;
+  QCheckBox* other_ = nullptr;
+  QComboBox* states_ = nullptr;
+  QGroupBox* weights_box_ = nullptr;
+  QGridLayout* grid_ = nullptr;
+  QPushButton* save_ = nullptr;
+  QLabel* modified_ = nullptr;
+  QLabel* result_ = nullptr;
+  QLabel* file_ = nullptr;
+  std::vector<Row> rows_;
+  std::vector<std::string> states_shown_, maps_shown_;
+  std::string shown_state_;
+  QElapsedTimer clock_;
+  QPointF mouse_;
+  bool has_mouse_ = false;
+  bool last_dirty_ = false;
+  int saves_pending_ = 0;
+  std::uint64_t shown_serial_ = 0, result_serial_ = 0;
+  bool result_ok_ = true;
 };
+
 }  // namespace
+
 Tab* MakeHeatMapTab(Controller& controller) {
   return new HeatMapTab(controller);
 }
+
 }  // namespace pbs::gui

@@ -80,10 +80,7 @@ class SimSource final : public Source {
     f.tree_reload_error = reload_error_;
     f.finished = match_->finished();
     f.manual = manual_;
-    if (view.want_map && match_->decision(0)) {
-      f.map_robot = view.selected_robot;
-      f.has_map = s.MapOf(view.selected_robot, view.map_state, f.map);
-    }
+    if (view.want_map) FillHeatMap(f, view, match_->decision(0) != nullptr, s, *this);
   }
 
   Strategy* strategy() override { return match_->strategy(0); }

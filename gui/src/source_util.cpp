@@ -1,9 +1,11 @@
 #include "source_util.h"
 
+#include <algorithm>
 #include <exception>
 
 #include "pbs/core/strategy.h"
 #include "pbs/core/tree_edit.h"
+#include "pbs/gui/source.h"
 
 namespace pbs::gui {
 
@@ -27,6 +29,39 @@ std::string CheckTreeFiles(Strategy& strategy, TreeWeightEditor* editor) {
   const std::string trees = strategy.ReloadTreesIfChanged();
   if (!trees.empty()) error += (error.empty() ? "" : "; ") + trees;
   return error;
+}
+
+void FillHeatMap(Frame& f, const ViewRequest& view, bool has_decision, Strategy& strategy,
+                 Source& source) {
+  f.map_robot = view.selected_robot;
+  if (has_decision) {
+    try {
+      f.has_map = strategy.MapOf(view.selected_robot, view.map_state, f.map);
+    } catch (const std::exception& e) {  // a state the (reloaded) tree no longer has
+      f.has_map = false;
+      f.map_error = e.what();
+    }
+  }
+  Frame::Tuning& t = f.tuning;
+  try {
+    TreeWeightEditor* editor = source.weights();
+    if (!editor) {
+      t.error = "this source has no player tree to tune";
+      return;
+    }
+    t.path = editor->path();
+    t.player_states = editor->States();
+    t.base_maps = editor->BaseMaps();
+    t.dirty = editor->dirty();
+    t.shown_state = !view.map_state.empty() ? view.map_state : f.has_map ? f.map.player_state : "";
+    const auto& states = t.player_states;
+    if (std::find(states.begin(), states.end(), t.shown_state) != states.end())
+      t.shown_weights = editor->Weights(t.shown_state);
+    t.available = true;
+  } catch (const std::exception& e) {  // the tree file cannot be read for tuning
+    t = Frame::Tuning{};
+    t.error = e.what();
+  }
 }
 
 }  // namespace pbs::gui

@@ -84,10 +84,7 @@ class StationSource final : public Source {
     f.log_path = st.log_path;
     f.tree_reload_error = reload_error_.empty() ? st.tree_reload_error : reload_error_;
     f.manual = manual_;
-    if (view.want_map && ticks_ > 0) {
-      f.map_robot = view.selected_robot;
-      f.has_map = strategy_->MapOf(view.selected_robot, view.map_state, f.map);
-    }
+    if (view.want_map) FillHeatMap(f, view, ticks_ > 0, *strategy_, *this);
   }
 
   Strategy* strategy() override { return strategy_.get(); }

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pbs/core/json.h"
@@ -75,6 +76,21 @@ struct Frame {
   bool has_map = false;
   int map_robot = 0;
   MapSnapshot map;
+  std::string map_error;  ///< why there is no map for ViewRequest::map_state ("" when none)
+  /// The Heat Maps tab's live tuning (only with ViewRequest::want_map, so other tabs pay
+  /// nothing): read from the source's TreeWeightEditor on the worker, where it lives.
+  struct Tuning {
+    bool available = false;                  ///< the editor exists; else `error` says why
+    std::string error;                       ///< the editor could not be made or read
+    std::string path;                        ///< the player tree's file
+    std::vector<std::string> player_states;  ///< TreeWeightEditor::States()
+    std::vector<std::string> base_maps;      ///< TreeWeightEditor::BaseMaps()
+    /// The state the map shows (ViewRequest::map_state, or the robot's own) and its weights as
+    /// its leaf names them (a base map it does not name weighs 0).
+    std::string shown_state;
+    std::vector<std::pair<std::string, double>> shown_weights;
+    bool dirty = false;  ///< edits not saved yet
+  } tuning;
   /// Manual commands in force (Skills tab, Control), by robot id - 1.
   std::array<std::optional<sdk::SkillCommand>, 5> manual{};
 };

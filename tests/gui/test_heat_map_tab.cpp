@@ -1,0 +1,467 @@
+// The Heat Maps tab (F3): it renders the selected robot's map at the grid's resolution; a
+// trackbar changes the map where its base map acts and nowhere else; Save writes the weights
+// back to the tree's JSON (everything else kept) and a new source reads them back; a file edited
+// on disk moves the trackbars; the checkbox + dropdown show another state's map; a refused edit
+// says why. Every test runs on its own copy of trees/player.json (the shipped file is never
+// written).
+#include <QCheckBox>
+#include <QComboBox>
+#include <QGroupBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <thread>
+
+#include "gui_test_util.h"
+#include "pbs/gui/field_widget.h"
+#include "pbs/gui/json_view.h"
+#include "pbs/gui/widgets.h"
+
+namespace pbs::gui {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A strategy config like the shipped one whose player tree is this test's own copy.
+struct TreeCopy {
+  TreeCopy() {
+    const fs::path src(PBS_SOURCE_DIR);
+    dir = fs::path(::testing::TempDir()) / "heat-map-tab" / test::OwnName("trees");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    player = (dir / "player.json").string();
+    fs::copy_file(src / "trees/player.json", player);
+    fs::copy_file(src / "trees/schema.json", dir / "schema.json");
+    Json config = ParseJson(ReadText((src / "config/strategy.json").string()), "strategy.json");
+    config["trees"]["game"] = (src / "trees/game.json").string();
+    config["trees"]["player"] = player;
+    config["formations"] = (src / "config/formations.json").string();
+    config_path = (dir / "strategy.json").string();
+    std::ofstream(config_path) << config.dump(2);
+  }
+  /// Writes `text` as the player tree, with a modification time the editor cannot miss.
+  void Write(const std::string& text) const {
+    const auto before = fs::last_write_time(player);
+    std::ofstream(player) << text;
+    fs::last_write_time(player, before + std::chrono::seconds(2));
+  }
+  fs::path dir;
+  std::string player, config_path;
+};
+
+// The embedded match (seeded, stepped by the test) on a TreeCopy, showing the Heat Maps tab.
+struct HeatWindow {
+  explicit HeatWindow(const TreeCopy& trees, std::uint32_t seed = 7) {
+    SimSourceOptions o;
+    o.seed = seed;
+    o.config_path = trees.config_path;
+    runner = std::make_unique<Runner>(MakeSimSource(o));
+    WindowOptions wo;
+    wo.speech = false;
+    window = std::make_unique<MainWindow>(*runner, wo);
+    window->resize(1600, 1000);
+    test::Show(*window);
+  }
+  void Tick(int n) {
+    for (int i = 0; i < n; ++i) runner->Step();
+    window->Pump();
+  }
+  void Refresh() {
+    runner->Refresh();
+    window->Pump();
+  }
+  /// Switches to F3, selects the first field robot with a map and shows it.
+  int OpenWithMap() {
+    QTest::keyClick(window.get(), Qt::Key_F3);
+    EXPECT_EQ(window->tabs()->currentWidget(), window->tab("Heat"));
+    for (int id = 1; id <= 5; ++id) {
+      window->controller().SelectRobot(id);
+      Refresh();
+      if (frame().has_map) return id;
+    }
+    ADD_FAILURE() << "no robot has a heat map";
+    return 0;
+  }
+  const Frame& frame() const { return *runner->frame(); }
+  template <typename T>
+  T* Find(const QString& name) const {
+    auto* w = window->findChild<T*>(name);
+    EXPECT_NE(w, nullptr) << name.toStdString();
+    return w;
+  }
+  FieldWidget* field() const { return Find<FieldWidget>("heat-field"); }
+  QSlider* slider(const std::string& map) const {
+    return Find<QSlider>(QString::fromStdString("heat-weight-" + map));
+  }
+  QString text(const QString& name) const { return Find<QLabel>(name)->text(); }
+  /// Shows player state `state` through the checkbox and the dropdown.
+  void ChooseState(const std::string& state) {
+    Find<QCheckBox>("heat-other-state")->setChecked(true);
+    QComboBox* box = Find<QComboBox>("heat-state");
+    const int i = box->findText(QString::fromStdString(state));
+    ASSERT_GE(i, 0) << state;
+    box->setCurrentIndex(i);
+    Refresh();
+    ASSERT_EQ(frame().tuning.shown_state, state);
+  }
+  std::unique_ptr<Runner> runner;
+  std::unique_ptr<MainWindow> window;
+};
+
+double WeightOf(const Frame& f, const std::string& map) {
+  for (const auto& [m, w] : f.tuning.shown_weights)
+    if (m == map) return w;
+  return 0;
+}
+
+// A state of the tree whose leaf names `map` with a weight strictly between 0 and 1.
+std::string StateWithPartialWeight(const Frame& f, HeatWindow& w, const std::string& map) {
+  for (const std::string& s : std::vector<std::string>(f.tuning.player_states)) {
+    w.ChooseState(s);
+    const double v = WeightOf(w.frame(), map);
+    if (v > 0.05 && v < 0.95) return s;
+  }
+  return "";
+}
+
+// The JSON pointer of player state `state`'s leaf ("" when none): its name is the branch labels
+// on the way, each a key of a test node or of one of its cases.
+std::string LeafPointer(const Json& node, const std::string& state, const std::string& at = "") {
+  if (!node.is_object()) return "";
+  const std::size_t slash = state.find('/');
+  const std::string part = state.substr(0, slash);
+  if (node.contains(part))
+    return slash == std::string::npos
+               ? at + "/" + part
+               : LeafPointer(node.at(part), state.substr(slash + 1), at + "/" + part);
+  if (node.contains("cases"))
+    for (std::size_t i = 0; i < node.at("cases").size(); ++i) {
+      const std::string p =
+          LeafPointer(node.at("cases")[i], state, at + "/cases/" + std::to_string(i));
+      if (!p.empty()) return p;
+    }
+  return "";
+}
+
+TEST(HeatMapTab, RendersTheSelectedRobotsMapAtGridResolution) {
+  TreeCopy trees;
+  HeatWindow w(trees);
+  w.Tick(250);  // ten seconds in: robots spread over the field
+  const int id = w.OpenWithMap();
+  ASSERT_GT(id, 0);
+  const Frame& f = w.frame();
+  EXPECT_EQ(f.map_robot, id);
+  const QImage& image = w.field()->heat_map_image();
+  ASSERT_FALSE(image.isNull());
+  EXPECT_EQ(image.width(), f.map.grid.cols);  // one pixel per cell
+  EXPECT_EQ(image.height(), f.map.grid.rows);
+  EXPECT_GT(test::DistinctColours(image, 1), 50);
+  // Its own state, named above the field, with a trackbar per base map showing its weights.
+  EXPECT_TRUE(w.text("heat-notice").contains(QString::fromStdString(f.map.player_state)))
+      << w.text("heat-notice").toStdString();
+  EXPECT_EQ(f.tuning.shown_state, f.map.player_state);
+  ASSERT_FALSE(f.tuning.base_maps.empty());
+  for (const std::string& map : f.tuning.base_maps) {
+    QSlider* s = w.slider(map);
+    ASSERT_NE(s, nullptr);
+    EXPECT_TRUE(s->isEnabled());
+    EXPECT_EQ(s->value(), std::lround(WeightOf(f, map) * 100)) << map;
+    EXPECT_EQ(w.text(QString::fromStdString("heat-weight-value-" + map)).toDouble(),
+              WeightOf(f, map));
+  }
+  EXPECT_EQ(w.text("heat-modified"), "as in the file");
+  // The value under the cursor, from the map's cell there.
+  const sdk::Vec2 at{1.05, -2.05};
+  QMouseEvent move(QEvent::MouseMove, w.field()->ToWidget(at),
+                   w.field()->mapToGlobal(w.field()->ToWidget(at)), Qt::NoButton, Qt::NoButton,
+                   Qt::NoModifier);
+  QApplication::sendEvent(w.field(), &move);
+  const sdk::GridSpec& g = f.map.grid;
+  const int c = static_cast<int>(std::floor((at.x - g.origin_x) / g.cell_m));
+  const int r = static_cast<int>(std::floor((at.y - g.origin_y) / g.cell_m));
+  const float v = f.map.values[static_cast<std::size_t>(r * g.cols + c)];
+  EXPECT_TRUE(w.text("heat-hover").endsWith(QString::number(static_cast<double>(v), 'f', 3)))
+      << w.text("heat-hover").toStdString() << " vs " << v;
+
+  for (const auto& [width, height] : {std::pair{1920, 1080}, std::pair{1280, 720}}) {
+    w.window->resize(width, height);
+    QApplication::processEvents();
+    w.Refresh();
+    const QImage shot =
+        test::Shot(*w.window, "heat-map-" + std::to_string(width) + "x" + std::to_string(height));
+    EXPECT_GT(test::DistinctColours(shot), 50);
+    // The field takes most of the tab at either size.
+    EXPECT_GT(w.field()->width(), width / 2);
+  }
+}
+
+TEST(HeatMapTab, GoalkeeperHasNoMapAndSaysSo) {
+  TreeCopy trees;
+  HeatWindow w(trees);
+  w.Tick(250);
+  QTest::keyClick(w.window.get(), Qt::Key_F3);
+  int keeper = 0;
+  for (int id = 1; id <= 5 && !keeper; ++id) {
+    w.window->controller().SelectRobot(id);
+    w.Refresh();
+    if (!w.frame().has_map) keeper = id;
+  }
+  ASSERT_GT(keeper, 0) << "the goalkeeper has a map";
+  EXPECT_TRUE(w.field()->heat_map_image().isNull());  // no stale picture of another robot
+  EXPECT_TRUE(w.text("heat-notice").contains("has no heat map"))
+      << w.text("heat-notice").toStdString();
+  for (const std::string& map : w.frame().tuning.base_maps)
+    EXPECT_FALSE(w.slider(map)->isEnabled());
+  test::Shot(*w.window, "heat-map-goalkeeper");
+}
+
+TEST(HeatMapTab, TrackbarChangesThePixelsWhereItsMapActsOnly) {
+  TreeCopy trees;
+  HeatWindow w(trees);
+  w.Tick(250);
+  ASSERT_GT(w.OpenWithMap(), 0);
+  // The opponents' circles act within radius_m (3 m by default) of each opponent only.
+  const std::string map = "opponents_circle";
+  const std::string state = StateWithPartialWeight(w.frame(), w, map);
+  ASSERT_FALSE(state.empty());
+  const double was = WeightOf(w.frame(), map);
+  const QImage before = w.field()->heat_map_image().copy();
+  ASSERT_FALSE(before.isNull());
+
+  w.slider(map)->setValue(0);  // as a drag does: valueChanged
+  w.Refresh();                 // the map in that state, on the same world, with the new tree
+  EXPECT_DOUBLE_EQ(WeightOf(w.frame(), map), 0.0);
+  EXPECT_EQ(w.text(QString::fromStdString("heat-weight-value-" + map)), "0.00");
+  const QImage after = w.field()->heat_map_image().copy();
+  ASSERT_EQ(after.size(), before.size());
+
+  const std::vector<sdk::Vec2> opponents = DecisionView(w.frame().decision).opponents();
+  ASSERT_FALSE(opponents.empty());
+  const sdk::GridSpec& g = w.frame().map.grid;
+  const double reach_m = 3.0 + g.cell_m;  // radius plus a cell's rounding
+  int changed = 0, far = 0;
+  for (int y = 0; y < after.height(); ++y)
+    for (int x = 0; x < after.width(); ++x) {
+      const int row = g.rows - 1 - y;  // image line 0 is the top of the field
+      const sdk::Vec2 p{g.origin_x + (x + 0.5) * g.cell_m, g.origin_y + (row + 0.5) * g.cell_m};
+      double nearest = 1e9;
+      for (const sdk::Vec2& o : opponents)
+        nearest = std::min(nearest, std::hypot(p.x - o.x, p.y - o.y));
+      const bool differs = before.pixel(x, y) != after.pixel(x, y);
+      if (differs) ++changed;
+      if (nearest > reach_m) {
+        ++far;
+        EXPECT_FALSE(differs) << "cell " << x << "," << row << " is " << nearest
+                              << " m from every opponent";
+        if (differs) return;  // one is enough to show
+      }
+    }
+  EXPECT_GT(changed, 50);
+  EXPECT_GT(far, 1000);  // the check above had cells to look at
+
+  // The running strategy uses it from the next tick, and the tab marks the edit unsaved.
+  w.Tick(1);
+  EXPECT_DOUBLE_EQ(WeightOf(w.frame(), map), 0.0);
+  EXPECT_TRUE(w.frame().tuning.dirty);
+  EXPECT_TRUE(w.text("heat-modified").contains("modified"));
+  EXPECT_NE(was, 0.0);
+}
+
+TEST(HeatMapTab, SaveWritesTheJsonAndANewSourceReadsItBack) {
+  TreeCopy trees;
+  const std::string original = ReadText(trees.player);
+  std::string state;
+  const std::string map = "teammates";
+  {
+    HeatWindow w(trees);
+    w.Tick(100);
+    ASSERT_GT(w.OpenWithMap(), 0);
+    state = StateWithPartialWeight(w.frame(), w, "distance");
+    ASSERT_FALSE(state.empty());
+    w.slider(map)->setValue(37);
+    w.Refresh();
+    EXPECT_TRUE(w.text("heat-modified").contains("modified"));
+    EXPECT_EQ(ReadText(trees.player), original);  // nothing written before Save
+
+    QTest::mouseClick(w.Find<QPushButton>("heat-save"), Qt::LeftButton);
+    w.Refresh();
+    EXPECT_TRUE(w.text("heat-result").startsWith("saved the weights to"))
+        << w.text("heat-result").toStdString();
+    EXPECT_TRUE(w.window->status_line()->text().contains("saved the weights to"));
+    EXPECT_EQ(w.text("heat-modified"), "as in the file");
+    EXPECT_FALSE(w.frame().tuning.dirty);
+  }
+  // The file: the same JSON with that one weight changed, formatted with a 2-space indent.
+  const std::string saved = ReadText(trees.player);
+  const Json after = ParseJson(saved, trees.player);
+  EXPECT_EQ(saved, after.dump(2) + "\n");
+  Json expected = ParseJson(original, trees.player);
+  // Compare structurally: exactly one number differs, at .../weights/teammates, now 0.37.
+  std::vector<std::string> diffs;
+  std::function<void(const Json&, const Json&, const std::string&)> diff =
+      [&](const Json& a, const Json& b, const std::string& at) {
+        if (a.type() != b.type() || (!a.is_object() && !a.is_array() && a != b)) {
+          diffs.push_back(at);
+          return;
+        }
+        if (a.is_object()) {
+          std::vector<std::string> ka, kb;
+          for (const auto& [k, v] : a.items()) ka.push_back(k);
+          for (const auto& [k, v] : b.items()) kb.push_back(k);
+          if (ka != kb) {
+            diffs.push_back(at + " (keys)");
+            return;
+          }
+          for (const auto& [k, v] : a.items()) diff(v, b.at(k), at + "/" + k);
+        } else if (a.is_array()) {
+          if (a.size() != b.size()) {
+            diffs.push_back(at + " (size)");
+            return;
+          }
+          for (std::size_t i = 0; i < a.size(); ++i) diff(a[i], b[i], at + "/" + std::to_string(i));
+        }
+      };
+  diff(expected, after, "");
+  ASSERT_EQ(diffs.size(), 1u) << (diffs.empty() ? "" : diffs[0]);
+  EXPECT_TRUE(diffs[0].ends_with("/weights/" + map)) << diffs[0];
+  EXPECT_DOUBLE_EQ(after.at(Json::json_pointer(diffs[0])).get<double>(), 0.37);
+
+  // A new window on the same file shows the saved weight.
+  HeatWindow again(trees);
+  again.Tick(20);
+  ASSERT_GT(again.OpenWithMap(), 0);
+  again.ChooseState(state);
+  EXPECT_DOUBLE_EQ(WeightOf(again.frame(), map), 0.37);
+  EXPECT_EQ(again.slider(map)->value(), 37);
+}
+
+TEST(HeatMapTab, FileEditedOnDiskMovesTheTrackbars) {
+  TreeCopy trees;
+  HeatWindow w(trees);
+  w.Tick(100);
+  ASSERT_GT(w.OpenWithMap(), 0);
+  const std::string map = "distance";
+  const std::string state = StateWithPartialWeight(w.frame(), w, map);
+  ASSERT_FALSE(state.empty());
+  // An unsaved edit, then someone edits the file: theirs wins, and the tab says so.
+  w.slider("teammates")->setValue(44);
+  w.Refresh();
+  ASSERT_TRUE(w.frame().tuning.dirty);
+  Json tree = ParseJson(ReadText(trees.player), trees.player);
+  // Edit the shown state's leaf: find it as the frame names it (its path of condition names).
+  const MapSnapshot& shown = w.frame().map;
+  ASSERT_EQ(shown.player_state, state);
+  const std::string pointer = LeafPointer(tree, state);
+  ASSERT_FALSE(pointer.empty()) << state;
+  tree[Json::json_pointer(pointer + "/weights/" + map)] = 0.91;
+  trees.Write(tree.dump(2) + "\n");
+  w.Tick(25);  // the sources look at the tree files every 25 ticks
+  EXPECT_DOUBLE_EQ(WeightOf(w.frame(), map), 0.91);
+  EXPECT_EQ(w.slider(map)->value(), 91);
+  EXPECT_EQ(w.text(QString::fromStdString("heat-weight-value-" + map)), "0.91");
+  EXPECT_FALSE(w.frame().tuning.dirty);
+  EXPECT_EQ(w.text("heat-modified"), "as in the file");
+  EXPECT_TRUE(w.text("heat-result").contains("changed on disk"))
+      << w.text("heat-result").toStdString();
+}
+
+TEST(HeatMapTab, CheckboxAndDropdownShowAnotherStatesMap) {
+  TreeCopy trees;
+  HeatWindow w(trees);
+  w.Tick(250);
+  ASSERT_GT(w.OpenWithMap(), 0);
+  const std::string own = w.frame().map.player_state;
+  const QImage before = w.field()->heat_map_image().copy();
+  // The state whose map differs most from the robot's own.
+  std::string other;
+  int most = 0;
+  for (const std::string& s : std::vector<std::string>(w.frame().tuning.player_states)) {
+    if (s == own) continue;
+    w.ChooseState(s);
+    const QImage& img = w.field()->heat_map_image();
+    if (img.size() != before.size()) continue;
+    int n = 0;
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) n += img.pixel(x, y) != before.pixel(x, y);
+    if (n > most) {
+      most = n;
+      other = s;
+    }
+  }
+  ASSERT_FALSE(other.empty());
+  w.ChooseState(other);
+  EXPECT_EQ(w.frame().map.player_state, other);
+  EXPECT_GT(most, before.width() * before.height() / 20);
+  EXPECT_TRUE(
+      w.text("heat-notice").contains("as if in player state " + QString::fromStdString(other)));
+  for (const std::string& map : w.frame().tuning.base_maps)
+    EXPECT_EQ(w.slider(map)->value(), std::lround(WeightOf(w.frame(), map) * 100)) << map;
+  test::Shot(*w.window, "heat-map-other-state");
+  // Unchecked: the robot's own map again.
+  w.Find<QCheckBox>("heat-other-state")->setChecked(false);
+  w.Refresh();
+  EXPECT_EQ(w.frame().tuning.shown_state, w.frame().map.player_state);
+}
+
+TEST(HeatMapTab, RefusedWeightEditShowsItsMessage) {
+  TreeCopy trees;
+  HeatWindow w(trees);
+  w.Tick(100);
+  ASSERT_GT(w.OpenWithMap(), 0);
+  // Someone renames the leaf of the shown state on disk (one of a test's cases, whose label
+  // may be anything); the worker reloads it before the tab sees a new frame, so the tab's
+  // trackbars still belong to the old state when the user moves one.
+  Json tree = ParseJson(ReadText(trees.player), trees.player);
+  std::string state, pointer;
+  for (const std::string& s : w.frame().tuning.player_states) {
+    pointer = LeafPointer(tree, s);
+    const std::size_t cut = pointer.rfind('/');
+    if (cut != std::string::npos && pointer.substr(0, cut).find("/cases/") != std::string::npos &&
+        std::isdigit(static_cast<unsigned char>(pointer[cut - 1]))) {
+      state = s;
+      break;
+    }
+  }
+  ASSERT_FALSE(state.empty());
+  w.ChooseState(state);
+  const std::size_t cut = pointer.rfind('/');
+  Json& parent = tree[Json::json_pointer(pointer.substr(0, cut))];
+  const std::string leaf = pointer.substr(cut + 1);
+  Json renamed = Json::object();  // the same keys in the same order, the leaf's renamed
+  for (auto& [k, v] : parent.items()) renamed[k == leaf ? leaf + "Renamed" : k] = v;
+  parent = renamed;
+  trees.Write(tree.dump(2) + "\n");
+  for (int i = 0; i < 25; ++i) w.runner->Step();  // no Pump: the window has not seen it
+  QSlider* s = w.slider("distance");
+  ASSERT_TRUE(s->isEnabled());
+  s->setValue(s->value() == 50 ? 51 : 50);
+  w.Refresh();
+  const std::string want = "unknown player state '" + state + "'";
+  EXPECT_TRUE(w.window->status_line()->text().contains(QString::fromStdString(want)))
+      << w.window->status_line()->text().toStdString();
+  EXPECT_TRUE(w.text("heat-result").contains("weight refused: "))
+      << w.text("heat-result").toStdString();
+  EXPECT_TRUE(w.text("heat-result").contains(QString::fromStdString(want)));
+  EXPECT_TRUE(w.text("heat-result").contains("no longer in the tree"));
+  // The tab moved on to a state the tree has.
+  w.Refresh();
+  EXPECT_NE(w.frame().tuning.shown_state, state);
+  EXPECT_TRUE(w.frame().has_map);
+}
+
+}  // namespace
+}  // namespace pbs::gui
