@@ -112,7 +112,8 @@ class HeatMapTab final : public Tab {
     layout->addLayout(left, 1);
 
     auto* panel = new QWidget(this);
-    panel->setFixedWidth(360);
+    panel->setMinimumWidth(300);
+    panel->setMaximumWidth(380);
     auto* side = new QVBoxLayout(panel);
     side->setContentsMargins(4, 0, 4, 0);
 
@@ -151,7 +152,7 @@ class HeatMapTab final : public Tab {
     auto* inner = new QWidget(scroll);
     grid_ = new QGridLayout(inner);
     grid_->setContentsMargins(2, 2, 2, 2);
-    grid_->setVerticalSpacing(1);
+    grid_->setVerticalSpacing(5);
     grid_->setColumnStretch(1, 1);
     scroll->setWidget(inner);
     wb->addWidget(scroll);
@@ -319,11 +320,17 @@ class HeatMapTab final : public Tab {
       grid_->addWidget(r.name, line, 0);
       grid_->addWidget(r.slider, line, 1);
       grid_->addWidget(r.value, line, 2);
+      // Children added to a visible widget show only once the event loop runs; a frame shown
+      // before that (or a screenshot) must have them.
+      r.name->show();
+      r.slider->show();
+      r.value->show();
       const std::size_t index = rows_.size();
       connect(r.slider, &QSlider::valueChanged, this, [this, index](int v) { Edited(index, v); });
       rows_.push_back(r);
       ++line;
     }
+    for (int i = 0; i <= line; ++i) grid_->setRowStretch(i, i == line ? 1 : 0);  // rows on top
     maps_shown_ = maps;
   }
 

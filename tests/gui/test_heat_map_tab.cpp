@@ -179,6 +179,7 @@ TEST(HeatMapTab, RendersTheSelectedRobotsMapAtGridResolution) {
     QSlider* s = w.slider(map);
     ASSERT_NE(s, nullptr);
     EXPECT_TRUE(s->isEnabled());
+    EXPECT_TRUE(s->isVisible());
     EXPECT_EQ(s->value(), std::lround(WeightOf(f, map) * 100)) << map;
     EXPECT_EQ(w.text(QString::fromStdString("heat-weight-value-" + map)).toDouble(),
               WeightOf(f, map));
@@ -226,6 +227,7 @@ TEST(HeatMapTab, GoalkeeperHasNoMapAndSaysSo) {
       << w.text("heat-notice").toStdString();
   for (const std::string& map : w.frame().tuning.base_maps)
     EXPECT_FALSE(w.slider(map)->isEnabled());
+  QApplication::processEvents();
   test::Shot(*w.window, "heat-map-goalkeeper");
 }
 
@@ -410,6 +412,7 @@ TEST(HeatMapTab, CheckboxAndDropdownShowAnotherStatesMap) {
       w.text("heat-notice").contains("as if in player state " + QString::fromStdString(other)));
   for (const std::string& map : w.frame().tuning.base_maps)
     EXPECT_EQ(w.slider(map)->value(), std::lround(WeightOf(w.frame(), map) * 100)) << map;
+  QApplication::processEvents();
   test::Shot(*w.window, "heat-map-other-state");
   // Unchecked: the robot's own map again.
   w.Find<QCheckBox>("heat-other-state")->setChecked(false);
