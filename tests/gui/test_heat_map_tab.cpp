@@ -466,5 +466,88 @@ TEST(HeatMapTab, RefusedWeightEditShowsItsMessage) {
   EXPECT_TRUE(w.frame().has_map);
 }
 
+// With the runner's worker ticking (the real window): the edit crosses threads as an action, the
+// trackbar does not jump back while frames made before the edit arrive, and the frame brings
+// the new weight back.
+TEST(HeatMapTab, TrackbarEditsCrossToTheWorkerThread) {
+  TreeCopy trees;
+  HeatWindow w(trees);
+  w.Tick(50);
+  ASSERT_GT(w.OpenWithMap(), 0);
+  const std::string state = StateWithPartialWeight(w.frame(), w, "distance");
+  ASSERT_FALSE(state.empty());
+  QSlider* s = w.slider("distance");
+  const int target = s->value() == 77 ? 78 : 77;
+  w.runner->SetSpeed(0);  // as fast as it goes: many frames in flight
+  w.runner->Start();
+  s->setValue(target);
+  bool arrived = false;
+  for (int i = 0; i < 200 && !arrived; ++i) {
+    QTest::qWait(10);
+    w.window->Pump();
+    EXPECT_EQ(s->value(), target);  // never back to the old value
+    arrived = std::lround(WeightOf(*w.runner->frame(), "distance") * 100) == target;
+  }
+  w.runner->Stop();
+  EXPECT_TRUE(arrived);
+  EXPECT_EQ(w.runner->frame()->tuning.shown_state, state);
+  EXPECT_TRUE(w.runner->frame()->tuning.dirty);
+}
+
+// The station source (--backend udp) fills the same tuning: a chosen state's trackbars edit its
+// strategy, and Save writes its tree file.
+TEST(HeatMapTab, StationSourceTunesAndSavesToo) {
+  TreeCopy trees;
+  test::UdpRobots robots(2);
+  StationSourceOptions o;
+  o.config_path = trees.config_path;
+  o.network_path = robots.path;
+  o.record = false;
+  Runner runner(MakeStationSource(o));
+  WindowOptions wo;
+  wo.speech = false;
+  MainWindow window(runner, wo);
+  window.resize(1400, 900);
+  test::Show(window);
+  for (int i = 0; i < 3; ++i) {
+    robots.Report(1, -3, 0);
+    robots.Report(2, -1, 2);
+    std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    runner.Step();
+  }
+  QTest::keyClick(&window, Qt::Key_F3);
+  window.controller().SelectRobot(2);
+  runner.Refresh();
+  window.Pump();
+  const Frame::Tuning& t = runner.frame()->tuning;
+  ASSERT_TRUE(t.available) << t.error;
+  EXPECT_EQ(t.path, trees.player);
+  auto* other = window.findChild<QCheckBox*>("heat-other-state");
+  auto* box = window.findChild<QComboBox*>("heat-state");
+  ASSERT_TRUE(other && box);
+  other->setChecked(true);
+  box->setCurrentIndex(box->count() - 1);
+  runner.Refresh();
+  window.Pump();
+  const std::string state = runner.frame()->tuning.shown_state;
+  ASSERT_EQ(state, box->currentText().toStdString());
+  auto* s = window.findChild<QSlider*>("heat-weight-zone");
+  ASSERT_NE(s, nullptr);
+  ASSERT_TRUE(s->isEnabled());
+  const int target = s->value() == 12 ? 13 : 12;
+  s->setValue(target);
+  runner.Refresh();
+  window.Pump();
+  EXPECT_EQ(std::lround(WeightOf(*runner.frame(), "zone") * 100), target);
+  QTest::mouseClick(window.findChild<QPushButton*>("heat-save"), Qt::LeftButton);
+  runner.Refresh();
+  window.Pump();
+  EXPECT_TRUE(window.findChild<QLabel*>("heat-result")->text().startsWith("saved"));
+  const Json saved = ParseJson(ReadText(trees.player), trees.player);
+  EXPECT_DOUBLE_EQ(
+      saved.at(Json::json_pointer(LeafPointer(saved, state) + "/weights/zone")).get<double>(),
+      target / 100.0);
+}
+
 }  // namespace
 }  // namespace pbs::gui
