@@ -549,5 +549,26 @@ TEST(HeatMapTab, StationSourceTunesAndSavesToo) {
       target / 100.0);
 }
 
+// A tree file broken on disk is refused with its file and place; the trackbars keep the tree
+// the strategy still runs.
+TEST(HeatMapTab, BrokenFileOnDiskIsRefusedAndTheOldWeightsStay) {
+  TreeCopy trees;
+  HeatWindow w(trees);
+  w.Tick(50);
+  ASSERT_GT(w.OpenWithMap(), 0);
+  const std::string state = StateWithPartialWeight(w.frame(), w, "distance");
+  ASSERT_FALSE(state.empty());
+  const int before = w.slider("distance")->value();
+  std::string text = ReadText(trees.player);
+  text.insert(text.find('{') + 1, "\n  \"condition\" \"our_ball\",");  // no colon
+  trees.Write(text);
+  w.Tick(25);
+  const QString file = w.text("heat-file");
+  EXPECT_TRUE(file.startsWith("The edited file is refused")) << file.toStdString();
+  EXPECT_TRUE(file.contains(QString::fromStdString(trees.player) + ":2:")) << file.toStdString();
+  EXPECT_EQ(w.slider("distance")->value(), before);
+  EXPECT_EQ(w.frame().tuning.shown_state, state);
+}
+
 }  // namespace
 }  // namespace pbs::gui
