@@ -50,6 +50,7 @@ MainWindow::MainWindow(Runner& runner, WindowOptions options, QWidget* parent)
   AddTab(MakeStrategyTab(controller_), tr("F2 Strategy"));
   AddTab(MakeHeatMapTab(controller_), tr("F3 Heat Maps"));
   AddTab(MakeSkillsTab(controller_), tr("F4 Skills"));
+  AddTab(MakePlotsTab(controller_), tr("F5 Plots"));
 
   connect(boxes_, &RobotBoxes::robotClicked, &controller_, &Controller::SelectRobot);
   connect(&controller_, &Controller::selectionChanged, this, [this] {
@@ -129,6 +130,7 @@ void MainWindow::Pump() {
   if (!f || f->serial == shown_serial_) return;
   shown_serial_ = f->serial;
   controller_.SetFrame(f);
+  for (int i = 0; i < tabs_->count(); ++i) static_cast<Tab*>(tabs_->widget(i))->Collect(*f);
   if (auto* t = static_cast<Tab*>(tabs_->currentWidget())) t->ShowFrame(f);
   const std::vector<RobotBox> boxes =
       boxes_->Update(*f, controller_.selected_robot(), options_.expected_commit);

@@ -58,6 +58,9 @@ class Tab : public QWidget {
       : QWidget(parent), controller_(controller) {}
   /// The newest frame, while this tab is the visible one.
   virtual void ShowFrame(const std::shared_ptr<const Frame>& frame) = 0;
+  /// Every new frame, whether the tab is visible or not (the Plots tab keeps its history so).
+  /// Keep it cheap: it runs at the frame rate for every tab.
+  virtual void Collect(const Frame& frame) { (void)frame; }
   /// What the tab needs computed (the Heat Maps tab asks for the map).
   virtual void AdjustView(ViewRequest& view) const { (void)view; }
   /// A key the window did not take (the Skills tab's q w e r a s d f). True when used.

@@ -14,5 +14,8 @@ Tab* MakeStrategyTab(Controller& controller);
 Tab* MakeHeatMapTab(Controller& controller);
 /// F4 (8.1.4): markers, skill buttons and keys, PID trackbars over the debug channel.
 Tab* MakeSkillsTab(Controller& controller);
+/// F5 (issue 10, seed 9.2): packet rate, loss and duplicates, battery per robot and the tick
+/// time per stage over time, live and in replay; charts exported as PNG (plots_tab.h).
+Tab* MakePlotsTab(Controller& controller);
 
 }  // namespace pbs::gui
