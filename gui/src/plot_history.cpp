@@ -82,7 +82,16 @@ const char* PlotStageKey(PlotStage stage) {
 PlotHistory::PlotHistory(std::size_t max_samples)
     : max_samples_(std::max<std::size_t>(1, max_samples)) {}
 
+void PlotHistory::Clear() {
+  samples_.clear();
+  source_.clear();
+}
+
 void PlotHistory::Add(const Frame& frame) {
+  if (frame.source != source_) {
+    samples_.clear();
+    source_ = frame.source;
+  }
   // Going back in time (a replay seek, or the same tick shown again): what came after it did
   // not happen yet.
   while (!samples_.empty() && samples_.back().time_s >= frame.time_s) samples_.pop_back();

@@ -110,6 +110,7 @@ ChartParts MakeChart(const QString& title, const QString& y_title, QWidget* pare
   c.y = new QValueAxis;
   c.y->setTitleText(y_title);
   c.y->setTickCount(5);
+  c.y->setLabelFormat("%.0f");
   for (QValueAxis* a : {c.x, c.y}) {
     QFont f = a->labelsFont();
     f.setPointSizeF(8);
@@ -135,6 +136,32 @@ void FitY(QValueAxis* y, const std::vector<QLineSeries*>& series, std::size_t fr
     for (const QPointF& p : series[i]->points()) top = std::max(top, p.y() * 1.15);
   y->setRange(0, top);
   y->applyNiceNumbers();
+}
+
+// The tick chart's y range: one slow tick (a plugin warming up, the machine busy) would flatten
+// every other, so the scale holds 98 % of the totals with room to spare, and the title names
+// the peak it leaves off the scale.
+void FitTick(ChartParts& c, const QString& title) {
+  const QList<QPointF> total = c.series[static_cast<std::size_t>(PlotStage::kTotal)]->points();
+  std::vector<double> v;
+  v.reserve(static_cast<std::size_t>(total.size()));
+  for (const QPointF& p : total) v.push_back(p.y());
+  double top = 100, peak = 0, peak_t = 0;
+  if (!v.empty()) {
+    const auto q =
+        v.begin() + static_cast<std::ptrdiff_t>(0.98 * static_cast<double>(v.size() - 1));
+    std::nth_element(v.begin(), q, v.end());
+    top = std::max(top, 1.5 * *q);
+    for (const QPointF& p : total)
+      if (p.y() > peak) peak = p.y(), peak_t = p.x();
+  }
+  c.y->setRange(0, top);
+  c.y->applyNiceNumbers();
+  c.chart->setTitle(peak > c.y->max() ? QObject::tr("%1 (off scale: %2 us at %3 s)")
+                                            .arg(title)
+                                            .arg(peak, 0, 'f', 0)
+                                            .arg(peak_t, 0, 'f', 1)
+                                      : title);
 }
 
 }  // namespace
@@ -177,10 +204,11 @@ PlotsTab::PlotsTab(Controller& controller, QWidget* parent)
       MakeChart(tr("Packet rate received per robot (seed Fig. 71)"), tr("Hz"), this);
   m.charts[kLossChart] =
       MakeChart(tr("Loss per robot (solid, %) and duplicates (dashed, count)"), tr("loss %"), this);
-  m.charts[kTickChart] = MakeChart(tr("Strategy tick time per stage"), tr("ms"), this);
+  m.charts[kTickChart] = MakeChart(tr("Strategy tick time per stage"), tr("us"), this);
   m.charts[kBatteryChart] = MakeChart(tr("Battery per robot"), tr("%"), this);
 
   ChartParts& loss = m.charts[kLossChart];
+  loss.y->setLabelFormat("%.1f");
   loss.y2 = new QValueAxis;
   loss.y2->setTitleText(tr("duplicates"));
   loss.y2->setLabelFormat("%.0f");
@@ -335,15 +363,15 @@ void PlotsTab::Render() {
   }
   for (int k = 0; k < kPlotStages; ++k) {
     QLineSeries* s = tick.series[static_cast<std::size_t>(k)];
-    fill(s, PlotSeries::kTickUs, k, 1e-3);
-    s->setName(tr("%1  %2 ms")
+    fill(s, PlotSeries::kTickUs, k, 1);
+    s->setName(tr("%1  %2 us")
                    .arg(PlotStageKey(PlotStage(k)))
-                   .arg(Num(h.Mean(PlotSeries::kTickUs, k, lo) * 1e-3, 2)));
+                   .arg(Num(h.Mean(PlotSeries::kTickUs, k, lo), 0)));
   }
   FitY(rate.y, rate.series, 0, kPlotRobots, 30);
   FitY(loss.y, loss.series, 0, kPlotRobots, 5);
   FitY(loss.y2, loss.series, kPlotRobots, 2 * kPlotRobots, 5);
-  FitY(tick.y, tick.series, 0, kPlotStages, 1);
+  FitTick(tick, tr("Strategy tick time per stage"));
   m.summary->setText(h.empty() ? tr("no frames yet")
                                : tr("mean packet rate over the window: %1")
                                      .arg(summary.isEmpty() ? tr("no link figures")
@@ -360,6 +388,14 @@ QString PlotsTab::SeriesName(Chart chart, int series) const {
   const ChartParts& c = impl_->charts[chart];
   if (series < 0 || static_cast<std::size_t>(series) >= c.series.size()) return {};
   return c.series[static_cast<std::size_t>(series)]->name();
+}
+
+QString PlotsTab::Title(Chart chart) const {
+  return impl_->charts[chart].chart->title();
+}
+
+double PlotsTab::YTop(Chart chart) const {
+  return impl_->charts[chart].y->max();
 }
 
 std::pair<double, double> PlotsTab::TimeRange(Chart chart) const {

@@ -125,6 +125,16 @@ TEST(PlotsHistory, SeekingBackDropsTheSamplesAfterIt) {
   h.Add(At(4.5, {Stats(1, 98)}));
   EXPECT_EQ(h.size(), 6u);
   EXPECT_DOUBLE_EQ(h.Last(PlotSeries::kRateHz, 0), 98);
+  // Another source (a log opened while live): its clock starts a new history.
+  Frame replay = At(50, {Stats(1, 7)});
+  replay.source = "replay";
+  h.Add(replay);
+  EXPECT_EQ(h.size(), 1u);
+  h.Add(replay);  // the same moment again
+  EXPECT_EQ(h.size(), 1u);
+  h.Clear();
+  EXPECT_TRUE(h.empty());
+  for (int i = 0; i < 5; ++i) h.Add(At(i, {Stats(1, 20 + i)}));
   // Back before the first sample: a fresh start.
   h.Add(At(-1, {Stats(1, 5)}));
   EXPECT_EQ(h.size(), 1u);
@@ -277,7 +287,7 @@ TEST(PlotsTab, TickTimePerStageAndBatteryOfTheEmbeddedMatch) {
       plots->DrawnPoints(PlotsTab::kTickChart, static_cast<int>(PlotStage::kTotal));
   ASSERT_FALSE(total.isEmpty());
   EXPECT_DOUBLE_EQ(total.back().x(), f.time_s);
-  EXPECT_NEAR(total.back().y(), f.decision["timing_us"]["total"].get<double>() * 1e-3, 1e-6);
+  EXPECT_NEAR(total.back().y(), f.decision["timing_us"]["total"].get<double>(), 1e-3);
   for (int k = 0; k < kPlotStages; ++k)
     EXPECT_EQ(plots->DrawnPoints(PlotsTab::kTickChart, k).size(), total.size()) << k;
   EXPECT_TRUE(plots->SeriesName(PlotsTab::kTickChart, 1).startsWith("play  "))
@@ -344,6 +354,86 @@ TEST(PlotsTab, RedrawsAFewTimesASecondOnlyWhileVisible) {
   s.Tick(1);
   EXPECT_GT(plots->renders(), shown);
   EXPECT_EQ(plots->DrawnPoints(PlotsTab::kRateChart, 0).size(), 31);
+}
+
+// A source that plays a script of moments, as a replay does: the test sets the next frame's time
+// (a seek) and its tick time.
+class ScriptedSource : public Source {
+ public:
+  bool Step() override {
+    time_s_ = next_time_s;
+    next_time_s += 0.04;
+    return true;
+  }
+  void Fill(Frame& f, const ViewRequest&) override {
+    f.source = "replay";
+    f.time_s = time_s_;
+    f.decision = Json{{"timing_us",
+                       {{"fusion", 20},
+                        {"play", 30},
+                        {"trees", 10},
+                        {"maps", 100},
+                        {"assignment", 5},
+                        {"total", tick_us}}}};
+    f.tick_us = tick_us;
+    link::RobotLinkStats l;
+    l.robot_id = 1;
+    l.state = link::LinkState::kConnected;
+    l.rate_hz = 25;
+    f.link = {l};
+  }
+  Strategy* strategy() override { return nullptr; }
+  std::string SendRefbox(sdk::RefboxCommand, int) override { return "no RefBox in a script"; }
+  std::string SetManualCommand(int, int, std::optional<sdk::SkillCommand>) override {
+    return "no robots in a script";
+  }
+  double next_time_s = 100;
+  double tick_us = 200;
+
+ private:
+  double time_s_ = 0;
+};
+
+TEST(PlotsTab, ReplaySeekingBackRedrawsFromThereAndASlowTickIsNamedOffScale) {
+  auto owned = std::make_unique<ScriptedSource>();
+  ScriptedSource& script = *owned;
+  Runner runner(std::move(owned));
+  WindowOptions wo;
+  wo.speech = false;
+  MainWindow window(runner, wo);
+  window.resize(1280, 720);
+  test::Show(window);
+  QTest::keyClick(&window, Qt::Key_F5);
+  PlotsTab* plots = Plots(window);
+  ASSERT_NE(plots, nullptr);
+  auto tick = [&](int n) {
+    for (int i = 0; i < n; ++i) {
+      runner.Step();
+      window.Pump();
+    }
+  };
+  tick(100);               // 100 .. 103.96 s
+  script.tick_us = 50000;  // one slow tick
+  tick(1);
+  script.tick_us = 200;
+  tick(99);
+  plots->Render();
+  EXPECT_EQ(plots->history().size(), 200u);
+  EXPECT_LT(plots->YTop(PlotsTab::kTickChart), 50000);
+  EXPECT_EQ(plots->Title(PlotsTab::kTickChart).toStdString(),
+            "Strategy tick time per stage (off scale: 50000 us at 104.0 s)");
+  // Seek back to 102 s: the samples after it go, the charts end there.
+  script.next_time_s = 102;
+  tick(1);
+  plots->Render();
+  EXPECT_EQ(plots->history().size(), 51u);
+  EXPECT_NEAR(plots->history().last_time_s(), 102, 1e-9);
+  const QList<QPointF> rate = plots->DrawnPoints(PlotsTab::kRateChart, 0);
+  ASSERT_EQ(rate.size(), 51);
+  EXPECT_NEAR(rate.back().x(), 102, 1e-9);
+  EXPECT_EQ(plots->Title(PlotsTab::kTickChart).toStdString(), "Strategy tick time per stage");
+  EXPECT_EQ(plots->DrawnPoints(PlotsTab::kTickChart, static_cast<int>(PlotStage::kMaps)).back().y(),
+            100);
 }
 
 TEST(PlotsTab, ExportWritesThePngOfTheChartAndSaysWhyNot) {

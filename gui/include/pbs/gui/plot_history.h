@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <string>
 #include <vector>
 
 namespace pbs::gui {
@@ -59,9 +60,10 @@ class PlotHistory {
 
   /// Appends the frame's sample. A frame at the time of the last sample replaces it (the
   /// window shows one tick again when the view changes); an earlier one first drops every
-  /// sample from its time on.
+  /// sample from its time on. A frame of another source (Frame::source: a log opened while
+  /// live) starts the history afresh: two clocks do not share an axis.
   void Add(const Frame& frame);
-  void Clear() { samples_.clear(); }
+  void Clear();
 
   std::size_t size() const { return samples_.size(); }
   bool empty() const { return samples_.empty(); }
@@ -90,6 +92,7 @@ class PlotHistory {
 
   std::size_t max_samples_;
   std::deque<PlotSample> samples_;
+  std::string source_;
 };
 
 }  // namespace pbs::gui

@@ -41,10 +41,14 @@ class PlotsTab : public Tab {
   int renders() const;
 
   /// The points one series of a chart shows now. Series: robot id - 1 (rate, battery; loss,
-  /// then 5 + robot id - 1 for its duplicates), PlotStage (tick time, in ms).
+  /// then 5 + robot id - 1 for its duplicates), PlotStage (tick time, in us).
   QList<QPointF> DrawnPoints(Chart chart, int series) const;
   /// The legend text of that series.
   QString SeriesName(Chart chart, int series) const;
+  /// The chart's title now (the tick chart names a peak it leaves off its scale).
+  QString Title(Chart chart) const;
+  /// The y axis' top now (the loss chart's loss axis).
+  double YTop(Chart chart) const;
   /// The time axis' range now.
   std::pair<double, double> TimeRange(Chart chart) const;
   /// The chart's size on screen (what an export writes).
