@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "gui_test_util.h"
+#include "pbs/core/link/codec.h"
 #include "pbs/gui/plot_history.h"
 #include "pbs/gui/plots_tab.h"
 
@@ -173,6 +174,14 @@ PlotsTab* Plots(MainWindow& w) {
   return t;
 }
 
+// A screenshot of the window with the charts drawn now (the legends lay out in the event loop).
+QImage ShotOfPlots(MainWindow& window, PlotsTab& plots, const std::string& name) {
+  QApplication::processEvents();
+  plots.Render();
+  QApplication::processEvents();
+  return test::Shot(window, name);
+}
+
 // A base station on UDP with fake robots 1 and 2 on loopback (robots 3-5 never report).
 struct UdpPlots {
   UdpPlots() : robots(2) {
@@ -187,8 +196,9 @@ struct UdpPlots {
     window->resize(1400, 900);
     test::Show(*window);
   }
-  void Period(bool robot2_on, double battery2 = 70) {
-    robots.Report(1, -3, 0, 90);
+  /// One robots' period; robot 1 reports through the fixture unless the test sends its own.
+  void Period(bool robot2_on, double battery2 = 70, bool robot1_on = true) {
+    if (robot1_on) robots.Report(1, -3, 0, 90);
     if (robot2_on) robots.Report(2, -1, 2, battery2);
     std::this_thread::sleep_for(std::chrono::milliseconds(40));
     runner->Step();
@@ -267,12 +277,68 @@ TEST(PlotsTab, RatesOfARobotMissingForAStretchCollectedWhileHiddenAndDrawn) {
 
   for (const auto& [w, hgt] : {std::pair{1920, 1080}, std::pair{1280, 720}}) {
     u.window->resize(w, hgt);
-    QApplication::processEvents();
-    plots->Render();
-    const QImage shot = test::Shot(
-        *u.window, "plots-udp-robot-2-gap-" + std::to_string(w) + "x" + std::to_string(hgt));
+    const QImage shot =
+        ShotOfPlots(*u.window, *plots,
+                    "plots-udp-robot-2-gap-" + std::to_string(w) + "x" + std::to_string(hgt));
     EXPECT_GT(test::DistinctColours(shot), 20);
   }
+}
+
+TEST(PlotsTab, LossAndDuplicatesOfARobotOnUdp) {
+  UdpPlots u;
+  QTest::keyClick(u.window.get(), Qt::Key_F5);
+  PlotsTab* plots = Plots(*u.window);
+  ASSERT_NE(plots, nullptr);
+  // Robot 1's reports by hand: every fifth sequence number never sent (lost), every seventh
+  // sent twice (a duplicate).
+  const auto codec = link::MakeCodec("native");
+  const auto socket = u.robots.udp.Open({0x7F000001, 0});
+  const link::Endpoint station{0x7F000001, u.robots.config.robots[0].report_port};
+  std::vector<std::uint8_t> bytes;
+  int sent_lost = 0, sent_twice = 0;
+  for (std::uint32_t seq = 1; seq <= 70; ++seq) {
+    if (seq % 5 == 0) {
+      ++sent_lost;
+    } else {
+      RobotReport r;
+      r.robot_id = 1;
+      r.sequence = seq;
+      r.pose = {-3, 0, 0};
+      r.diagnostics.battery_pct = 88;
+      r.diagnostics.commit = "3f95dad";  // the fixture's robots' version
+      codec->EncodeReport(r, bytes);
+      ASSERT_TRUE(socket->SendTo(bytes, station));
+      if (seq % 7 == 0) {
+        ASSERT_TRUE(socket->SendTo(bytes, station));
+        ++sent_twice;
+      }
+    }
+    u.Period(true, 70, /*robot1_on=*/false);
+  }
+  const Frame& f = *u.runner->frame();
+  ASSERT_FALSE(f.link.empty());
+  const link::RobotLinkStats& s1 = f.link[0];
+  ASSERT_EQ(s1.robot_id, 1);
+  EXPECT_EQ(s1.lost, static_cast<std::uint64_t>(sent_lost - 1));  // 70 itself is not yet known lost
+  EXPECT_EQ(s1.drop(link::DropReason::kDuplicate), static_cast<std::uint64_t>(sent_twice));
+  plots->Render();
+  const QList<QPointF> loss = plots->DrawnPoints(PlotsTab::kLossChart, 0);
+  const QList<QPointF> dup = plots->DrawnPoints(PlotsTab::kLossChart, kPlotRobots + 0);
+  ASSERT_FALSE(loss.isEmpty());
+  ASSERT_FALSE(dup.isEmpty());
+  EXPECT_NEAR(loss.back().y(), s1.loss_pct, 1e-4);
+  EXPECT_GT(loss.back().y(), 10);
+  EXPECT_EQ(dup.back().y(), static_cast<double>(s1.drop(link::DropReason::kDuplicate)));
+  EXPECT_EQ(dup.front().y(), 0);  // the count grows over the run
+  EXPECT_GE(plots->YTop(PlotsTab::kLossChart), loss.back().y());
+  EXPECT_EQ(plots->SeriesName(PlotsTab::kLossChart, 0).toStdString(),
+            QString("R1  %1%  dup %2  late 0")
+                .arg(s1.loss_pct, 0, 'f', 1)
+                .arg(s1.drop(link::DropReason::kDuplicate))
+                .toStdString());
+  // Robot 2 (the fixture's own reports) loses nothing.
+  EXPECT_EQ(plots->DrawnPoints(PlotsTab::kLossChart, 1).back().y(), 0);
+  ShotOfPlots(*u.window, *plots, "plots-udp-loss-duplicates");
 }
 
 TEST(PlotsTab, TickTimePerStageAndBatteryOfTheEmbeddedMatch) {
@@ -303,9 +369,7 @@ TEST(PlotsTab, TickTimePerStageAndBatteryOfTheEmbeddedMatch) {
   EXPECT_FALSE(plots->DrawnPoints(PlotsTab::kLossChart, 5).isEmpty());  // R1 duplicates
   for (const auto& [w, hgt] : {std::pair{1920, 1080}, std::pair{1280, 720}}) {
     s.window->resize(w, hgt);
-    QApplication::processEvents();
-    plots->Render();
-    test::Shot(*s.window, "plots-sim-" + std::to_string(w) + "x" + std::to_string(hgt));
+    ShotOfPlots(*s.window, *plots, "plots-sim-" + std::to_string(w) + "x" + std::to_string(hgt));
   }
 }
 
