@@ -139,26 +139,33 @@ std::size_t PlotHistory::First(double from_s) const {
 
 std::vector<PlotPoint> PlotHistory::Points(PlotSeries series, int index, double from_s,
                                            std::size_t max_points) const {
-  std::vector<PlotPoint> all;
-  for (std::size_t i = First(from_s); i < samples_.size(); ++i) {
-    const double v = Value(samples_[i], series, index);
-    if (!std::isnan(v)) all.push_back({samples_[i].time_s, v});
-  }
-  if (max_points < 2 || all.size() <= max_points) return all;
-  // Smallest and largest of each stretch, in time order.
-  const std::size_t buckets = max_points / 2;
+  const std::size_t first = First(from_s), n = samples_.size() - first;
   std::vector<PlotPoint> out;
+  if (max_points < 2 || n <= max_points) {
+    out.reserve(n);
+    for (std::size_t i = first; i < samples_.size(); ++i) {
+      const double v = Value(samples_[i], series, index);
+      if (!std::isnan(v)) out.push_back({samples_[i].time_s, v});
+    }
+    return out;
+  }
+  // Smallest and largest of each stretch of samples, in time order.
+  const std::size_t buckets = max_points / 2;
   out.reserve(2 * buckets);
   for (std::size_t b = 0; b < buckets; ++b) {
-    const std::size_t lo = b * all.size() / buckets, hi = (b + 1) * all.size() / buckets;
-    if (lo >= hi) continue;
-    std::size_t mn = lo, mx = lo;
+    const std::size_t lo = first + b * n / buckets, hi = first + (b + 1) * n / buckets;
+    std::size_t mn = hi, mx = hi;
+    double vmn = 0, vmx = 0;
     for (std::size_t i = lo; i < hi; ++i) {
-      if (all[i].value < all[mn].value) mn = i;
-      if (all[i].value > all[mx].value) mx = i;
+      const double v = Value(samples_[i], series, index);
+      if (std::isnan(v)) continue;
+      if (mn == hi || v < vmn) mn = i, vmn = v;
+      if (mx == hi || v > vmx) mx = i, vmx = v;
     }
-    out.push_back(all[std::min(mn, mx)]);
-    if (mn != mx) out.push_back(all[std::max(mn, mx)]);
+    if (mn == hi) continue;
+    const std::size_t a = std::min(mn, mx), z = std::max(mn, mx);
+    out.push_back({samples_[a].time_s, a == mn ? vmn : vmx});
+    if (z != a) out.push_back({samples_[z].time_s, z == mn ? vmn : vmx});
   }
   return out;
 }

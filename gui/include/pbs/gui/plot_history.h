@@ -74,9 +74,9 @@ class PlotHistory {
   double last_time_s() const;
 
   /// The points of one series from `from_s` on (index: robot id - 1, or the stage for kTickUs),
-  /// skipping samples without the figure. With `max_points` > 0 and more points than that, the
+  /// skipping samples without the figure. With `max_points` > 1 and more samples than that, the
   /// series is thinned to the smallest and largest value of each of max_points / 2 equal
-  /// stretches, so a short drop (a robot lost for a moment) still shows.
+  /// stretches of samples, so a short drop (a robot lost for a moment) still shows.
   std::vector<PlotPoint> Points(PlotSeries series, int index, double from_s = -1e300,
                                 std::size_t max_points = 0) const;
   /// The mean of a series from `from_s` on (NaN without points): the bar of seed Figure 71.
