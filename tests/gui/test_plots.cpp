@@ -275,6 +275,9 @@ TEST(PlotsTab, RatesOfARobotMissingForAStretchCollectedWhileHiddenAndDrawn) {
   EXPECT_NEAR(lo, h.first_time_s(), 1e-6);
   EXPECT_NEAR(hi - lo, 60, 1e-6);
 
+  plots->SetWindow(10);  // the whole run, closer
+  EXPECT_EQ(static_cast<std::size_t>(plots->DrawnPoints(PlotsTab::kRateChart, 1).size()),
+            h.Points(PlotSeries::kRateHz, 1, plots->TimeRange(PlotsTab::kRateChart).first).size());
   for (const auto& [w, hgt] : {std::pair{1920, 1080}, std::pair{1280, 720}}) {
     u.window->resize(w, hgt);
     const QImage shot =
