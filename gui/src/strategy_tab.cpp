@@ -16,6 +16,7 @@
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <cmath>
 #include <mutex>
 
 #include "pbs/core/trees.h"
@@ -52,6 +53,7 @@ class StrategyTab final : public Tab {
 
     auto* trees = new QSplitter(Qt::Vertical, this);
     trees->setChildrenCollapsible(false);
+    splitter_ = trees;
     game_title_ = new QLabel(this);
     game_ = new TreeView;
     game_->setObjectName("game-tree");
@@ -69,6 +71,7 @@ class StrategyTab final : public Tab {
       auto* scroll = new QScrollArea(pane);
       scroll->setWidgetResizable(true);
       scroll->setWidget(view);
+      (view == game_ ? game_scroll_ : player_scroll_) = scroll;
       v->addWidget(scroll, 1);
       view->SetPlaceholder(tr("waiting for the strategy's trees"));
       view->SetOrientation(TreeOrientation::kTopDown);
@@ -77,7 +80,7 @@ class StrategyTab final : public Tab {
     layout->addWidget(trees, 1);
 
     auto* panel = new QWidget(this);
-    panel->setFixedWidth(300);
+    panel->setFixedWidth(270);
     auto* side = new QVBoxLayout(panel);
     side->setContentsMargins(4, 0, 0, 0);
     auto* leaf_head = new QLabel(tr("<b>Game leaf</b>"), panel);
@@ -97,6 +100,7 @@ class StrategyTab final : public Tab {
     table_->setSelectionMode(QAbstractItemView::NoSelection);
     table_->setFocusPolicy(Qt::NoFocus);
     table_->setWordWrap(false);
+    table_->setTextElideMode(Qt::ElideLeft);  // a state's last parts say the most
     table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
     table_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
@@ -110,6 +114,8 @@ class StrategyTab final : public Tab {
     side->addStretch(1);
     layout->addWidget(panel);
 
+    // Until the user drags the splitter, the two trees share the height as they need it.
+    connect(splitter_, &QSplitter::splitterMoved, this, [this] { user_split_ = true; });
     connect(table_, &QTableWidget::cellClicked, this, [this](int row, int) {
       if (row >= 0 && row < static_cast<int>(row_ids_.size()))
         controller_.SelectRobot(row_ids_[static_cast<std::size_t>(row)]);
@@ -170,6 +176,7 @@ class StrategyTab final : public Tab {
                                                .arg(Q(d.game_leaf()).toHtmlEscaped(),
                                                     Joined(d.game_skills(), ", ").toHtmlEscaped()));
     ShowRobots(d, selected);
+    AutoSplit();
     SetText(
         error_,
         frame->tree_reload_error.empty()
@@ -177,7 +184,32 @@ class StrategyTab final : public Tab {
             : tr("Tree file refused (the old tree stays):\n%1").arg(Q(frame->tree_reload_error)));
   }
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override {
+    Tab::resizeEvent(event);
+    AutoSplit();
+  }
+
  private:
+  // Shares the splitter's height between the trees so the smaller of their scales is largest.
+  void AutoSplit() {
+    if (user_split_ || !game_->tree() || !player_->tree()) return;
+    const QList<int> sizes = splitter_->sizes();
+    if (sizes.size() != 2) return;
+    const int total = sizes[0] + sizes[1];
+    auto chrome = [](QLabel* title, QScrollArea* scroll) {
+      return title->heightForWidth(std::max(100, title->width())) + 2 + 2 * scroll->frameWidth();
+    };
+    const int chrome_g = chrome(game_title_, game_scroll_);
+    const int chrome_p = chrome(player_title_, player_scroll_);
+    const double width = game_scroll_->width() - 2 * game_scroll_->frameWidth();
+    const QSizeF g = game_->layout_size(), p = player_->layout_size();
+    const double h = StackedSplit(width, total - chrome_g - chrome_p, g.width(), g.height(),
+                                  p.width(), p.height(), TreeView::kMaxScale);
+    const int first = chrome_g + static_cast<int>(h);
+    if (std::abs(first - sizes[0]) > 2) splitter_->setSizes({first, total - first});
+  }
+
   static void SetText(QLabel* label, const QString& text) {
     if (label->text() != text) label->setText(text);
   }
@@ -221,12 +253,16 @@ class StrategyTab final : public Tab {
           f.setBold(robot.id == selected);
           item->setFont(f);
         }
-        item->setBackground(robot.id == selected ? QColor(255, 214, 236) : QColor(Qt::white));
+        item->setBackground(robot.id == selected ? QColor(214, 228, 255) : QColor(Qt::white));
       }
     }
   }
 
   std::shared_ptr<TreeSources> sources_;
+  QSplitter* splitter_ = nullptr;
+  QScrollArea* game_scroll_ = nullptr;
+  QScrollArea* player_scroll_ = nullptr;
+  bool user_split_ = false;
   QLabel* game_title_ = nullptr;
   QLabel* player_title_ = nullptr;
   TreeView* game_ = nullptr;

@@ -202,6 +202,49 @@ std::string CompactSkills(const std::vector<std::string>& skills) {
   return out;
 }
 
+std::vector<std::string> WrapWords(const std::string& text, std::size_t max_chars) {
+  auto length = [](const std::string& s) {
+    std::size_t n = 0;
+    for (const char ch : s) n += (static_cast<unsigned char>(ch) & 0xC0) != 0x80;
+    return n;
+  };
+  std::vector<std::string> lines;
+  std::string line, word;
+  auto flush_word = [&] {
+    if (word.empty()) return;
+    if (!line.empty() && length(line) + 1 + length(word) > max_chars) {
+      lines.push_back(line);
+      line.clear();
+    }
+    if (!line.empty()) line += ' ';
+    line += word;
+    word.clear();
+  };
+  for (const char ch : text) {
+    if (ch == ' ')
+      flush_word();
+    else
+      word += ch;
+  }
+  flush_word();
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+double StackedSplit(double width, double height, double first_w, double first_h, double second_w,
+                    double second_h, double max_scale) {
+  if (first_w <= 0 || first_h <= 0 || second_w <= 0 || second_h <= 0 || height <= 0)
+    return height / 2;
+  const double cap1 = std::min(max_scale, width / first_w);
+  const double cap2 = std::min(max_scale, width / second_w);
+  const double even = height / (first_h + second_h);  // both limited by their height
+  if (even <= std::min(cap1, cap2)) return first_h * even;
+  // One (or both) is limited by the width: each gets what it can use, the spare is shared.
+  const double need1 = first_h * cap1, need2 = second_h * cap2;
+  if (need1 + need2 <= height) return need1 + (height - need1 - need2) / 2;
+  return cap1 < cap2 ? need1 : height - need2;
+}
+
 NodeCaption CaptionOf(const Tree& tree, int index) {
   NodeCaption c;
   const TreeNode& node = tree.nodes().at(static_cast<std::size_t>(index));
@@ -214,22 +257,22 @@ NodeCaption CaptionOf(const Tree& tree, int index) {
       break;
     }
     case TreeNode::Type::kCases: {
-      c.title = "cases";
-      c.tooltip = "The first case that holds picks its branch; none: the last.";
+      // One line, in branch order: the edges below carry the outcomes in the same order.
+      c.tooltip = "The first case that holds picks its branch; none holds: the last.";
       for (std::size_t k = 0; k < node.tests.size(); ++k) {
         const TreeTest& test = tree.tests().at(static_cast<std::size_t>(node.tests[k]));
-        std::string line = std::to_string(k + 1);
-        line += ". ";
-        line += test.condition;
+        c.title += test.condition;
+        c.title += " \u00b7 ";
         if (const std::string p = ShortParams(test.params); !p.empty()) {
-          line += ' ';
+          std::string line = test.condition;
+          line += ": ";
           line += p;
+          c.lines.push_back(line);
         }
-        c.lines.push_back(line);
         c.tooltip += '\n';
         c.tooltip += ParamsTooltip(test);
       }
-      c.lines.push_back("else");
+      c.title += "else";
       break;
     }
     case TreeNode::Type::kLeaf: {
@@ -237,7 +280,7 @@ NodeCaption CaptionOf(const Tree& tree, int index) {
       c.title = leaf.path.empty() ? leaf.name : leaf.path.back();
       c.tooltip = leaf.name;
       if (tree.kind() == TreeKind::kGame) {
-        c.lines.push_back(CompactSkills(leaf.skills));
+        c.lines = WrapWords(CompactSkills(leaf.skills), 14);
         c.tooltip += "\nskills:";
         for (const std::string& s : leaf.skills) c.tooltip += " " + s;
       } else {

@@ -109,7 +109,7 @@ void TreeView::Relayout() {
     }
     LayoutOptions options;
     options.orientation = orientation_;
-    options.layer_gap = orientation_ == TreeOrientation::kTopDown ? 22 : 18;
+    options.layer_gap = orientation_ == TreeOrientation::kTopDown ? 16 : 18;
     options.sibling_gap = orientation_ == TreeOrientation::kTopDown ? 10 : 6;
     layout_ = LayOutTree(in, options);
     ++layouts_;

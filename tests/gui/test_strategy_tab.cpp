@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QLabel>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QTest>
 #include <filesystem>
@@ -211,18 +212,38 @@ TEST(StrategyTabLayout, CaptionsSayWhatTheTreeFileSays) {
       t.game->nodes()[static_cast<std::size_t>(t.NodeOfLeaf(*t.game, "!Ball/KnownBall/Opponent"))]
           .parent;
   const NodeCaption cases = CaptionOf(*t.game, known);
-  EXPECT_EQ(cases.title, "cases");
-  ASSERT_EQ(cases.lines.size(), 4u);
-  EXPECT_EQ(cases.lines[0], "1. transition");
-  EXPECT_EQ(cases.lines[1], "2. free");
-  EXPECT_EQ(cases.lines[2], "3. our_ball closest=true");
-  EXPECT_EQ(cases.lines[3], "else");
+  EXPECT_EQ(cases.title, "transition \u00b7 free \u00b7 our_ball \u00b7 else");
+  EXPECT_EQ(cases.lines, std::vector<std::string>{"our_ball: closest=true"});
 
   const NodeCaption pass =
       CaptionOf(*t.player, t.NodeOfLeaf(*t.player, "OurBall/InPath/MyBall/Pass"));
   EXPECT_EQ(pass.title, "Pass");
   EXPECT_EQ(pass.lines, std::vector<std::string>{"Kick"});
   EXPECT_NE(pass.tooltip.find("ideal_pass 0.6"), std::string::npos);
+}
+
+TEST(StrategyTabLayout, WrapsWordsByCharacters) {
+  EXPECT_EQ(WrapWords("Defend Attack Cover\u00d73", 14),
+            (std::vector<std::string>{"Defend Attack", "Cover\u00d73"}));
+  EXPECT_EQ(WrapWords("Defend Cover\u00d74", 14), std::vector<std::string>{"Defend Cover\u00d74"});
+  EXPECT_EQ(WrapWords("a  verylongwordindeed b", 5),
+            (std::vector<std::string>{"a", "verylongwordindeed", "b"}));
+  EXPECT_TRUE(WrapWords("", 5).empty());
+}
+
+TEST(StrategyTabLayout, StackedTreesShareTheHeightForTheLargerScale) {
+  // Both limited by height: shared in proportion, the same scale for both.
+  EXPECT_DOUBLE_EQ(StackedSplit(1000, 300, 100, 100, 100, 200, 2), 100);
+  // The first is limited by the width (1000 / 2000 = 0.5): it gets 0.5 x 200, the rest goes to
+  // the second.
+  EXPECT_DOUBLE_EQ(StackedSplit(1000, 600, 2000, 200, 500, 400, 1.5), 100);
+  // The same the other way round.
+  EXPECT_DOUBLE_EQ(StackedSplit(1000, 600, 500, 400, 2000, 200, 1.5), 500);
+  // Both limited (by width or the largest scale): what is left is shared evenly.
+  EXPECT_DOUBLE_EQ(StackedSplit(1000, 1000, 2000, 100, 2000, 100, 1.5), 500);
+  EXPECT_DOUBLE_EQ(StackedSplit(1000, 1000, 2000, 100, 500, 100, 1.5),
+                   50 + (1000 - 50 - 150) / 2.0);
+  EXPECT_DOUBLE_EQ(StackedSplit(1000, 300, 0, 0, 100, 100, 1), 150);  // no tree yet
 }
 
 TEST(StrategyTabLayout, ActivePathFollowsTheDecision) {
@@ -331,6 +352,27 @@ TEST(StrategyTab, DrawsBothTreesAtBothScreenSizes) {
   }
 }
 
+TEST(StrategyTab, ScrollsBelowTheSmallestScale) {
+  SimWindow s(7);
+  ShowStrategy(s);
+  s.Tick(5);
+  s.window->resize(800, 480);
+  QApplication::processEvents();
+  s.Refresh();
+  TreeView* game = View(*s.window, "game-tree");
+  ASSERT_TRUE(game->tree());
+  EXPECT_NEAR(game->scale(), TreeView::kMinScale, 0.01);  // its smallest size, rounded up
+  auto* scroll = qobject_cast<QScrollArea*>(game->parentWidget()->parentWidget());
+  ASSERT_NE(scroll, nullptr);
+  EXPECT_GT(game->width(), scroll->viewport()->width());
+  EXPECT_TRUE(scroll->horizontalScrollBar()->isVisible());
+  // The hover text of a box says everything about it.
+  const QRectF root = game->NodeRect(0);
+  EXPECT_NE(game->caption(0).tooltip.find("ball"), std::string::npos);
+  EXPECT_EQ(game->NodeAt(root.center()), 0);
+  EXPECT_EQ(game->NodeAt(QPointF(-5, -5)), -1);
+}
+
 TEST(StrategyTab, TheDecisionsPathsArePink) {
   SimWindow s(3);
   ShowStrategy(s);
@@ -352,7 +394,8 @@ TEST(StrategyTab, TheDecisionsPathsArePink) {
     EXPECT_TRUE(player->active_nodes().empty());
     ExpectPinkExactly(player, {});
   }
-  EXPECT_GE(leaves_seen.size(), 1u);
+  // Live: the path moved with the match.
+  EXPECT_GE(leaves_seen.size(), 2u);
 }
 
 TEST(StrategyTab, SelectingARobotShowsItsPlayerPath) {
@@ -394,7 +437,8 @@ TEST(StrategyTab, SelectingARobotShowsItsPlayerPath) {
 // A match on copies of the shipped trees, so the test can edit them.
 struct EditedTrees {
   EditedTrees() {
-    dir = fs::path(test::FreshPath("gui-strategy", "trees")).string();
+    dir = (fs::path(::testing::TempDir()) / "gui-strategy-edited-trees").string();
+    fs::remove_all(dir);
     fs::create_directories(dir);
     const fs::path src(PBS_SOURCE_DIR);
     for (const char* f : {"game.json", "player.json", "schema.json"})

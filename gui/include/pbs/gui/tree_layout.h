@@ -79,12 +79,13 @@ TreeLayout LayOutTree(const std::vector<LayoutNodeInput>& nodes, const LayoutOpt
 
 /// What one node's box says.
 struct NodeCaption {
-  /// Test node: the condition ("our_ball"); cases node: "cases"; leaf: its own branch label
-  /// (the last part of its name), or its full name for a root leaf.
+  /// Test node: the condition ("our_ball"); cases node: its conditions in order, then "else"
+  /// ("transition · in_path · else"); leaf: its own branch label (the last part of its name),
+  /// or its full name for a root leaf.
   std::string title;
   /// Test node: its parameters that differ from the plugin's defaults ("closest=true"), when
-  /// short; cases node: one line per case "1. transition" and "else"; leaf: its skills
-  /// ("Defend Cover×4" for a game leaf, the skill hint for a player state).
+  /// short; cases node: the same per case that has some ("our_ball: closest=true"); leaf: its
+  /// skills ("Defend Cover×4" for a game leaf, wrapped when long; a player state's skill hint).
   std::vector<std::string> lines;
   std::string tooltip;  ///< everything: the full leaf name, all parameters, the description
 };
@@ -94,6 +95,16 @@ NodeCaption CaptionOf(const Tree& tree, int index);
 
 /// A multiset of skills in short form: runs of one name counted, "Defend Move×4".
 std::string CompactSkills(const std::vector<std::string>& skills);
+
+/// `text` cut at spaces into lines of at most `max_chars` characters (UTF-8 code points; a
+/// longer word gets a line of its own), so wide leaves do not widen the whole tree.
+std::vector<std::string> WrapWords(const std::string& text, std::size_t max_chars);
+
+/// Two trees drawn one above the other in panes `width` wide sharing `height`: the height of the
+/// first pane that makes the smaller of their scales largest. A tree `w` x `h` is drawn at
+/// min(max_scale, width / w, pane / h); what neither can use is shared evenly.
+double StackedSplit(double width, double height, double first_w, double first_h, double second_w,
+                    double second_h, double max_scale);
 
 /// The nodes a decision went through, root first: the leaf called `leaf` when the tree has it
 /// and its path is `path`, else the nodes reached by following the branch labels of `path` from

@@ -11,6 +11,7 @@
 
 #include <QColor>
 #include <QRectF>
+#include <QSizeF>
 #include <QString>
 #include <QWidget>
 #include <cstdint>
@@ -25,9 +26,10 @@ class TreeView : public QWidget {
  public:
   /// The fill of a node on the active path (the edges use it too).
   static QColor ActiveFill() { return QColor(255, 105, 180); }
-  /// Below this scale the view stops shrinking and scrolls; above the other it stops growing.
+  /// Below this scale the view stops shrinking and scrolls. It never grows beyond its natural
+  /// size, so the two trees of the tab keep the window's text size when there is room.
   static constexpr double kMinScale = 0.55;
-  static constexpr double kMaxScale = 1.4;
+  static constexpr double kMaxScale = 1.0;
 
   explicit TreeView(QWidget* parent = nullptr);
 
@@ -55,6 +57,8 @@ class TreeView : public QWidget {
   int layouts() const { return layouts_; }
   /// The scale the layout is drawn at for the current size.
   double scale() const;
+  /// The layout's size at scale 1 (empty without a tree).
+  QSizeF layout_size() const { return {layout_.width, layout_.height}; }
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
