@@ -420,6 +420,10 @@ TEST(StrategyTab, SelectingARobotShowsItsPlayerPath) {
     EXPECT_TRUE(Title(player).contains(QString("robot %1").arg(id)));
     EXPECT_TRUE(Title(player).contains(QString::fromStdString(r->player_state)));
     ExpectPinkExactly(player, expect);
+    if (id == 3) {
+      QApplication::processEvents();  // the side panel's new rows and lines are laid out
+      test::Shot(*s.window, "strategy-robot-3");
+    }
   }
   // A row of the table selects its robot too; back to the goalkeeper: nothing pink.
   auto* table = s.window->tab("Strategy")->findChild<QTableWidget*>("robot-states");
