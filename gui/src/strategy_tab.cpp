@@ -88,6 +88,7 @@ class StrategyTab final : public Tab {
     leaf_ = new QLabel(panel);
     leaf_->setObjectName("game-leaf");
     leaf_->setWordWrap(true);
+    leaf_->setTextFormat(Qt::RichText);
     leaf_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     side->addWidget(leaf_);
     side->addSpacing(6);
@@ -109,6 +110,7 @@ class StrategyTab final : public Tab {
     error_ = new QLabel(panel);
     error_->setObjectName("tree-error");
     error_->setWordWrap(true);
+    error_->setTextFormat(Qt::PlainText);
     error_->setStyleSheet("color: #b00020;");
     side->addWidget(error_);
     side->addStretch(1);
@@ -157,8 +159,11 @@ class StrategyTab final : public Tab {
     std::vector<int> path;
     if (!robot) {
       head += tr("<i>not in the decision (not on the field)</i>");
-    } else if (robot->goalkeeper || robot->player_state.empty()) {
+    } else if (robot->goalkeeper) {
       head += tr("<i>the goalkeeper has no player state, so no path is drawn</i> (skill %1)")
+                  .arg(Q(robot->skill).toHtmlEscaped());
+    } else if (robot->player_state.empty()) {
+      head += tr("<i>no player state in this decision</i> (skill %1)")
                   .arg(Q(robot->skill).toHtmlEscaped());
     } else {
       head += tr("<b>%1</b> (skill %2)")

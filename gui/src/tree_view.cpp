@@ -7,6 +7,7 @@
 #include <QPainterPath>
 #include <QToolTip>
 #include <algorithm>
+#include <cmath>
 
 #include "pbs/core/trees.h"
 
@@ -41,7 +42,6 @@ QString Q(const std::string& s) {
 }  // namespace
 
 TreeView::TreeView(QWidget* parent) : QWidget(parent) {
-  setMouseTracking(false);
   setAttribute(Qt::WA_OpaquePaintEvent);
 }
 
