@@ -80,6 +80,7 @@ class SimSource final : public Source {
     f.tree_reload_error = reload_error_;
     f.finished = match_->finished();
     f.manual = manual_;
+    for (int id = 1; id <= 5; ++id) f.truth.push_back({1, id, match_->state().robot(1, id).pose});
     if (view.want_map && match_->decision(0)) {
       f.map_robot = view.selected_robot;
       f.has_map = s.MapOf(view.selected_robot, view.map_state, f.map);

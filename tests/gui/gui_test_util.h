@@ -67,8 +67,10 @@ struct SimWindow {
   std::unique_ptr<gui::MainWindow> window;
 };
 
-/// Free UDP ports on loopback (bound and released).
-inline std::vector<std::uint16_t> FreeUdpPorts(std::size_t n) {
+/// Free UDP ports on loopback (bound and released; with `keep`, released when the caller clears
+/// it, so that sockets it binds to port 0 meanwhile cannot be given one of them).
+inline std::vector<std::uint16_t> FreeUdpPorts(
+    std::size_t n, std::vector<std::unique_ptr<link::DatagramSocket>>* keep = nullptr) {
   link::UdpNetwork udp(/*loopback_only=*/true);
   std::vector<std::unique_ptr<link::DatagramSocket>> held;
   std::vector<std::uint16_t> ports;
@@ -76,6 +78,7 @@ inline std::vector<std::uint16_t> FreeUdpPorts(std::size_t n) {
     held.push_back(udp.Open({0x7F000001, 0}));
     ports.push_back(held.back()->local().port);
   }
+  if (keep) *keep = std::move(held);
   return ports;
 }
 
@@ -84,7 +87,8 @@ inline std::vector<std::uint16_t> FreeUdpPorts(std::size_t n) {
 struct UdpRobots {
   explicit UdpRobots(int n) : udp(/*loopback_only=*/true) {
     config.codec = "native";
-    const auto ports = FreeUdpPorts(static_cast<std::size_t>(2 * n + 1));
+    std::vector<std::unique_ptr<link::DatagramSocket>> held;
+    const auto ports = FreeUdpPorts(static_cast<std::size_t>(2 * n + 1), &held);
     for (int id = 1; id <= n; ++id) {
       link::RobotAddress a;
       a.id = id;
@@ -100,6 +104,7 @@ struct UdpRobots {
       a.command_port = robots.back()->command_endpoint().port;
       a.debug_robot_port = robots.back()->debug_endpoint().port;
     }
+    held.clear();  // the robots' own sockets are bound: the base station's ports may go now
     Json list = Json::array();
     for (const auto& a : config.robots)
       list.push_back({{"id", a.id},

@@ -77,6 +77,9 @@ struct Frame {
   MapSnapshot map;
   /// Manual commands in force (Skills tab, Control), by robot id - 1.
   std::array<std::optional<sdk::SkillCommand>, 5> manual{};
+  /// The opponent robots as the simulator knows them (the embedded match only, empty
+  /// otherwise): where a person who starts driving one takes its heading from.
+  std::vector<TruthRobot> truth;
 };
 
 /// The base station loop behind the window. Every method is called from one thread (the
