@@ -17,6 +17,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSlider>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -29,6 +30,7 @@
 #include <set>
 
 #include "pbs/core/error.h"
+#include "pbs/core/trees.h"
 #include "pbs/gui/control.h"
 #include "pbs/gui/field_widget.h"
 #include "pbs/gui/json_view.h"
@@ -156,7 +158,10 @@ class SkillsTab final : public Tab {
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setFocusPolicy(Qt::NoFocus);
-    scroll->setFixedWidth(560);
+    // As wide as the panel wants (the field takes the rest); it scrolls vertically on short
+    // screens.
+    scroll->setFixedWidth(panel->sizeHint().width() +
+                          scroll->verticalScrollBar()->sizeHint().width());
     layout->addWidget(scroll);
 
     connect(field_, &FieldWidget::markerPlaced, this, [this](int index, double x, double y) {
@@ -181,7 +186,7 @@ class SkillsTab final : public Tab {
   }
 
   void ShowFrame(const std::shared_ptr<const Frame>& f) override {
-    field_->SetFrame(f);
+    field_->SetFrame(WithManualSkills(f));
     ShowManual(*f);
     ShowPid(*f);
   }
@@ -197,6 +202,11 @@ class SkillsTab final : public Tab {
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() == QEvent::KeyPress && spin_boxes_.count(watched)) {
+      // A number field never wants a letter: the skill keys still work while one has the focus.
+      auto* k = static_cast<QKeyEvent*>(event);
+      if (k->modifiers() == Qt::NoModifier && HandleKey(k->key())) return true;
+    }
     if (!driver_) return false;
     if (event->type() == QEvent::WindowDeactivate && watched == window()) {
       // A key released in another window never reaches us: stop rather than run on.
@@ -219,6 +229,14 @@ class SkillsTab final : public Tab {
 
  private:
   std::size_t Sel() const { return static_cast<std::size_t>(controller_.selected_robot() - 1); }
+
+  /// A number field: only a click gives it the focus (so the window starts with the keys free
+  /// for Table 8), and the skill keys typed into it still choose skills.
+  void TakeSkillKeys(QAbstractSpinBox* box) {
+    box->setFocusPolicy(Qt::ClickFocus);
+    box->installEventFilter(this);
+    spin_boxes_.insert(box);
+  }
 
   QPushButton* Button(QWidget* parent, const QString& text, const QString& name) {
     auto* b = new QPushButton(text, parent);
@@ -262,6 +280,7 @@ class SkillsTab final : public Tab {
     cover_a_->setSingleStep(0.05);
     cover_a_->setValue(0.5);
     cover_a_->setToolTip(tr("Cover: where on the line, 0 at marker 1 .. 1 at marker 2."));
+    TakeSkillKeys(cover_a_);
     options->addWidget(cover_a_);
     options->addStretch(1);
     grid->addLayout(options, 3, 0, 1, 3);
@@ -378,7 +397,8 @@ class SkillsTab final : public Tab {
       v->setRange(-1e4, 1e4);
       v->setSingleStep(0.01);
       v->setKeyboardTracking(false);
-      v->setFixedWidth(84);
+      v->setFixedWidth(72);
+      TakeSkillKeys(v);
       connect(s, &QSlider::valueChanged, this, [this, k](int value) {
         QSignalBlocker block(values_[k]);
         values_[k]->setValue(value / static_cast<double>(kGainScale));
@@ -412,6 +432,31 @@ class SkillsTab final : public Tab {
   void Say(const QString& text) {
     message_->setText(text);
     controller_.Say(text);
+  }
+
+  /// The frame with each manually commanded robot's skill drawn as the command it runs (the
+  /// decision record holds the strategy's, which the manual command replaced). A copy only
+  /// while some robot is commanded by hand.
+  static std::shared_ptr<const Frame> WithManualSkills(const std::shared_ptr<const Frame>& f) {
+    bool any = false;
+    for (const auto& m : f->manual) any = any || m.has_value();
+    if (!any || !f->decision.is_object() || !f->decision.contains("robots") ||
+        !f->decision["robots"].is_array())
+      return f;
+    auto g = std::make_shared<Frame>(*f);
+    for (Json& r : g->decision["robots"]) {
+      if (!r.is_object() || !r.contains("id") || !r["id"].is_number()) continue;
+      const int id = r["id"].get<int>();
+      if (id < 1 || id > 5) continue;
+      const auto& m = f->manual[static_cast<std::size_t>(id - 1)];
+      if (!m) continue;
+      const std::vector<std::string>& names = SkillNames();
+      if (m->skill_id >= 0 && m->skill_id < static_cast<int>(names.size()))
+        r["skill"] = names[static_cast<std::size_t>(m->skill_id)];
+      r["skill_id"] = m->skill_id;
+      r["args"] = m->args;
+    }
+    return g;
   }
 
   // --- skills -----------------------------------------------------------------------------
@@ -791,7 +836,8 @@ class SkillsTab final : public Tab {
   std::optional<sdk::SkillCommand> last_key_command_;
   std::vector<Pad> pads_list_;
   std::array<int, 5> pad_of_{-1, -1, -1, -1, -1};  // opponent id - 1 -> index into pads_list_
-  std::set<int> driven_opponents_;                 // opponent ids people drive
+  std::set<int> driven_opponents_;
+  std::set<const QObject*> spin_boxes_;  // opponent ids people drive
 };
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <ctime>
 #include <fstream>
 
+#include "pbs/core/trees.h"
 #include "pbs/gui/json_view.h"
 
 namespace pbs::gui {
@@ -129,7 +130,14 @@ std::vector<RobotBox> RobotBoxes::Update(const Frame& frame, int selected,
       b.skill = r->skill;
       b.player_state = r->goalkeeper ? "goalkeeper" : r->player_state;
     }
-    if (frame.manual[static_cast<std::size_t>(id - 1)]) b.skill += " (manual)";
+    if (const auto& m = frame.manual[static_cast<std::size_t>(id - 1)]) {
+      // The robot runs the manual command, not the strategy's: name the skill it runs.
+      const std::vector<std::string>& names = SkillNames();
+      b.skill = (m->skill_id >= 0 && m->skill_id < static_cast<int>(names.size())
+                     ? names[static_cast<std::size_t>(m->skill_id)]
+                     : "skill " + std::to_string(m->skill_id)) +
+                " (manual)";
+    }
     boxes_[static_cast<std::size_t>(id - 1)]->SetBox(b, id == selected);
     out.push_back(std::move(b));
   }

@@ -232,6 +232,14 @@ TEST(SkillsTab, SkillWithoutItsMarkerSaysSoAndSendsNothing) {
             -1)
       << Text(*u.window, "skills-message").toStdString();
   EXPECT_FALSE(u.runner->frame()->manual[0].has_value());
+  // A skill key typed into a number field still chooses the skill.
+  QDoubleSpinBox* a = Find<QDoubleSpinBox>(*u.window, "skills-cover-a");
+  a->setFocus();
+  Find<QLabel>(*u.window, "skills-message")->clear();
+  QTest::keyClick(a, Qt::Key_S);
+  EXPECT_NE(Text(*u.window, "skills-message").indexOf("Cover for robot 1 needs"), -1)
+      << Text(*u.window, "skills-message").toStdString();
+  EXPECT_DOUBLE_EQ(a->value(), 0.5);
   // Markers belong to a robot: robot 2 has none of robot 1's.
   QTest::keyClick(u.window.get(), Qt::Key_2);
   EXPECT_FALSE(u.field->marker(0).has_value());
@@ -250,6 +258,7 @@ TEST(SkillsTab, PidTrackbarsReadSetAndSaveTheRobotsGains) {
   UdpSkills u;
   SkillGains kick{};
   for (std::size_t k = 0; k < kick.size(); ++k) kick[k] = 0.5 + 0.25 * static_cast<double>(k);
+  kick[10] = 25;  // beyond the sliders' 0..10
   u.robots.robots[0]->gains()[2] = kick;
   QComboBox* skill = Find<QComboBox>(*u.window, "pid-skill");
   skill->setCurrentIndex(2);  // Kick
@@ -267,7 +276,9 @@ TEST(SkillsTab, PidTrackbarsReadSetAndSaveTheRobotsGains) {
   EXPECT_NEAR(Find<QDoubleSpinBox>(*u.window, "pid-value-1")->value(), kick[1], 1e-6);
   EXPECT_EQ(g1->value(), 750);  // 0.75 at 0.001 a step
   // A gain beyond the span widens it.
-  EXPECT_GE(Find<QSlider>(*u.window, "pid-gain-10")->maximum(), 3000);
+  EXPECT_GE(Find<QSlider>(*u.window, "pid-gain-10")->maximum(), 25000);
+  EXPECT_EQ(Find<QSlider>(*u.window, "pid-gain-10")->value(), 25000);
+  EXPECT_EQ(Find<QSlider>(*u.window, "pid-gain-9")->maximum(), 10000);
 
   g1->setValue(2500);  // 2.5
   for (int i = 0; i < 20 && Text(*u.window, "pid-status").indexOf("Kick set: acknowledged") < 0;
@@ -288,6 +299,9 @@ TEST(SkillsTab, PidTrackbarsReadSetAndSaveTheRobotsGains) {
   Click(*u.window, "pid-save");
   u.Periods(2);
   EXPECT_EQ(u.robots.robots[0]->saves(), 1);
+  u.window->resize(1280, 720);
+  u.Period();
+  test::Shot(*u.window, "skills-pid-udp-1280x720");
 }
 
 TEST(SkillsTab, PidOfARobotThatDoesNotAnswerSaysSo) {
