@@ -5,6 +5,12 @@
 // command until released; the manual commands in force; people driving a robot with the Control
 // skill (seed 9.5: keyboard, and gamepads for the opponents of the embedded match); and the PID
 // trackbars of one skill over the robot's debug channel, with read and save.
+//
+// Keys: q Stop, w Move, e Attack, r Kick, a Receive, s Cover, d Defend, f Control (Table 8), and
+// g back to the strategy. While Drive is on (from every tab): arrows move the driven robot (up is
+// up on the field as drawn), comma / period turn it left / right, space is a weak kick (pass),
+// Enter a strong kick (shot). Gamepads: /dev/input/js* in number order drive opponents 1, 2, ...
+// (PBS_JOYSTICK_DIR looks elsewhere).
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>

@@ -128,7 +128,17 @@ TEST(SkillsTab, MoveKeySendsTheMarkersToTheSelectedRobotUntilReleased) {
   EXPECT_EQ(f->manual[0]->skill_id, sdk::kSkillMove);
   EXPECT_NE(Text(*u.window, "skills-manual").indexOf("robot 1: Move [2.0"), -1)
       << Text(*u.window, "skills-manual").toStdString();
-  EXPECT_NE(u.window->boxes()->box(1)->box().skill.find("(manual)"), std::string::npos);
+  // The box and the field show what robot 1 runs (the decision record still holds the
+  // strategy's Defend): Move, and its yellow arrow from the robot to marker 1.
+  EXPECT_EQ(u.window->boxes()->box(1)->box().skill, "Move (manual)");
+  const QImage picture = u.field->grab().toImage();
+  int yellow = 0;
+  for (double t = 0.3; t <= 0.7; t += 0.05) {
+    const sdk::Vec2 p = sdk::Vec2{-3, 0} + (*m1 - sdk::Vec2{-3, 0}) * t;
+    const QColor c = picture.pixelColor(u.field->ToWidget(p).toPoint());
+    yellow += c.red() > 200 && c.green() > 180 && c.blue() < 80;
+  }
+  EXPECT_GE(yellow, 7);
   EXPECT_FALSE(f->manual[1].has_value());  // robot 2 still plays the strategy
 
   // The release: the strategy's command again (what the decision record says for robot 1).
@@ -143,6 +153,7 @@ TEST(SkillsTab, MoveKeySendsTheMarkersToTheSelectedRobotUntilReleased) {
   EXPECT_EQ(u.last().skill_id, r->skill_id);
   for (std::size_t i = 0; i < 7; ++i) EXPECT_NEAR(u.last().args[i], r->args[i], 0.002) << i;
   EXPECT_NE(Text(*u.window, "skills-manual").indexOf("none"), -1);
+  EXPECT_EQ(u.window->boxes()->box(1)->box().skill.find("(manual)"), std::string::npos);
 }
 
 TEST(SkillsTab, EveryButtonSendsItsSkillWithTheDocumentedArguments) {
