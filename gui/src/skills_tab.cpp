@@ -800,6 +800,13 @@ class SkillsTab final : public Tab {
         SetSlider(k, (*known)[k]);
       }
     }
+    if (!loaded_) {  // not another robot's or skill's gains under this one's name
+      for (std::size_t k = 0; k < kGains; ++k) {
+        QSignalBlocker block(values_[k]);
+        values_[k]->setValue(0);
+        SetSlider(k, 0);
+      }
+    }
     EnableGains(loaded_.has_value());
     const link::PidRequestStatus& set = st.set[static_cast<std::size_t>(skill - 1)];
     auto state = [](const link::PidRequestStatus& r) {

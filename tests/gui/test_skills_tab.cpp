@@ -310,6 +310,12 @@ TEST(SkillsTab, PidTrackbarsReadSetAndSaveTheRobotsGains) {
   Click(*u.window, "pid-save");
   u.Periods(2);
   EXPECT_EQ(u.robots.robots[0]->saves(), 1);
+  // Robot 2's gains are unknown: robot 1's are not shown under its name.
+  QTest::keyClick(u.window.get(), Qt::Key_2);
+  EXPECT_FALSE(g1->isEnabled());
+  EXPECT_EQ(g1->value(), 0);
+  QTest::keyClick(u.window.get(), Qt::Key_1);
+  EXPECT_EQ(g1->value(), 2500);
   u.window->resize(1280, 720);
   u.Period();
   test::Shot(*u.window, "skills-pid-udp-1280x720");
