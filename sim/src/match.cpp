@@ -89,6 +89,7 @@ struct Match::Impl {
     for (int id = 1; id <= kRobotsPerTeam; ++id) {
       sides.push_back(std::make_unique<link::RobotSide>(net_config, id, network));
       sides.back()->set_report_target(link.report_endpoint(id));
+      sides.back()->set_debug_target(link.debug_endpoint(id));
     }
     if (options.recorder) {
       link.SetPacketTap([this](const link::PacketEvent& e) {
@@ -236,6 +237,7 @@ struct Match::Impl {
     for (auto& side : sides) {
       commands.clear();
       side->PollCommands(commands);
+      side->ServicePid();  // the debug channel answers like a robot's (gains are not simulated)
       for (const RobotCommand& c : commands) {
         runner.SetCommand(0, c.robot_id, c.command);
         ++stats.commands_delivered;

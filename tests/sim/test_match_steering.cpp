@@ -107,5 +107,19 @@ TEST_F(MatchSteering, ReportsLinkAndStrategiesAreThereToShow) {
   EXPECT_EQ(match.strategy(2), nullptr);
 }
 
+TEST_F(MatchSteering, SimulatedRobotsAnswerTheDebugChannel) {
+  Match match(options_, host_, host_);
+  match.Tick();
+  match.link().RequestGains(2);
+  for (int i = 0; i < 3; ++i) match.Tick();
+  ASSERT_TRUE(match.link().pid(2).known[0].has_value()) << match.link().pid(2).last_error;
+  SkillGains g{};
+  g[0] = 1.25;
+  EXPECT_TRUE(match.link().SetGains(2, 1, g));
+  for (int i = 0; i < 3; ++i) match.Tick();
+  EXPECT_EQ(match.link().pid(2).set[0].state, link::PidState::kAcknowledged);
+  EXPECT_DOUBLE_EQ((*match.link().pid(2).known[0])[0], 1.25);
+}
+
 }  // namespace
 }  // namespace pbs::sim
