@@ -67,6 +67,7 @@ int Run(int argc, char** argv) {
       .Option("--robot-commit", "HASH",
               "the code version the robots should run (default: the one most robots report)")
       .Switch("--mute", "start with the spoken alerts muted")
+      .Option("--robot", "N", "the robot selected at the start, 1-5 (default 1)")
       .Option("--size", "WxH", "window size (default: most of the screen)")
       .Option("--screenshots", "DIR",
               "run the embedded match for --at seconds, save every tab as PNG into DIR, exit")
@@ -85,6 +86,8 @@ int Run(int argc, char** argv) {
   if (seed < 0 || seed > 0xFFFFFFFFL) throw pbs::UsageError("--seed: expected 0 .. 4294967295");
   Size size;
   if (p.Has("--size")) size = ParseSize(p.Value("--size"));
+  const long robot = p.Integer("--robot", 1);
+  if (robot < 1 || robot > 5) throw pbs::UsageError("--robot: expected 1 .. 5");
 
   std::unique_ptr<pbs::gui::Source> source;
   if (backend == "sim") {
@@ -116,6 +119,7 @@ int Run(int argc, char** argv) {
   wo.speech = !screenshots;
   pbs::gui::MainWindow window(runner, wo);
   if (p.Has("--mute")) window.SetMuted(true);
+  window.controller().SelectRobot(static_cast<int>(robot));
   if (size.w > 0) {
     window.resize(size.w, size.h);
   } else if (QScreen* screen = app.primaryScreen()) {
@@ -129,8 +133,8 @@ int Run(int argc, char** argv) {
     const double at_s = p.Number("--at", 30);
     const QString dir = QString::fromStdString(p.Value("--screenshots"));
     if (!QDir().mkpath(dir)) throw pbs::Error("--screenshots: cannot create " + dir.toStdString());
-    for (int i = 0; i < static_cast<int>(at_s * 25) && runner.Step(); ++i) {
-    }
+    // Every frame is shown, as it would be live, so the Plots tab has its history.
+    for (int i = 0; i < static_cast<int>(at_s * 25) && runner.Step(); ++i) window.Pump();
     const QString suffix = size.w > 0 ? QString("-%1x%2").arg(size.w).arg(size.h) : QString();
     for (int i = 0; i < window.tabs()->count(); ++i) {
       window.tabs()->setCurrentIndex(i);
