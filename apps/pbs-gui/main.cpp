@@ -1,7 +1,8 @@
 // `pbs-gui`: the base station window. By default it opens on the embedded simulated match (PBS
 // against a second PBS), so a new user sees PBS play at once; `--backend udp` drives real robots
-// or `pbs sim` through the network config. `--screenshots DIR` saves every tab after a few
-// simulated seconds and exits (the pictures in docs/screenshots/ come from it).
+// or `pbs sim` through the network config; `--replay LOG` plays a match log back (also from
+// File > Open log...). `--screenshots DIR` saves every tab after a few simulated seconds and
+// exits (the pictures in docs/screenshots/ come from it).
 #include <QApplication>
 #include <QDir>
 #include <QRegularExpression>
@@ -17,6 +18,8 @@
 #include "pbs/core/cli.h"
 #include "pbs/core/error.h"
 #include "pbs/gui/main_window.h"
+#include "pbs/gui/replay.h"
+#include "pbs/gui/replay_bar.h"
 #include "pbs/gui/runner.h"
 #include "pbs/gui/source.h"
 
@@ -41,11 +44,16 @@ int Run(int argc, char** argv) {
       "pbs-gui",
       "The base station window: the match on the field, the robots' information boxes, the "
       "strategy's trees and heat maps with live tuning, skills and PID by hand, the local RefBox.",
-      "[--backend sim|udp] [--config FILE] [--network FILE] [--refbox HOST:PORT] [--seed N] "
+      "[--backend sim|udp | --replay LOG] [--config FILE] [--network FILE] [--refbox HOST:PORT] "
+      "[--seed N] "
       "[--opponent KIND] [--log-dir DIR | --no-log] [--size WxH] [--screenshots DIR]");
   p.Option("--backend", "KIND",
            "sim (default): the embedded simulated match; udp: robots or `pbs sim` over UDP")
-      .Option("--config", "FILE", "strategy config (default: the shipped config/strategy.json)")
+      .Option("--replay", "LOG",
+              "play a match log back (seek, events, re-run the strategy with edited weights)")
+      .Option("--config", "FILE",
+              "strategy config (default: the shipped config/strategy.json; for --replay the "
+              "log's own)")
       .Option("--network", "FILE", "network config for --backend udp (default: loopback)")
       .Option("--refbox", "HOST:PORT",
               "a real RefBox for --backend udp (default: the window's own RefBox emulator)")
@@ -79,7 +87,15 @@ int Run(int argc, char** argv) {
   if (p.Has("--size")) size = ParseSize(p.Value("--size"));
 
   std::unique_ptr<pbs::gui::Source> source;
-  if (backend == "sim") {
+  if (p.Has("--replay")) {
+    for (const char* o : {"--backend", "--network", "--refbox", "--seed", "--opponent",
+                          "--duration", "--log-dir", "--no-log"})
+      if (p.Has(o)) throw pbs::UsageError(std::string("--replay excludes ") + o);
+    pbs::gui::ReplaySourceOptions o;
+    o.log_path = p.Value("--replay");
+    o.config_path = p.Value("--config");
+    source = std::make_unique<pbs::gui::ReplaySource>(o);
+  } else if (backend == "sim") {
     pbs::gui::SimSourceOptions o;
     o.seed = static_cast<std::uint32_t>(seed);
     o.opponent = p.Value("--opponent", "pbs");
@@ -102,11 +118,12 @@ int Run(int argc, char** argv) {
   }
 
   QApplication app(argc, argv);
-  pbs::gui::Runner runner(std::move(source));
   pbs::gui::WindowOptions wo;
   wo.expected_commit = p.Value("--robot-commit");
   wo.speech = !screenshots;
-  pbs::gui::MainWindow window(runner, wo);
+  pbs::gui::WindowHost host(std::move(source), wo);
+  pbs::gui::Runner& runner = host.runner();
+  pbs::gui::MainWindow& window = host.window();
   if (p.Has("--mute")) window.SetMuted(true);
   if (size.w > 0) {
     window.resize(size.w, size.h);

@@ -83,8 +83,12 @@ int RunMatch(const Args& args) {
   if (p.Has("--log")) {
     RecorderOptions ro;
     ro.path = p.Value("--log");
-    recorder = std::make_unique<Recorder>(
-        ro, MakeLogHeader(p.Value("--config"), "", "pbs match --seed " + std::to_string(o.seed)));
+    LogHeader header =
+        MakeLogHeader(p.Value("--config"), "", "pbs match --seed " + std::to_string(o.seed));
+    // The match's in-memory link config, so that `pbs replay --config` and the GUI's replay
+    // decode the recorded packets through the same link and codec.
+    header.network_config_text = sim::MatchNetworkJson(o.codec).dump(2);
+    recorder = std::make_unique<Recorder>(ro, header);
     o.recorder = recorder.get();
   }
 

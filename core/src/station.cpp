@@ -423,6 +423,14 @@ StationRerun::StationRerun(const LogHeader& header, Strategy& strategy) {
 
 StationRerun::~StationRerun() = default;
 
+const link::RobotLink& StationRerun::link() const {
+  return *impl_->link;
+}
+
+const std::vector<RobotReport>& StationRerun::reports() const {
+  return impl_->reports;
+}
+
 std::string StationRerun::Tick(const RecordedTick& input) {
   Impl& im = *impl_;
   for (const LogRecord& r : input.refbox) {
@@ -461,7 +469,8 @@ std::string StationRerun::Tick(const RecordedTick& input) {
   in.refbox = ToRefboxInputs(events);
   const Decision& d = im.strategy.Tick(in);
   Json j = DecisionToJson(d, im.strategy);
-  j[kRefboxEventsKey] = events.size();
+  // Only where the recorded record has the count (a station's): a match's records have none.
+  if (n_json.is_number_unsigned()) j[kRefboxEventsKey] = events.size();
   return j.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 

@@ -3,8 +3,10 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
+#include <QFileDialog>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QMenuBar>
 #include <QShortcut>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -84,6 +86,15 @@ MainWindow::MainWindow(Runner& runner, WindowOptions options, QWidget* parent)
   shortcut(QKeySequence(Qt::Key_F6), [this] { close(); });
   shortcut(QKeySequence(Qt::Key_Escape), [this] { close(); });
 
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("Open log..."));
+  open->setObjectName("open-log");
+  connect(open, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Replay a match log"), QString(),
+                                                      tr("PBS logs (*.pbslog);;All files (*)"));
+    if (!path.isEmpty()) emit openLogRequested(path);
+  });
+
   if (options_.speech) {
     speech_ = new QTextToSpeech(this);  // no engine: says nothing, alerts are still shown
   }
@@ -105,6 +116,12 @@ Tab* MainWindow::tab(const QString& name) const {
   for (int i = 0; i < tabs_->count(); ++i)
     if (tabs_->tabText(i).contains(name)) return static_cast<Tab*>(tabs_->widget(i));
   return nullptr;
+}
+
+void MainWindow::SetReplayBar(Tab* bar) {
+  bar_ = bar;
+  static_cast<QVBoxLayout*>(centralWidget()->layout())->insertWidget(0, bar, 0);
+  shown_serial_ = 0;
 }
 
 bool MainWindow::muted() const {
@@ -130,6 +147,7 @@ void MainWindow::Pump() {
   shown_serial_ = f->serial;
   controller_.SetFrame(f);
   if (auto* t = static_cast<Tab*>(tabs_->currentWidget())) t->ShowFrame(f);
+  if (bar_) bar_->ShowFrame(f);
   const std::vector<RobotBox> boxes =
       boxes_->Update(*f, controller_.selected_robot(), options_.expected_commit);
   status_->Update(*f);

@@ -37,8 +37,25 @@ void Runner::SetSpeed(double speed) {
 void Runner::Post(Action action) {
   {
     std::lock_guard lock(mu_);
-    actions_.push_back(std::move(action));
+    actions_.push_back({std::move(action), false});
   }
+  wake_.notify_all();
+}
+
+void Runner::PostRewind(Action action) {
+  {
+    std::lock_guard lock(mu_);
+    actions_.push_back({std::move(action), true});
+  }
+  wake_.notify_all();
+}
+
+void Runner::StepOnce() {
+  if (!thread_.joinable()) {
+    Step();
+    return;
+  }
+  step_once_ = true;
   wake_.notify_all();
 }
 
@@ -65,14 +82,15 @@ std::vector<std::string> Runner::TakeErrors() {
 }
 
 void Runner::RunActions() {
-  std::vector<Action> todo;
+  std::vector<Queued> todo;
   {
     std::lock_guard lock(mu_);
     todo.swap(actions_);
   }
-  for (Action& a : todo) {
+  for (Queued& a : todo) {
     try {
-      a(*source_);
+      a.action(*source_);
+      if (a.rewind) finished_ = false;
     } catch (const std::exception& e) {
       std::lock_guard lock(mu_);
       errors_.emplace_back(e.what());
@@ -110,14 +128,20 @@ void Runner::Loop() {
       std::lock_guard lock(mu_);
       return !actions_.empty();
     }();
+    if (paused_ && step_once_.exchange(false)) {
+      Step();
+      continue;
+    }
     if (paused_ || finished_) {
       if (had_actions) Refresh();
       std::unique_lock lock(mu_);
-      wake_.wait_for(lock, std::chrono::milliseconds(50),
-                     [&] { return stop_ || !actions_.empty() || (!paused_ && !finished_); });
+      wake_.wait_for(lock, std::chrono::milliseconds(50), [&] {
+        return stop_ || !actions_.empty() || step_once_ || (!paused_ && !finished_);
+      });
       next = Clock::now();
       continue;
     }
+    step_once_ = false;  // playing: a step asked for is this tick
     Step();
     const double speed = speed_;
     if (speed <= 0) continue;  // as fast as it goes

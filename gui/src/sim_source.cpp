@@ -38,9 +38,11 @@ class SimSource final : public Source {
     if (o.record) {
       RecorderOptions ro;
       ro.folder = o.log_folder;
-      recorder_ = std::make_unique<Recorder>(
-          ro, MakeLogHeader(o.config_path, "",
-                            "pbs-gui embedded match --seed " + std::to_string(o.seed)));
+      LogHeader header = MakeLogHeader(o.config_path, "",
+                                       "pbs-gui embedded match --seed " + std::to_string(o.seed));
+      // The match's in-memory link config, so the log replays through the same link and codec.
+      header.network_config_text = sim::MatchNetworkJson(o.codec).dump(2);
+      recorder_ = std::make_unique<Recorder>(ro, header);
       mo.recorder = recorder_.get();
     }
     match_ = std::make_unique<sim::Match>(mo, host_, host_);

@@ -27,9 +27,19 @@ namespace {
 // Each team's RefBox address: team 0 is the base station on loopback; team 1 the next one.
 constexpr const char* kTeamAddress[kTeams] = {refbox::kLoopbackTeam, "224.16.32.128"};
 
-/// The in-memory network of a match: the loopback preset's robots and ports, with the codec of
-/// the options (the memory network has no kernel, so the ports are just names).
 link::NetworkConfig MatchNetwork(const std::string& codec) {
+  return link::ParseNetworkConfig(MatchNetworkJson(codec), "(match network)");
+}
+
+double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+}  // namespace
+
+// The in-memory network of a match: the loopback preset's robots and ports, with the codec of
+// the options (the memory network has no kernel, so the ports are just names).
+Json MatchNetworkJson(const std::string& codec) {
   Json j = {{"codec", codec}, {"base_station", {{"address", "127.0.0.1"}}}};
   Json robots = Json::array();
   for (int id = 1; id <= kRobotsPerTeam; ++id)
@@ -40,14 +50,8 @@ link::NetworkConfig MatchNetwork(const std::string& codec) {
                       {"debug_port", 23200 + id},
                       {"debug_robot_port", 23210 + id}});
   j["robots"] = robots;
-  return link::ParseNetworkConfig(j, "(match network)");
+  return j;
 }
-
-double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
-}
-
-}  // namespace
 
 const char* ToString(OpponentKind kind) {
   switch (kind) {

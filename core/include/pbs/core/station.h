@@ -182,6 +182,10 @@ class StationRerun {
 
   /// One recorded tick in, the JSON text of the decision the strategy makes now out.
   std::string Tick(const RecordedTick& input);
+  /// The re-run's robot link (its figures as at the recorded moment) and the reports the last
+  /// Tick decoded (what a replay window shows in the robots' boxes).
+  const link::RobotLink& link() const;
+  const std::vector<RobotReport>& reports() const;
 
   struct Impl;
 

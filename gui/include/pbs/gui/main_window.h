@@ -93,6 +93,13 @@ class MainWindow : public QMainWindow {
   const std::vector<Alert>& alerts() const { return alerts_; }
   bool muted() const;
   void SetMuted(bool muted);
+  /// Replay mode: `bar` (replay_bar.h) goes above the tabs and is shown every frame.
+  void SetReplayBar(Tab* bar);
+  Tab* replay_bar() const { return bar_; }
+
+ signals:
+  /// File > Open log...: the user chose a log to replay in place of the running source.
+  void openLogRequested(const QString& path);
 
  protected:
   void keyPressEvent(QKeyEvent* event) override;
@@ -106,6 +113,7 @@ class MainWindow : public QMainWindow {
   Controller controller_;
   WindowOptions options_;
   QTabWidget* tabs_ = nullptr;
+  Tab* bar_ = nullptr;
   RobotBoxes* boxes_ = nullptr;
   StatusLine* status_ = nullptr;
   QCheckBox* mute_ = nullptr;

@@ -47,6 +47,12 @@ class Runner {
 
   /// Queues `action` for the worker (thread-safe).
   void Post(Action action);
+  /// Queues an action after which the source ticks again even if it was over (a replay sought
+  /// back from its end).
+  void PostRewind(Action action);
+  /// One tick while paused (the replay's "step"): with a worker it runs at once on the worker
+  /// (thread-safe); without one it is Step().
+  void StepOnce();
   /// What the window shows now (thread-safe); the next frame follows it.
   void SetView(const ViewRequest& view);
   ViewRequest view() const;
@@ -66,11 +72,15 @@ class Runner {
 
   std::unique_ptr<Source> source_;
   std::thread thread_;
-  std::atomic<bool> stop_{false}, paused_{false};
+  std::atomic<bool> stop_{false}, paused_{false}, step_once_{false};
   std::atomic<double> speed_{1.0};
   mutable std::mutex mu_;
   std::condition_variable wake_;
-  std::vector<Action> actions_;
+  struct Queued {
+    Action action;
+    bool rewind = false;
+  };
+  std::vector<Queued> actions_;
   std::vector<std::string> errors_;
   ViewRequest view_;
   std::shared_ptr<const Frame> frame_;

@@ -42,6 +42,17 @@ struct TruthRobot {
   sdk::Pose pose;
 };
 
+/// Where a replay is in its log (Frame::replay; replay.h has the source).
+struct ReplayPosition {
+  std::int64_t tick = -1;  ///< index of the tick shown (-1 before the first)
+  std::int64_t tick_count = 0;
+  double start_s = 0, end_s = 0;  ///< log times of the first and the last tick
+  bool rerun = false;             ///< rerun_decision is filled (the comparison is on)
+  /// The weights changed since the re-run started (it restarts when re-run is pressed again).
+  bool rerun_stale = false;
+  std::string note;  ///< what the replay cannot show as recorded ("" when nothing)
+};
+
 /// One moment of the base station, as the window draws it.
 struct Frame {
   std::uint64_t serial = 0;  ///< counts frames of one source; 0: nothing yet
@@ -77,6 +88,8 @@ struct Frame {
   MapSnapshot map;
   /// Manual commands in force (Skills tab, Control), by robot id - 1.
   std::array<std::optional<sdk::SkillCommand>, 5> manual{};
+  /// Set by a replay only.
+  std::optional<ReplayPosition> replay;
 };
 
 /// The base station loop behind the window. Every method is called from one thread (the
