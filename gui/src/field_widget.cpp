@@ -294,6 +294,24 @@ void FieldWidget::paintEvent(QPaintEvent*) {
     p.setBrush(kBall);
     p.drawEllipse(ToWidget(*view.ball()), ball_r, ball_r);
   }
+  // Replay with re-run: where the re-run sends a robot that was sent elsewhere (an orange cross,
+  // dashed from the recorded target).
+  if (frame_->rerun_decision.is_object()) {
+    const DecisionView fresh(frame_->rerun_decision);
+    for (const RobotView& r : fresh.team()) {
+      const RobotView* was = view.robot(r.id);
+      if (!r.target || !was) continue;
+      const sdk::Vec2 from = was->target ? *was->target : was->position;
+      if (was->target && std::hypot(from.x - r.target->x, from.y - r.target->y) < 0.01) continue;
+      const QPointF a = ToWidget(from), b = ToWidget(*r.target);
+      p.setPen(QPen(QColor(255, 140, 0), 1.5, Qt::DashLine));
+      p.drawLine(a, b);
+      p.setPen(QPen(QColor(255, 140, 0), 2.5));
+      p.drawLine(b + QPointF(-6, -6), b + QPointF(6, 6));
+      p.drawLine(b + QPointF(-6, 6), b + QPointF(6, -6));
+      p.drawText(b + QPointF(8, -8), QString::number(r.id));
+    }
+  }
   // Markers.
   for (int i = 0; i < 2; ++i) {
     if (!markers_[i]) continue;

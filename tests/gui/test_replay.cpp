@@ -21,6 +21,7 @@
 #include "pbs/core/replay.h"
 #include "pbs/core/station.h"
 #include "pbs/core/tree_edit.h"
+#include "pbs/gui/field_widget.h"
 #include "pbs/gui/json_view.h"
 #include "pbs/gui/replay.h"
 #include "pbs/gui/replay_bar.h"
@@ -286,6 +287,25 @@ TEST(ReplayWindow, ARerunWithAChangedWeightMovesTheRobotsTarget) {
   EXPECT_TRUE(w.bar->comparison().contains(QString("robot %1: ").arg(robot->id)))
       << w.bar->comparison().toStdString();
   EXPECT_TRUE(w.bar->comparison().contains("target (")) << w.bar->comparison().toStdString();
+  // The field draws the re-run's target of that robot (an orange cross) beside the recorded.
+  w.host->window().tabs()->setCurrentIndex(0);
+  w.Refresh();
+  auto* field = w.host->window().tabs()->widget(0)->findChild<FieldWidget*>();
+  ASSERT_NE(field, nullptr);
+  const DecisionView fresh_view(w.frame().rerun_decision);
+  const RobotView* fresh = fresh_view.robot(robot->id);
+  ASSERT_TRUE(fresh && fresh->target);
+  const QImage picture = field->grab().toImage();
+  const QPointF at_px = field->ToWidget(*fresh->target) * picture.devicePixelRatio();
+  int orange = 0;
+  for (int dy = -4; dy <= 4; ++dy)
+    for (int dx = -4; dx <= 4; ++dx) {
+      const QColor c =
+          picture.pixelColor(static_cast<int>(at_px.x()) + dx, static_cast<int>(at_px.y()) + dy);
+      orange += c.red() > 200 && c.green() > 90 && c.green() < 190 && c.blue() < 80;
+    }
+  EXPECT_GT(orange, 3) << fresh->target->x << ", " << fresh->target->y << " at " << at_px.x() << ","
+                       << at_px.y() << " of " << picture.width() << "x" << picture.height();
   // What was decided is still what the tabs draw.
   EXPECT_EQ(w.frame().decision, Json::parse(Recorded(ticks, at)));
   test::Shot(w.host->window(), "replay-rerun");
