@@ -61,7 +61,7 @@ int Run(int argc, char** argv) {
       .Option("--opponent", "KIND", "the embedded match's opponent: pbs, ball-chaser, static")
       .Option("--duration", "S", "length of the embedded match in simulated seconds (default 1200)")
       .Option("--speed", "X",
-              "embedded match speed, 1 = real time (default 1; 0 as fast as it goes)")
+              "embedded match or replay speed, 1 = real time (default 1; 0 as fast as it goes)")
       .Option("--log-dir", "DIR", "record the match into a new dated log in DIR (default: .)")
       .Switch("--no-log", "do not record")
       .Option("--robot-commit", "HASH",
@@ -154,7 +154,10 @@ int Run(int argc, char** argv) {
     }
     return 0;
   }
-  runner.SetSpeed(speed);
+  if (auto* bar = dynamic_cast<pbs::gui::ReplayBar*>(window.replay_bar()))
+    bar->SetSpeed(speed);  // the bar's speed box shows it
+  else
+    runner.SetSpeed(speed);
   runner.Start();
   return app.exec();
 }

@@ -158,6 +158,8 @@ ReplayBar::ReplayBar(Controller& controller, const ReplaySource& source, QWidget
     if (action != QAbstractSlider::SliderMove) SeekTo(slider_->sliderPosition());
   });
   connect(entry_, &QLineEdit::returnPressed, this, &ReplayBar::SeekFromEntry);
+  for (int i = 0; i < speed_->count(); ++i)
+    if (speed_->itemData(i).toDouble() == controller_.runner().speed()) speed_->setCurrentIndex(i);
   playing_ = !controller_.runner().paused();
   play_->setText(playing_ ? tr("Pause") : tr("Play"));
 }
@@ -248,7 +250,7 @@ void ReplayBar::ShowFrame(const std::shared_ptr<const Frame>& f) {
                          .arg(p.tick_count - 1)
                          .arg(f->time_s, 0, 'f', 2)
                          .arg(p.end_s, 0, 'f', 2));
-  if (f->finished && playing_) SetPlaying(false);  // the end: play again starts from here
+  if (f->finished && playing_) SetPlaying(false);  // the end: paused (a seek back plays on)
   QString c = p.rerun ? Compare(*f) : QString();
   if (p.rerun_stale) c = tr("(weights changed: press Re-run again) ") + c;
   comparison_->setText(c);

@@ -6,7 +6,9 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QTest>
 #include <chrono>
 #include <filesystem>
@@ -316,6 +318,40 @@ TEST(ReplayWindow, ARerunWithAChangedWeightMovesTheRobotsTarget) {
   EXPECT_TRUE(w.bar->comparison().isEmpty());
 }
 
+TEST(ReplayWindow, SeeksToATypedTickOrTimeAndRefusesAnythingElse) {
+  const std::string log = RecordLog(3, 8);
+  ReplayWindow w(log);
+  auto* entry = w.host->window().findChild<QLineEdit*>("replay-seek");
+  ASSERT_NE(entry, nullptr);
+  QSignalSpy said(&w.host->window().controller(), &Controller::messagePosted);
+  auto type = [&](const QString& text) {
+    entry->setText(text);
+    QTest::keyClick(entry, Qt::Key_Return);
+    w.Refresh();
+  };
+  type("42");
+  EXPECT_EQ(w.frame().replay->tick, 42);
+  type("6.5s");
+  EXPECT_EQ(w.frame().replay->tick, w.source->TickAt(6.5));
+  EXPECT_LE(w.frame().time_s, 6.5);
+  EXPECT_GT(w.frame().time_s, 6.4);
+  type("soon");
+  EXPECT_EQ(w.frame().replay->tick, w.source->TickAt(6.5));  // not moved
+  ASSERT_EQ(said.count(), 1);
+  EXPECT_EQ(said.at(0).at(0).toString().toStdString(),
+            "seek: expected a tick 0 .. " + std::to_string(w.source->tick_count() - 1) +
+                " or a log time such as 12.5s, not 'soon'");
+  // The speed box sets the runner's speed; "max" is as fast as it goes.
+  auto* speed = w.host->window().findChild<QComboBox*>("replay-speed");
+  ASSERT_NE(speed, nullptr);
+  ASSERT_EQ(speed->count(), 8);
+  EXPECT_EQ(speed->itemText(0), "0.25x");
+  EXPECT_EQ(speed->itemText(6), "16x");
+  w.bar->SetSpeed(0);
+  EXPECT_EQ(w.host->runner().speed(), 0);
+  EXPECT_EQ(speed->currentText(), "max");
+}
+
 TEST(ReplayRunner, StepsOneTickWhilePausedAndTicksAgainAfterASeekBackFromTheEnd) {
   const std::string log = RecordLog(3, 4);
   ReplayWindow w(log);
@@ -352,7 +388,7 @@ TEST(ReplayRunner, StepsOneTickWhilePausedAndTicksAgainAfterASeekBackFromTheEnd)
 }
 
 /// `log` rewritten: its records kept but those `keep` refuses, and its header as `edit` says.
-std::string Rewrite(const std::string& log, const std::function<bool(const LogRecord&)>& keep,
+std::string Rewrite(const std::string& log, const std::function<bool(LogRecord&)>& keep,
                     const std::function<void(LogHeader&)>& edit = nullptr) {
   LogReader reader(log);
   LogHeader h = reader.header();
@@ -374,7 +410,7 @@ std::string Rewrite(const std::string& log, const std::function<bool(const LogRe
 
 TEST(ReplayLog, ARobotSilentForAStretchIsALostEvent) {
   const std::string log = RecordLog(3, 12);
-  const std::string gap = Rewrite(log, [](const LogRecord& r) {
+  const std::string gap = Rewrite(log, [](LogRecord& r) {
     return !(r.type == LogRecordType::kPacket && r.robot_id == 3 && r.time_s > 5 && r.time_s < 8);
   });
   ReplaySource r(Options(gap));
@@ -395,6 +431,34 @@ TEST(ReplayLog, ARobotSilentForAStretchIsALostEvent) {
     }
 }
 
+TEST(ReplayLog, AScoreChangeInTheRecordsIsAGoalEvent) {
+  const std::string log = RecordLog(3, 8);
+  // The records from 5.02 s on say we scored (the referee's GOAL is a RefBox event of its own).
+  const std::string scored = Rewrite(log, [](LogRecord& r) {
+    if (r.type == LogRecordType::kDecision && r.time_s >= 5.02) {
+      Json d = Json::parse(r.payload);
+      d["world"]["refbox"]["score_ours"] = 1;
+      r.payload = d.dump();
+    }
+    return true;
+  });
+  ReplaySource r(Options(scored));
+  std::vector<ReplayEvent> goals;
+  for (const ReplayEvent& e : r.events())
+    if (e.kind == ReplayEvent::Kind::kGoal) goals.push_back(e);
+  ASSERT_EQ(goals.size(), 1u);
+  EXPECT_EQ(goals[0].text, "goal: 1 : 0");
+  const auto ticks = Ticks(log);
+  std::int64_t first = 0;
+  while (ticks[static_cast<std::size_t>(first)].time_s < 5.02) ++first;
+  EXPECT_EQ(goals[0].tick, first);
+  r.Seek(goals[0].tick);
+  Frame f;
+  r.Fill(f, {});
+  EXPECT_EQ(f.score[0], 1);
+  EXPECT_EQ(f.score[1], 0);
+}
+
 TEST(ReplayLog, BadLogsSayWhatIsWrong) {
   // Not a log at all.
   const std::string text = test::FreshPath("replay", "notes.pbslog");
@@ -404,7 +468,7 @@ TEST(ReplayLog, BadLogsSayWhatIsWrong) {
   // A log without a tick.
   const std::string log = RecordLog(3, 3);
   const std::string empty =
-      Rewrite(log, [](const LogRecord& r) { return r.type != LogRecordType::kDecision; });
+      Rewrite(log, [](LogRecord& r) { return r.type != LogRecordType::kDecision; });
   EXPECT_THROW_MSG(ReplaySource{Options(empty)}, Error,
                    "rewritten.pbslog: the log holds no decision records, so there is nothing to "
                    "replay \\(no strategy tick was recorded\\)");
@@ -437,8 +501,7 @@ TEST(ReplayLog, BadLogsSayWhatIsWrong) {
 TEST(ReplayLog, AMatchLogWithoutANetworkConfigReplaysThroughTheMatchsLinkWithANote) {
   const std::string log = RecordLog(3, 6);
   const std::string old = Rewrite(
-      log, [](const LogRecord&) { return true; },
-      [](LogHeader& h) { h.network_config_text.clear(); });
+      log, [](LogRecord&) { return true; }, [](LogHeader& h) { h.network_config_text.clear(); });
   ReplaySource r(Options(old));
   r.SetRerun(true);
   while (r.Step())
@@ -449,6 +512,25 @@ TEST(ReplayLog, AMatchLogWithoutANetworkConfigReplaysThroughTheMatchsLinkWithANo
                                 "embedded match's (native codec)"),
             std::string::npos);
   EXPECT_FALSE(f.reports.empty());
+}
+
+TEST(ReplayLog, APbsMatchLogReplaysAndReRunsAsRecorded) {
+  const std::string log = test::FreshPath("replay", "match.pbslog");
+  const test::CliRun run =
+      test::RunPbs("match --seed 2 --duration 4 --config " + Config() + " --log " + log);
+  ASSERT_EQ(run.status, 0) << run.err;
+  ReplaySource r(Options(log));
+  EXPECT_EQ(r.tick_count(), 100);
+  r.SetRerun(true);
+  while (r.Step())
+    ASSERT_TRUE(DiffDecisions(r.recorded_decision(), r.fresh_decision()).empty()) << r.position();
+  Frame f;
+  r.Fill(f, {});
+  EXPECT_EQ(f.replay->note, "");
+  // `pbs replay --config` agrees: no tick decides otherwise.
+  const test::CliRun rerun = test::RunPbs("replay " + log + " --config " + Config());
+  ASSERT_EQ(rerun.status, 0) << rerun.err;
+  EXPECT_EQ(rerun.out_lines().at(0).rfind("0 of 100 ticks decide otherwise", 0), 0u) << rerun.out;
 }
 
 TEST(ReplayWindow, OpenLogReplacesTheRunningSourceWithTheReplay) {
