@@ -533,6 +533,57 @@ TEST(ReplayLog, APbsMatchLogReplaysAndReRunsAsRecorded) {
   EXPECT_EQ(rerun.out_lines().at(0).rfind("0 of 100 ticks decide otherwise", 0), 0u) << rerun.out;
 }
 
+TEST(ReplayLog, AStationsLogOnRealUdpReplaysItsRobotsRefboxAndLoss) {
+  test::UdpRobots robots(2);
+  StationSourceOptions o;
+  o.config_path = Config();
+  o.network_path = robots.path;
+  o.record = true;
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "replay" / test::OwnName("station");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  o.log_folder = dir.string();
+  std::string log;
+  {
+    auto station = MakeStationSource(o);
+    auto period = [&](bool robot2_on) {
+      robots.Report(1, -3, 0);
+      if (robot2_on) robots.Report(2, -1, 2);
+      std::this_thread::sleep_for(std::chrono::milliseconds(40));
+      station->Step();
+    };
+    std::string refused = "not yet";
+    for (int i = 0; i < 100 && !refused.empty(); ++i) {
+      period(true);
+      refused = station->SendRefbox(sdk::RefboxCommand::kKickoff, 0);
+    }
+    ASSERT_EQ(refused, "");
+    for (int i = 0; i < 20; ++i) period(true);
+    for (int i = 0; i < 40; ++i) period(false);  // robot 2 quiet for 1.6 s
+    log = station->CloseLog();
+  }
+  ReplaySource r(Options(log));
+  bool kickoff = false, lost = false;
+  for (const ReplayEvent& e : r.events()) {
+    kickoff |= e.text == "RefBox KICKOFF ours";
+    lost |= e.text == "robot 2 lost";
+  }
+  EXPECT_TRUE(kickoff);
+  EXPECT_TRUE(lost);
+  r.SetRerun(true);
+  while (r.Step())
+    ASSERT_TRUE(DiffDecisions(r.recorded_decision(), r.fresh_decision()).empty()) << r.position();
+  Frame f;
+  r.Fill(f, {});
+  EXPECT_EQ(f.replay->note, "");
+  ASSERT_EQ(f.reports.size(), 2u);
+  EXPECT_NEAR(f.reports[0].pose.x, -3, 1e-6);
+  ASSERT_EQ(f.link.size(), 2u);
+  EXPECT_EQ(f.link[0].state, link::LinkState::kConnected);
+  EXPECT_EQ(f.link[1].state, link::LinkState::kLost);
+}
+
 TEST(ReplayWindow, OpenLogReplacesTheRunningSourceWithTheReplay) {
   const std::string log = RecordLog(3, 4);
   SimSourceOptions o;
