@@ -79,7 +79,7 @@ int Run(int argc, char** argv) {
       .Option("--size", "WxH", "window size (default: most of the screen)")
       .Option("--screenshots", "DIR",
               "run the embedded match for --at seconds, save every tab as PNG into DIR, exit")
-      .Option("--at", "S", "simulated seconds before --screenshots (default 30)")
+      .Option("--at", "S", "seconds of the match (or the log) before --screenshots (default 30)")
       .Positionals(0, 0);
   if (!p.Parse(args)) return 0;
   const std::string backend = p.Value("--backend", "sim");
@@ -153,6 +153,7 @@ int Run(int argc, char** argv) {
     // Every frame is shown, as it would be live, so the Plots tab has its history.
     for (int i = 0; i < static_cast<int>(at_s * 25) && runner.Step(); ++i) window.Pump();
     const QString suffix = size.w > 0 ? QString("-%1x%2").arg(size.w).arg(size.h) : QString();
+    const QString prefix = p.Has("--replay") ? "replay-" : "";
     for (int i = 0; i < window.tabs()->count(); ++i) {
       window.tabs()->setCurrentIndex(i);
       runner.Refresh();
@@ -160,7 +161,7 @@ int Run(int argc, char** argv) {
       app.processEvents();
       QString name = window.tabs()->tabText(i).section(' ', 1).toLower();
       name.replace(QRegularExpression("[^a-z0-9]+"), "-");
-      const QString file = dir + "/" + name + suffix + ".png";
+      const QString file = dir + "/" + prefix + name + suffix + ".png";
       if (!window.grab().save(file)) throw pbs::Error("cannot write " + file.toStdString());
       std::cout << file.toStdString() << "\n";
     }

@@ -72,6 +72,7 @@ class GameTab final : public Tab {
     side->addWidget(info_);
 
     auto* box = new QGroupBox(tr("RefBox"), panel);
+    refbox_ = box;
     auto* grid = new QGridLayout(box);
     grid->setSpacing(2);
     int row = 0;
@@ -106,6 +107,12 @@ class GameTab final : public Tab {
 
   void ShowFrame(const std::shared_ptr<const Frame>& f) override {
     field_->SetFrame(f);
+    // A log cannot be refereed: its RefBox commands are the recorded ones.
+    const bool live = f->source != "replay";
+    if (refbox_->isEnabled() != live) {
+      refbox_->setEnabled(live);
+      refbox_->setTitle(live ? tr("RefBox") : tr("RefBox (recorded: buttons off in a replay)"));
+    }
     score_->setText(QString("%1 : %2").arg(f->score[0]).arg(f->score[1]));
     const DecisionView v(f->decision);
     const int t = static_cast<int>(f->game_time_s);
@@ -159,6 +166,7 @@ class GameTab final : public Tab {
   }
 
   FieldWidget* field_;
+  QGroupBox* refbox_ = nullptr;
   QLabel* score_;
   QLabel* info_;
 };
