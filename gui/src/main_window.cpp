@@ -97,7 +97,9 @@ MainWindow::MainWindow(Runner& runner, WindowOptions options, QWidget* parent)
   });
 
   if (options_.speech) {
-    speech_ = new QTextToSpeech(this);  // no engine: says nothing, alerts are still shown
+    // The first engine Qt finds (flite, from qt6-speech-flite-plugin). Without one, or without
+    // an audio device, nothing is heard; the alerts are still shown in the status bar.
+    speech_ = new QTextToSpeech(this);
   }
   UpdateView();
   timer_ = new QTimer(this);
@@ -123,6 +125,10 @@ void MainWindow::SetReplayBar(Tab* bar) {
   bar_ = bar;
   static_cast<QVBoxLayout*>(centralWidget()->layout())->insertWidget(0, bar, 0);
   shown_serial_ = 0;
+}
+
+QString MainWindow::speech_engine() const {
+  return speech_ ? speech_->engine() : QString();
 }
 
 bool MainWindow::muted() const {
@@ -161,7 +167,10 @@ void MainWindow::SpeakAlerts(const std::vector<RobotBox>& boxes, const Frame& fr
   const bool slow = frame.source != "replay" && frame.tick_us > 40000;
   for (Alert& a : tracker_.Update(boxes, slow)) {
     status_->ShowMessage(QString::fromStdString(a.sentence));
-    if (speech_ && !mute_->isChecked()) speech_->say(QString::fromStdString(a.sentence));
+    if (speech_ && !mute_->isChecked()) {
+      speech_->say(QString::fromStdString(a.sentence));
+      spoken_.push_back(a.sentence);
+    }
     alerts_.push_back(std::move(a));
   }
 }

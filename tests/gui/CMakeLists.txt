@@ -1,10 +1,11 @@
 # The GUI's suites: their own executable (Qt), run on the offscreen platform; one of them runs
 # again under a real X server (Xvfb) to catch what offscreen hides.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Test Widgets)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test Widgets TextToSpeech)
 file(GLOB gui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(pbs_gui_tests ${gui_test_sources})
 set_target_properties(pbs_gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(pbs_gui_tests PRIVATE pbs::gui pbs::sim pbs::core Qt6::Test Qt6::Widgets
+  Qt6::TextToSpeech
   GTest::gtest GTest::gmock)
 target_include_directories(pbs_gui_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(pbs_gui_tests PRIVATE

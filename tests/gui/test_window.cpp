@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QPushButton>
 #include <QTest>
+#include <QTextToSpeech>
 #include <chrono>
 #include <filesystem>
 #include <thread>
@@ -167,6 +168,30 @@ TEST(GuiWindow, RefboxButtonGoesOverTcpThroughTheEmulatorToTheStation) {
   EXPECT_EQ(team, "ours");
   EXPECT_NE(u.window->status_line()->text().indexOf("RefBox connected KICKOFF"), -1)
       << u.window->status_line()->text().toStdString();
+}
+
+TEST(GuiWindow, AlertsAreSpokenUnlessMuted) {
+  EXPECT_TRUE(QTextToSpeech::availableEngines().contains("flite"))
+      << "qt6-speech-flite-plugin gives Qt TextToSpeech its engine";
+  SimSourceOptions o;
+  o.config_path = std::string(PBS_SOURCE_DIR) + "/config/strategy.json";
+  Runner runner(MakeSimSource(o));
+  WindowOptions wo;
+  wo.speech = true;
+  MainWindow window(runner, wo);
+  EXPECT_FALSE(window.speech_engine().isEmpty());
+  window.SetMuted(true);
+  runner.Step();
+  window.Pump();  // the five robots connect: shown, not said
+  EXPECT_EQ(window.alerts().size(), 5u);
+  EXPECT_TRUE(window.spoken().empty());
+  // Not muted, the same moments are said.
+  MainWindow loud(runner, wo);
+  runner.Step();
+  loud.Pump();
+  ASSERT_EQ(loud.spoken().size(), 5u);
+  EXPECT_EQ(loud.spoken().front(), "Robot number one connected");
+  EXPECT_EQ(loud.spoken().back(), "Robot number five connected");
 }
 
 TEST(GuiWindow, F6ClosesTheWindowAndSavesTheLog) {

@@ -94,6 +94,10 @@ class MainWindow : public QMainWindow {
   Controller& controller() { return controller_; }
   /// The alerts said (or, muted, only shown) so far, oldest first.
   const std::vector<Alert>& alerts() const { return alerts_; }
+  /// The sentences handed to the speech engine (not muted), oldest first.
+  const std::vector<std::string>& spoken() const { return spoken_; }
+  /// The speech engine in use ("" without speech).
+  QString speech_engine() const;
   bool muted() const;
   void SetMuted(bool muted);
   /// Replay mode: `bar` (replay_bar.h) goes above the tabs and is shown every frame.
@@ -124,6 +128,7 @@ class MainWindow : public QMainWindow {
   QTextToSpeech* speech_ = nullptr;
   AlertTracker tracker_;
   std::vector<Alert> alerts_;
+  std::vector<std::string> spoken_;
   std::uint64_t shown_serial_ = 0;
   bool closing_ = false;
 };
