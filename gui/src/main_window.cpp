@@ -1,5 +1,6 @@
 #include "pbs/gui/main_window.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
@@ -80,13 +81,7 @@ MainWindow::MainWindow(Runner& runner, WindowOptions options, QWidget* parent)
     });
     shortcut(QKeySequence(Qt::Key_1 + i), [this, i] { controller_.SelectRobot(i + 1); });
   }
-  shortcut(QKeySequence(Qt::Key_F12), [this] {
-    controller_.Post([](Source& s) { s.ResetCommunication(); });
-    status_->ShowMessage(tr("communication reset"));
-  });
-  shortcut(QKeySequence(Qt::Key_F6), [this] { close(); });
-  shortcut(QKeySequence(Qt::Key_Escape), [this] { close(); });
-
+  // The rest of Table 8 as menu actions, so the mouse reaches them too.
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("Open log..."));
   open->setObjectName("open-log");
@@ -95,6 +90,22 @@ MainWindow::MainWindow(Runner& runner, WindowOptions options, QWidget* parent)
                                                       tr("PBS logs (*.pbslog);;All files (*)"));
     if (!path.isEmpty()) emit openLogRequested(path);
   });
+  QAction* quit = file->addAction(tr("Close and save the log"));
+  quit->setObjectName("close-save");
+  quit->setShortcuts({QKeySequence(Qt::Key_F6), QKeySequence(Qt::Key_Escape)});
+  connect(quit, &QAction::triggered, this, [this] { close(); });
+  QMenu* station = menuBar()->addMenu(tr("&Station"));
+  QAction* reset = station->addAction(tr("Reset communication"));
+  reset->setObjectName("reset-communication");
+  reset->setShortcut(QKeySequence(Qt::Key_F12));
+  connect(reset, &QAction::triggered, this, [this] {
+    controller_.Post([](Source& s) { s.ResetCommunication(); });
+    status_->ShowMessage(tr("communication reset"));
+  });
+  for (QAction* a : {quit, reset}) {
+    a->setShortcutContext(Qt::WindowShortcut);
+    addAction(a);  // the keys work while the menu bar is hidden or a tab has the focus
+  }
 
   if (options_.speech) {
     // The first engine Qt finds (flite, from qt6-speech-flite-plugin). Without one, or without

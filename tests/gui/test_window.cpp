@@ -2,6 +2,7 @@
 // says, the RefBox buttons reach the strategy through the protocol (the embedded match, and a
 // station's emulator over TCP), the robot boxes turn pink when a robot on real UDP goes quiet
 // (and say so), and F6 closes the window with the log saved.
+#include <QAction>
 #include <QApplication>
 #include <QPushButton>
 #include <QTest>
@@ -168,6 +169,23 @@ TEST(GuiWindow, RefboxButtonGoesOverTcpThroughTheEmulatorToTheStation) {
   EXPECT_EQ(team, "ours");
   EXPECT_NE(u.window->status_line()->text().indexOf("RefBox connected KICKOFF"), -1)
       << u.window->status_line()->text().toStdString();
+}
+
+TEST(GuiWindow, ResetCommunicationFromTheMenuOrF12ForgetsTheLinkCounters) {
+  SimWindow s;
+  s.Tick(50);
+  ASSERT_GT(s.runner->frame()->link[0].accepted, 40u);
+  auto* reset = s.window->findChild<QAction*>("reset-communication");
+  ASSERT_NE(reset, nullptr);
+  EXPECT_EQ(reset->shortcut(), QKeySequence(Qt::Key_F12));
+  reset->trigger();  // what the menu item does
+  s.Tick(1);
+  EXPECT_LE(s.runner->frame()->link[0].accepted, 1u);
+  s.Tick(20);
+  QTest::keyClick(s.window.get(), Qt::Key_F12);
+  s.Tick(1);
+  EXPECT_LE(s.runner->frame()->link[0].accepted, 1u);
+  EXPECT_NE(s.window->status_line()->text().indexOf("communication reset"), -1);
 }
 
 TEST(GuiWindow, AlertsAreSpokenUnlessMuted) {
