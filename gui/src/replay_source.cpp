@@ -285,10 +285,8 @@ void ReplaySource::Fill(Frame& f, const ViewRequest& view) {
   f.real_time_factor = 0;
   f.tree_reload_error = "";
   f.finished = position_ + 1 >= tick_count();
-  if (view.want_map) {
-    f.map_robot = view.selected_robot;
-    f.has_map = strategy_->MapOf(view.selected_robot, view.map_state, f.map);
-  }
+  // The map of the moment from the re-run, and the weights to tune for the next re-run.
+  if (view.want_map) FillHeatMap(f, view, f.decision.is_object(), *strategy_, *this);
 }
 
 TreeWeightEditor* ReplaySource::weights() {

@@ -197,18 +197,18 @@ TEST(ReplayWindow, ASeekShowsThatTicksRecordedMomentInEveryTab) {
       for (const BoxItem& i : box.items) battery |= i.key == "battery";
       EXPECT_TRUE(battery) << rep.robot_id;
     }
-    // Heat Maps: the re-run strategy draws the selected field robot's map of that moment (what
-    // the Heat Maps tab asks for while it is visible; asked here directly, the tab being another
-    // helper's).
-    ViewRequest view;
-    view.selected_robot = 3;
-    view.want_map = true;
-    w.host->runner().SetView(view);
+    // Heat Maps (F3, robot 3): the re-run strategy's map of that moment, and the weights of
+    // the robot's state to tune for the next re-run.
+    w.host->window().controller().SelectRobot(3);
+    w.host->window().tabs()->setCurrentIndex(2);
     w.Refresh();
     EXPECT_TRUE(w.frame().has_map) << at;
     EXPECT_EQ(w.frame().map_robot, 3);
     EXPECT_FALSE(w.frame().map.values.empty());
     EXPECT_EQ(w.frame().map.player_state, DecisionView(f.decision).robot(3)->player_state);
+    EXPECT_TRUE(w.frame().tuning.available) << w.frame().tuning.error;
+    EXPECT_EQ(w.frame().tuning.shown_state, w.frame().map.player_state);
+    EXPECT_FALSE(w.frame().tuning.shown_weights.empty());
     EXPECT_EQ(w.source->fresh_decision().empty(), false);
     EXPECT_TRUE(DiffDecisions(Recorded(ticks, at), w.source->fresh_decision()).empty());
   }
