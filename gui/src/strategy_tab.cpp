@@ -73,7 +73,7 @@ class StrategyTab final : public Tab {
       scroll->setWidget(view);
       (view == game_ ? game_scroll_ : player_scroll_) = scroll;
       v->addWidget(scroll, 1);
-      view->SetPlaceholder(tr("waiting for the strategy's trees"));
+      view->SetNoTreeMessage(tr("waiting for the strategy's trees"));
       view->SetOrientation(TreeOrientation::kTopDown);
       trees->addWidget(pane);
     }
@@ -226,8 +226,8 @@ class StrategyTab final : public Tab {
     {
       const std::lock_guard lock(sources_->mutex);
       if (sources_->answered && !sources_->game) {
-        game_->SetPlaceholder(tr("this source has no strategy: no trees to draw"));
-        player_->SetPlaceholder(tr("this source has no strategy: no trees to draw"));
+        game_->SetNoTreeMessage(tr("this source has no strategy: no trees to draw"));
+        player_->SetNoTreeMessage(tr("this source has no strategy: no trees to draw"));
       }
       game = sources_->game;
       player = sources_->player;

@@ -62,8 +62,8 @@ void TreeView::SetTree(std::shared_ptr<const Tree> tree) {
   Relayout();
 }
 
-void TreeView::SetPlaceholder(const QString& text) {
-  placeholder_ = text;
+void TreeView::SetNoTreeMessage(const QString& text) {
+  no_tree_message_ = text;
   if (!tree_) update();
 }
 
@@ -183,7 +183,7 @@ void TreeView::paintEvent(QPaintEvent*) {
   p.setRenderHint(QPainter::Antialiasing);
   if (!tree_ || layout_.nodes.empty()) {
     p.setPen(palette().color(QPalette::Disabled, QPalette::Text));
-    p.drawText(rect(), Qt::AlignCenter, placeholder_);
+    p.drawText(rect(), Qt::AlignCenter, no_tree_message_);
     return;
   }
   const double s = scale();

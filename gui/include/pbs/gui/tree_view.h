@@ -36,10 +36,12 @@ class TreeView : public QWidget {
   void SetOrientation(TreeOrientation orientation);
   TreeOrientation orientation() const { return orientation_; }
   /// Shows `tree`; lays it out again only when it is another tree (another serial) than the one
-  /// shown. Null shows `placeholder` instead. The active path is cleared on a new tree.
+  /// shown. Null draws the no-tree message instead (why there is no tree: not loaded yet, or a
+  /// source without a strategy). The active path is cleared on a new tree.
   void SetTree(std::shared_ptr<const Tree> tree);
   const std::shared_ptr<const Tree>& tree() const { return tree_; }
-  void SetPlaceholder(const QString& text);
+  /// What to say while there is no tree to draw.
+  void SetNoTreeMessage(const QString& text);
   /// The nodes drawn pink (indices into Tree::nodes(), root first); repaints only on a change.
   void SetActive(std::vector<int> nodes);
   const std::vector<int>& active_nodes() const { return active_nodes_; }
@@ -75,7 +77,7 @@ class TreeView : public QWidget {
 
   TreeOrientation orientation_ = TreeOrientation::kTopDown;
   std::shared_ptr<const Tree> tree_;
-  QString placeholder_;
+  QString no_tree_message_;
   std::vector<NodeCaption> captions_;
   TreeLayout layout_;
   std::vector<int> active_nodes_;
