@@ -38,6 +38,15 @@ inline std::string FreshPath(const std::string& folder, const std::string& name)
   std::filesystem::remove(p);
   return p.string();
 }
+/// A fresh empty folder of this test's own under the test temp folder.
+inline std::filesystem::path FreshDir(const std::string& folder, const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / folder / OwnName(name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 inline std::string DataPath(const std::string& rel) {
   return std::string(PBS_TEST_DATA_DIR) + "/" + rel;
 }

@@ -1,13 +1,50 @@
-// Helpers shared by the robot-link tests: sample messages and raw datagrams.
+// Helpers shared by the robot-link tests (and the station's and the GUI's): sample messages and
+// raw datagrams, free loopback ports, network configs as files.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "pbs/core/json.h"
+#include "pbs/core/link/network_config.h"
+#include "pbs/core/link/transport.h"
 #include "pbs/core/messages.h"
 
 namespace pbs::test {
+
+/// Free UDP ports on loopback (bound and released; with `keep`, released when the caller clears
+/// it, so that sockets it binds to port 0 meanwhile cannot be given one of them).
+inline std::vector<std::uint16_t> FreeUdpPorts(
+    std::size_t n, std::vector<std::unique_ptr<link::DatagramSocket>>* keep = nullptr) {
+  link::UdpNetwork udp(/*loopback_only=*/true);
+  std::vector<std::unique_ptr<link::DatagramSocket>> held;
+  std::vector<std::uint16_t> ports;
+  for (std::size_t i = 0; i < n; ++i) {
+    held.push_back(udp.Open({0x7F000001, 0}));
+    ports.push_back(held.back()->local().port);
+  }
+  if (keep) *keep = std::move(held);
+  return ports;
+}
+
+/// A network config as the JSON text of a config file (the RefBox on loopback).
+inline std::string NetworkConfigText(const link::NetworkConfig& c) {
+  Json robots = Json::array();
+  for (const auto& a : c.robots)
+    robots.push_back({{"id", a.id},
+                      {"address", link::FormatIpv4(a.address)},
+                      {"report_port", a.report_port},
+                      {"command_port", a.command_port},
+                      {"debug_port", a.debug_port},
+                      {"debug_robot_port", a.debug_robot_port}});
+  const Json j{{"codec", c.codec},
+               {"base_station", {{"address", link::FormatIpv4(c.base_station)}}},
+               {"refbox", {{"address", "127.0.0.1"}, {"port", c.refbox_port}}},
+               {"robots", robots}};
+  return j.dump(2);
+}
 
 /// A report whose every value sits on the native codec's grid (so a round trip is exact to
 /// floating-point noise) and within lar-text's 0.01 cm / 0.01 degree printing.

@@ -18,6 +18,7 @@
 #include <set>
 #include <thread>
 
+#include "link_test_util.h"
 #include "pbs/core/error.h"
 #include "pbs/core/link/robot_side.h"
 #include "pbs/core/link/transport.h"
@@ -273,43 +274,13 @@ TEST(Station, TheRealFieldPresetParsesAndIsNotLoopback) {
   EXPECT_EQ(TeamAddressFor(0x0A000001), refbox::kLoopbackTeam);  // outside the /24 rule
 }
 
-// Free UDP ports on loopback, found by binding and releasing them (a config file names its
-// ports; tests run in parallel, so the presets' fixed ports are for the preset tests only).
-std::vector<std::uint16_t> FreePorts(std::size_t n) {
-  link::UdpNetwork udp(/*loopback_only=*/true);
-  std::vector<std::unique_ptr<link::DatagramSocket>> held;
-  std::vector<std::uint16_t> ports;
-  for (std::size_t i = 0; i < n; ++i) {
-    held.push_back(udp.Open({0x7F000001, 0}));
-    ports.push_back(held.back()->local().port);
-  }
-  return ports;
-}
-
 // Gives every base-station port of `c` that is 0 a free one.
 void FillStationPorts(link::NetworkConfig& c) {
-  const auto ports = FreePorts(2 * c.robots.size());
+  const auto ports = test::FreeUdpPorts(2 * c.robots.size());
   for (std::size_t i = 0; i < c.robots.size(); ++i) {
     if (c.robots[i].report_port == 0) c.robots[i].report_port = ports[2 * i];
     if (c.robots[i].debug_port == 0) c.robots[i].debug_port = ports[2 * i + 1];
   }
-}
-
-// A network config written to a file (the log header keeps the file's text).
-std::string JsonOf(const link::NetworkConfig& c) {
-  Json robots = Json::array();
-  for (const auto& a : c.robots)
-    robots.push_back({{"id", a.id},
-                      {"address", link::FormatIpv4(a.address)},
-                      {"report_port", a.report_port},
-                      {"command_port", a.command_port},
-                      {"debug_port", a.debug_port},
-                      {"debug_robot_port", a.debug_robot_port}});
-  Json j{{"codec", c.codec},
-         {"base_station", {{"address", link::FormatIpv4(c.base_station)}}},
-         {"refbox", {{"address", "127.0.0.1"}, {"port", c.refbox_port}}},
-         {"robots", robots}};
-  return j.dump(2);
 }
 
 // Robots on free ports: they bind first, their ports go into the config file, the station binds
@@ -332,7 +303,7 @@ struct FreePortTeam {
     }
     FillStationPorts(c);
     path = Fresh("network.json");
-    std::ofstream(path) << JsonOf(c);
+    std::ofstream(path) << test::NetworkConfigText(c);
     config = link::LoadNetworkConfig(path);
   }
   void Aim(Station& station) {
@@ -672,14 +643,14 @@ TEST(PbsStation, StopsOnSigtermWithAWholeLogAndPrintsJsonStatus) {
     a.address = 0x7F000001;
     c.robots.push_back(a);
   }
-  const auto robot_ports = FreePorts(4);
+  const auto robot_ports = test::FreeUdpPorts(4);
   for (std::size_t i = 0; i < 2; ++i) {
     c.robots[i].command_port = robot_ports[2 * i];
     c.robots[i].debug_robot_port = robot_ports[2 * i + 1];
   }
   FillStationPorts(c);
   const std::string net = Fresh("net.json");
-  std::ofstream(net) << JsonOf(c);
+  std::ofstream(net) << test::NetworkConfigText(c);
   const std::string log = Fresh("sigterm.pbslog"), out = Fresh("stdout.txt");
   const std::string bin = std::string(PBS_BUILD_BIN_DIR) + "/pbs";
   const pid_t pid = ::fork();

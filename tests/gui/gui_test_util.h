@@ -12,12 +12,15 @@
 #include <QTabWidget>
 #include <QTest>
 #include <QWidget>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "core/link_test_util.h"
 #include "pbs/core/json.h"
 #include "pbs/core/link/network_config.h"
 #include "pbs/core/link/robot_side.h"
@@ -38,21 +41,40 @@ inline void Show(QWidget& w) {
   EXPECT_TRUE(QTest::qWaitForWindowActive(&w, 2000));
 }
 
-/// A window on the embedded match (seeded), with no speech and no log; the runner is stepped by
-/// the test (no worker thread).
+/// The shipped strategy config.
+inline std::string ShippedConfig() {
+  return std::string(PBS_SOURCE_DIR) + "/config/strategy.json";
+}
+
+/// A window on `runner` as the tests want it: no speech, the given size, shown and active.
+inline std::unique_ptr<gui::MainWindow> QuietWindow(gui::Runner& runner, int width = 1600,
+                                                    int height = 1000) {
+  gui::WindowOptions wo;
+  wo.speech = false;
+  auto window = std::make_unique<gui::MainWindow>(runner, wo);
+  window->resize(width, height);
+  Show(*window);
+  return window;
+}
+
+/// The embedded match's options: seeded, no log, `config` (default the shipped one).
+inline gui::SimSourceOptions SimOptions(std::uint32_t seed = 1, const std::string& config = "",
+                                        const std::string& opponent = "pbs") {
+  gui::SimSourceOptions o;
+  o.seed = seed;
+  o.opponent = opponent;
+  o.config_path = config.empty() ? ShippedConfig() : config;
+  return o;
+}
+
+/// A window on the embedded match, with no speech and no log; the runner is stepped by the test
+/// (no worker thread).
 struct SimWindow {
-  explicit SimWindow(std::uint32_t seed = 1, const std::string& opponent = "pbs") {
-    gui::SimSourceOptions o;
-    o.seed = seed;
-    o.opponent = opponent;
-    o.config_path = std::string(PBS_SOURCE_DIR) + "/config/strategy.json";
-    runner = std::make_unique<gui::Runner>(gui::MakeSimSource(o));
-    gui::WindowOptions wo;
-    wo.speech = false;
-    window = std::make_unique<gui::MainWindow>(*runner, wo);
-    window->resize(1600, 1000);
-    Show(*window);
-  }
+  explicit SimWindow(std::uint32_t seed = 1, const std::string& opponent = "pbs")
+      : SimWindow(SimOptions(seed, "", opponent)) {}
+  explicit SimWindow(const gui::SimSourceOptions& options)
+      : runner(std::make_unique<gui::Runner>(gui::MakeSimSource(options))),
+        window(QuietWindow(*runner)) {}
   /// Ticks the match `n` times and shows the last frame.
   void Tick(int n) {
     for (int i = 0; i < n; ++i) runner->Step();
@@ -63,24 +85,38 @@ struct SimWindow {
     runner->Refresh();
     window->Pump();
   }
+  const gui::Frame& frame() const { return *runner->frame(); }
   std::unique_ptr<gui::Runner> runner;
   std::unique_ptr<gui::MainWindow> window;
 };
 
-/// Free UDP ports on loopback (bound and released; with `keep`, released when the caller clears
-/// it, so that sockets it binds to port 0 meanwhile cannot be given one of them).
-inline std::vector<std::uint16_t> FreeUdpPorts(
-    std::size_t n, std::vector<std::unique_ptr<link::DatagramSocket>>* keep = nullptr) {
-  link::UdpNetwork udp(/*loopback_only=*/true);
-  std::vector<std::unique_ptr<link::DatagramSocket>> held;
-  std::vector<std::uint16_t> ports;
-  for (std::size_t i = 0; i < n; ++i) {
-    held.push_back(udp.Open({0x7F000001, 0}));
-    ports.push_back(held.back()->local().port);
+/// A strategy config like the shipped one whose player tree is this test's own copy of
+/// trees/player.json, so a test can edit it (never the shipped file).
+struct TreeCopy {
+  explicit TreeCopy(const std::string& folder = "gui-trees") {
+    namespace fs = std::filesystem;
+    const fs::path src(PBS_SOURCE_DIR);
+    dir = FreshDir(folder, "trees");
+    player = (dir / "player.json").string();
+    fs::copy_file(src / "trees/player.json", player);
+    fs::copy_file(src / "trees/schema.json", dir / "schema.json");
+    Json config = LoadJsonFile((src / "config/strategy.json").string());
+    config["trees"]["game"] = (src / "trees/game.json").string();
+    config["trees"]["player"] = player;
+    config["formations"] = (src / "config/formations.json").string();
+    config_path = (dir / "strategy.json").string();
+    std::ofstream(config_path) << config.dump(2);
   }
-  if (keep) *keep = std::move(held);
-  return ports;
-}
+  /// Writes `text` as the player tree, with a modification time a reload cannot miss.
+  void Write(const std::string& text) const {
+    namespace fs = std::filesystem;
+    const auto before = fs::last_write_time(player);
+    std::ofstream(player) << text;
+    fs::last_write_time(player, before + std::chrono::seconds(2));
+  }
+  std::filesystem::path dir;
+  std::string player, config_path;
+};
 
 /// Fake robots 1..n on loopback UDP and a network config file naming their ports and free ones
 /// for the base station and its RefBox emulator.
@@ -105,20 +141,8 @@ struct UdpRobots {
       a.debug_robot_port = robots.back()->debug_endpoint().port;
     }
     held.clear();  // the robots' own sockets are bound: the base station's ports may go now
-    Json list = Json::array();
-    for (const auto& a : config.robots)
-      list.push_back({{"id", a.id},
-                      {"address", "127.0.0.1"},
-                      {"report_port", a.report_port},
-                      {"command_port", a.command_port},
-                      {"debug_port", a.debug_port},
-                      {"debug_robot_port", a.debug_robot_port}});
-    const Json j{{"codec", "native"},
-                 {"base_station", {{"address", "127.0.0.1"}}},
-                 {"refbox", {{"address", "127.0.0.1"}, {"port", config.refbox_port}}},
-                 {"robots", list}};
     path = FreshPath("gui", "network.json");
-    std::ofstream(path) << j.dump(2);
+    std::ofstream(path) << NetworkConfigText(config);
     for (std::size_t i = 0; i < robots.size(); ++i) {
       robots[i]->set_report_target({0x7F000001, config.robots[i].report_port});
       robots[i]->set_debug_target({0x7F000001, config.robots[i].debug_port});
@@ -140,6 +164,35 @@ struct UdpRobots {
   link::NetworkConfig config;
   std::vector<std::unique_ptr<link::RobotSide>> robots;
   std::string path;
+};
+
+/// A base station on UDP (the station source, no log) with fake robots 1..n on loopback, in a
+/// window. The test sends the robots' reports, then calls Tick().
+struct UdpStationWindow {
+  explicit UdpStationWindow(int robots_n = 2, int width = 1600, int height = 1000,
+                            const std::string& config = "")
+      : robots(robots_n) {
+    gui::StationSourceOptions o;
+    o.config_path = config.empty() ? ShippedConfig() : config;
+    o.network_path = robots.path;
+    o.record = false;
+    runner = std::make_unique<gui::Runner>(gui::MakeStationSource(o));
+    window = QuietWindow(*runner, width, height);
+  }
+  /// One robots' period after the reports went out: they arrive (Wait), the station ticks and
+  /// the window shows (Step).
+  void Tick() {
+    Wait();
+    Step();
+  }
+  void Wait() { std::this_thread::sleep_for(std::chrono::milliseconds(40)); }
+  void Step() {
+    runner->Step();
+    window->Pump();
+  }
+  UdpRobots robots;
+  std::unique_ptr<gui::Runner> runner;
+  std::unique_ptr<gui::MainWindow> window;
 };
 
 /// Saves a widget's picture under the build tree's gui-screenshots/ (and returns it).

@@ -226,10 +226,7 @@ TEST(GuiControl, JoystickOpensAPathAndSaysWhyNot) {
 }
 
 TEST(GuiControl, JoysticksAreFoundInNumberOrder) {
-  const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / "gui" / test::OwnName("input");
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test::FreshDir("gui", "input");
   for (const char* name : {"js10", "js2", "event0", "js0", "jsx", "js", "mouse0"})
     std::ofstream(dir / name) << "";
   const std::vector<std::string> found = FindJoysticks(dir.string());

@@ -36,54 +36,12 @@ std::string ReadText(const std::string& path) {
   return s.str();
 }
 
-// A strategy config like the shipped one whose player tree is this test's own copy.
-struct TreeCopy {
-  TreeCopy() {
-    const fs::path src(PBS_SOURCE_DIR);
-    dir = fs::path(::testing::TempDir()) / "heat-map-tab" / test::OwnName("trees");
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    player = (dir / "player.json").string();
-    fs::copy_file(src / "trees/player.json", player);
-    fs::copy_file(src / "trees/schema.json", dir / "schema.json");
-    Json config = ParseJson(ReadText((src / "config/strategy.json").string()), "strategy.json");
-    config["trees"]["game"] = (src / "trees/game.json").string();
-    config["trees"]["player"] = player;
-    config["formations"] = (src / "config/formations.json").string();
-    config_path = (dir / "strategy.json").string();
-    std::ofstream(config_path) << config.dump(2);
-  }
-  /// Writes `text` as the player tree, with a modification time the editor cannot miss.
-  void Write(const std::string& text) const {
-    const auto before = fs::last_write_time(player);
-    std::ofstream(player) << text;
-    fs::last_write_time(player, before + std::chrono::seconds(2));
-  }
-  fs::path dir;
-  std::string player, config_path;
-};
+using TreeCopy = test::TreeCopy;
 
 // The embedded match (seeded, stepped by the test) on a TreeCopy, showing the Heat Maps tab.
-struct HeatWindow {
-  explicit HeatWindow(const TreeCopy& trees, std::uint32_t seed = 7) {
-    SimSourceOptions o;
-    o.seed = seed;
-    o.config_path = trees.config_path;
-    runner = std::make_unique<Runner>(MakeSimSource(o));
-    WindowOptions wo;
-    wo.speech = false;
-    window = std::make_unique<MainWindow>(*runner, wo);
-    window->resize(1600, 1000);
-    test::Show(*window);
-  }
-  void Tick(int n) {
-    for (int i = 0; i < n; ++i) runner->Step();
-    window->Pump();
-  }
-  void Refresh() {
-    runner->Refresh();
-    window->Pump();
-  }
+struct HeatWindow : test::SimWindow {
+  explicit HeatWindow(const TreeCopy& trees, std::uint32_t seed = 7)
+      : SimWindow(test::SimOptions(seed, trees.config_path)) {}
   /// Switches to F3, selects the first field robot with a map and shows it.
   int OpenWithMap() {
     QTest::keyClick(window.get(), Qt::Key_F3);
@@ -96,7 +54,6 @@ struct HeatWindow {
     ADD_FAILURE() << "no robot has a heat map";
     return 0;
   }
-  const Frame& frame() const { return *runner->frame(); }
   template <typename T>
   T* Find(const QString& name) const {
     auto* w = window->findChild<T*>(name);
@@ -498,22 +455,13 @@ TEST(HeatMapTab, TrackbarEditsCrossToTheWorkerThread) {
 // strategy, and Save writes its tree file.
 TEST(HeatMapTab, StationSourceTunesAndSavesToo) {
   TreeCopy trees;
-  test::UdpRobots robots(2);
-  StationSourceOptions o;
-  o.config_path = trees.config_path;
-  o.network_path = robots.path;
-  o.record = false;
-  Runner runner(MakeStationSource(o));
-  WindowOptions wo;
-  wo.speech = false;
-  MainWindow window(runner, wo);
-  window.resize(1400, 900);
-  test::Show(window);
+  test::UdpStationWindow u(2, 1400, 900, trees.config_path);
+  Runner& runner = *u.runner;
+  MainWindow& window = *u.window;
   for (int i = 0; i < 3; ++i) {
-    robots.Report(1, -3, 0);
-    robots.Report(2, -1, 2);
-    std::this_thread::sleep_for(std::chrono::milliseconds(40));
-    runner.Step();
+    u.robots.Report(1, -3, 0);
+    u.robots.Report(2, -1, 2);
+    u.Tick();
   }
   QTest::keyClick(&window, Qt::Key_F3);
   window.controller().SelectRobot(2);

@@ -183,31 +183,15 @@ QImage ShotOfPlots(MainWindow& window, PlotsTab& plots, const std::string& name)
 }
 
 // A base station on UDP with fake robots 1 and 2 on loopback (robots 3-5 never report).
-struct UdpPlots {
-  UdpPlots() : robots(2) {
-    StationSourceOptions o;
-    o.config_path = std::string(PBS_SOURCE_DIR) + "/config/strategy.json";
-    o.network_path = robots.path;
-    o.record = false;
-    runner = std::make_unique<Runner>(MakeStationSource(o));
-    WindowOptions wo;
-    wo.speech = false;
-    window = std::make_unique<MainWindow>(*runner, wo);
-    window->resize(1400, 900);
-    test::Show(*window);
-  }
+struct UdpPlots : test::UdpStationWindow {
+  UdpPlots() : UdpStationWindow(2, 1400, 900) {}
   /// One robots' period; robot 1 reports through the fixture unless the test sends its own.
   void Period(bool robot2_on, double battery2 = 70, bool robot1_on = true) {
     if (robot1_on) robots.Report(1, -3, 0, 90);
     if (robot2_on) robots.Report(2, -1, 2, battery2);
-    std::this_thread::sleep_for(std::chrono::milliseconds(40));
-    runner->Step();
-    window->Pump();
+    Tick();
   }
   double now() const { return runner->frame()->time_s; }
-  test::UdpRobots robots;
-  std::unique_ptr<Runner> runner;
-  std::unique_ptr<MainWindow> window;
 };
 
 TEST(PlotsTab, RatesOfARobotMissingForAStretchCollectedWhileHiddenAndDrawn) {

@@ -24,10 +24,7 @@ struct GapLog {
 
 GapLog RecordGap() {
   test::UdpRobots robots(2);
-  const std::string dir =
-      (std::filesystem::path(::testing::TempDir()) / "gui" / test::OwnName("gap-log")).string();
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const std::string dir = test::FreshDir("gui", "gap-log").string();
   StationSourceOptions o;
   o.config_path = std::string(PBS_SOURCE_DIR) + "/config/strategy.json";
   o.network_path = robots.path;

@@ -45,10 +45,7 @@ std::string RecordLog(std::uint32_t seed = 3, double duration_s = 30) {
   o.duration_s = duration_s;
   o.config_path = Config();
   o.record = true;
-  const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / "replay" / test::OwnName("logs");
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test::FreshDir("replay", "logs");
   o.log_folder = dir.string();
   auto source = MakeSimSource(o);
   while (source->Step()) {
@@ -539,10 +536,7 @@ TEST(ReplayLog, AStationsLogOnRealUdpReplaysItsRobotsRefboxAndLoss) {
   o.config_path = Config();
   o.network_path = robots.path;
   o.record = true;
-  const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / "replay" / test::OwnName("station");
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test::FreshDir("replay", "station");
   o.log_folder = dir.string();
   std::string log;
   {

@@ -56,18 +56,8 @@ void PlaceMarker(FieldWidget& field, int index, sdk::Vec2 at) {
 
 // A base station on UDP with fake robots 1 and 2 on loopback; the Skills tab shown. Robot 1
 // answers the debug channel, robot 2 never does.
-struct UdpSkills {
-  UdpSkills() : robots(2) {
-    StationSourceOptions o;
-    o.config_path = std::string(PBS_SOURCE_DIR) + "/config/strategy.json";
-    o.network_path = robots.path;
-    o.record = false;
-    runner = std::make_unique<Runner>(MakeStationSource(o));
-    WindowOptions wo;
-    wo.speech = false;
-    window = std::make_unique<MainWindow>(*runner, wo);
-    window->resize(1600, 1000);
-    test::Show(*window);
+struct UdpSkills : test::UdpStationWindow {
+  UdpSkills() {
     QTest::keyClick(window.get(), Qt::Key_F4);
     field = Find<FieldWidget>(*window, "skills-field");
     for (int i = 0; i < 10; ++i) Period();
@@ -77,19 +67,15 @@ struct UdpSkills {
   void Period() {
     robots.Report(1, -3, 0);
     robots.Report(2, -1, 2);
-    std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    Wait();
     robots.robots[0]->ServicePid();
-    runner->Step();
-    window->Pump();
+    Step();
     robots.robots[0]->PollCommands(commands);
   }
   void Periods(int n) {
     for (int i = 0; i < n; ++i) Period();
   }
   const sdk::SkillCommand& last() const { return commands.back().command; }
-  test::UdpRobots robots;
-  std::unique_ptr<Runner> runner;
-  std::unique_ptr<MainWindow> window;
   FieldWidget* field = nullptr;
   std::vector<RobotCommand> commands;
 };
@@ -436,10 +422,7 @@ TEST(SkillsTab, KeyboardDrivesAnOpponentOfTheEmbeddedMatch) {
 
 TEST(SkillsTab, GamepadOnTheJoystickInterfaceDrivesAnOpponent) {
   // A FIFO stands in for /dev/input/js0: the tab reads it like the device.
-  const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / "gui" / test::OwnName("input");
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test::FreshDir("gui", "input");
   const std::string fifo = (dir / "js0").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const int writer = ::open(fifo.c_str(), O_RDWR | O_NONBLOCK);  // keeps the FIFO open

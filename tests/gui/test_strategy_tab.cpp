@@ -438,44 +438,17 @@ TEST(StrategyTab, SelectingARobotShowsItsPlayerPath) {
   if (HasFailure()) test::Shot(*s.window, "strategy-select-failure");
 }
 
-// A match on copies of the shipped trees, so the test can edit them.
+// A match on a copy of the shipped player tree, so the test can edit it.
 struct EditedTrees {
-  EditedTrees() {
-    dir = (fs::path(::testing::TempDir()) / "gui-strategy-edited-trees").string();
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    const fs::path src(PBS_SOURCE_DIR);
-    for (const char* f : {"game.json", "player.json", "schema.json"})
-      fs::copy_file(src / "trees" / f, fs::path(dir) / f, fs::copy_options::overwrite_existing);
-    const Json config{{"formulas", {{"pass", "pass_probability"}, {"goal", "goal_open_angle"}}},
-                      {"grid", {{"cell_m", 0.1}}},
-                      {"trees", {{"game", "game.json"}, {"player", "player.json"}}},
-                      {"formations", (src / "config" / "formations.json").string()}};
-    std::ofstream(fs::path(dir) / "strategy.json") << config.dump(2);
-    SimSourceOptions o;
-    o.seed = 2;
-    o.config_path = (fs::path(dir) / "strategy.json").string();
-    runner = std::make_unique<Runner>(MakeSimSource(o));
-    WindowOptions wo;
-    wo.speech = false;
-    window = std::make_unique<MainWindow>(*runner, wo);
-    window->resize(1600, 1000);
-    test::Show(*window);
-  }
-  void Tick(int n) {
-    for (int i = 0; i < n; ++i) runner->Step();
-    window->Pump();
-  }
-  std::string player_path() const { return (fs::path(dir) / "player.json").string(); }
-  std::string dir;
-  std::unique_ptr<Runner> runner;
-  std::unique_ptr<MainWindow> window;
+  test::TreeCopy trees{"gui-strategy"};
+  test::SimWindow sim{test::SimOptions(2, trees.config_path)};
+  MainWindow* window = sim.window.get();
 };
 
 TEST(StrategyTab, ATreeEditedOnDiskIsDrawnAgain) {
   EditedTrees e;
-  QTest::keyClick(e.window.get(), Qt::Key_F2);
-  e.Tick(30);
+  QTest::keyClick(e.window, Qt::Key_F2);
+  e.sim.Tick(30);
   TreeView* player = View(*e.window, "player-tree");
   ASSERT_TRUE(player->tree());
   const std::uint64_t before = player->tree()->serial();
@@ -488,10 +461,10 @@ TEST(StrategyTab, ATreeEditedOnDiskIsDrawnAgain) {
   EXPECT_EQ(player->caption(roam).lines, std::vector<std::string>{"Move"});
 
   // The leaf "!Defending" now hints Attack; the source re-reads its files every 25 ticks.
-  Json j = LoadJsonFile(e.player_path());
+  Json j = LoadJsonFile(e.trees.player);
   j["!OurBall"]["!NearBall"]["!Defending"]["skill"] = "Attack";
-  std::ofstream(e.player_path()) << j.dump(2);
-  e.Tick(30);
+  e.trees.Write(j.dump(2));
+  e.sim.Tick(30);
   ASSERT_NE(player->tree()->serial(), before);
   EXPECT_EQ(player->layouts(), layouts + 1);
   EXPECT_EQ(player->caption(roam).lines, std::vector<std::string>{"Attack"});
@@ -502,8 +475,8 @@ TEST(StrategyTab, ATreeEditedOnDiskIsDrawnAgain) {
   // A refused edit keeps the tree drawn and says why.
   const std::uint64_t good = player->tree()->serial();
   j["!OurBall"]["!NearBall"]["!Defending"]["skill"] = "Dance";
-  std::ofstream(e.player_path()) << j.dump(2);
-  e.Tick(30);
+  e.trees.Write(j.dump(2));
+  e.sim.Tick(30);
   EXPECT_EQ(player->tree()->serial(), good);
   EXPECT_TRUE(error->text().contains("player.json")) << error->text().toStdString();
   EXPECT_TRUE(error->text().contains("Dance")) << error->text().toStdString();

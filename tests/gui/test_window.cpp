@@ -89,30 +89,14 @@ TEST(GuiWindow, RefboxButtonsStopAndRestartTheEmbeddedMatch) {
 
 // A base station on UDP with fake robots 1 and 2 on loopback; robots 3-5 are configured but
 // never report.
-struct UdpWindow {
-  UdpWindow() : robots(2) {
-    StationSourceOptions o;
-    o.config_path = std::string(PBS_SOURCE_DIR) + "/config/strategy.json";
-    o.network_path = robots.path;
-    o.record = false;
-    runner = std::make_unique<Runner>(MakeStationSource(o));
-    WindowOptions wo;
-    wo.speech = false;
-    window = std::make_unique<MainWindow>(*runner, wo);
-    window->resize(1400, 900);
-    test::Show(*window);
-  }
+struct UdpWindow : test::UdpStationWindow {
+  UdpWindow() : UdpStationWindow(2, 1400, 900) {}
   // One robots' period: the robots that are on report, the station ticks, the window shows.
   void Period(bool robot2_on = true) {
     robots.Report(1, -3, 0);
     if (robot2_on) robots.Report(2, -1, 2);
-    std::this_thread::sleep_for(std::chrono::milliseconds(40));
-    runner->Step();
-    window->Pump();
+    Tick();
   }
-  test::UdpRobots robots;
-  std::unique_ptr<Runner> runner;
-  std::unique_ptr<MainWindow> window;
 };
 
 std::string Describe(const RobotBox& b) {
@@ -213,10 +197,7 @@ TEST(GuiWindow, AlertsAreSpokenUnlessMuted) {
 }
 
 TEST(GuiWindow, F6ClosesTheWindowAndSavesTheLog) {
-  const std::string dir =
-      (std::filesystem::path(::testing::TempDir()) / "gui" / test::OwnName("logs")).string();
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const std::string dir = test::FreshDir("gui", "logs").string();
   SimSourceOptions o;
   o.config_path = std::string(PBS_SOURCE_DIR) + "/config/strategy.json";
   o.record = true;
