@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "pbs/core/error.h"
+#include "pbs/core/game_state.h"
 
 namespace pbs::sim {
 
@@ -122,25 +123,16 @@ void Referee::Manual(SimWorld& world, const RefereeCall& call, std::vector<Refer
     case RefboxCommand::kGameOver:
       phase_ = Phase::kOver;
       return;
-    case RefboxCommand::kKickoff:
-      world.PlaceBall({0, 0, 0});
-      set_piece_ball_ = {0, 0};
-      set_piece_team_ = call.team;
-      break;
-    case RefboxCommand::kFreekick:
-    case RefboxCommand::kGoalkick:
-    case RefboxCommand::kThrowin:
-    case RefboxCommand::kCorner:
-    case RefboxCommand::kPenalty:
-    case RefboxCommand::kDropBall:
-      set_piece_ball_ = s.ball.position.xy();
-      set_piece_team_ = c == RefboxCommand::kDropBall ? -1 : call.team;
-      break;
     case RefboxCommand::kStop:
     case RefboxCommand::kPark:
       break;
     default:
-      return;  // informational (halves, welcome, ...): the game goes on as it was
+      if (!IsSetPiece(c)) return;  // informational (halves, welcome, ...): the game goes on
+      // A set piece where the ball lies; a kickoff on the centre spot. Nobody takes a dropped ball.
+      set_piece_ball_ = c == RefboxCommand::kKickoff ? sdk::Vec2{0, 0} : s.ball.position.xy();
+      if (c == RefboxCommand::kKickoff) world.PlaceBall({0, 0, 0});
+      set_piece_team_ = c == RefboxCommand::kDropBall ? -1 : call.team;
+      break;
   }
   if (phase_ != Phase::kBefore) phase_ = Phase::kManual;
 }
