@@ -224,9 +224,9 @@ struct Match::Impl {
     in.time_s = t;
     in.refbox = refbox_in[0];
     link.Poll(in.reports);
-    last_reports = in.reports;
     stats.reports_delivered += in.reports.size();
     const Decision& d = TimedTick(0, in);
+    last_reports.swap(in.reports);  // kept for the GUI without a copy per tick
     NoteReceivers(0, d);
     const double dt = 1.0 / options.tick_hz;
     stats.phase_s[ToString(d.phase)] += dt;
