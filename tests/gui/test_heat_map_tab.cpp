@@ -75,8 +75,6 @@ struct HeatWindow : test::SimWindow {
     Refresh();
     ASSERT_EQ(frame().tuning.shown_state, state);
   }
-  std::unique_ptr<Runner> runner;
-  std::unique_ptr<MainWindow> window;
 };
 
 double WeightOf(const Frame& f, const std::string& map) {
