@@ -53,6 +53,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 
 include(cmake/PbsPlugin.cmake)
+include(cmake/PbsBuiltinPlugins.cmake)
 
 # Data folders (config/, trees/) are linked into the build's share/pbs so that editing them in
 # the source tree takes effect with no rebuild; `cmake --install` copies them.

@@ -116,7 +116,7 @@ void BM_ParamChange(benchmark::State& state, const char* map) {
   engine.Compute(world, inputs);
   const int index = engine.IndexOf(map);
   pbs::sdk::Params a = engine.params(index), b = a;
-  b.Set(0, a[0] * 0.99);  // alternate two values of the first parameter
+  b.Set(0, a.values()[0] * 0.99);  // alternate two values of the first parameter
   bool flip = false;
   for (auto _ : state) {
     engine.SetParams(index, (flip = !flip) ? b : a);

@@ -38,14 +38,3 @@ function(pbs_add_plugin target)
     install(FILES ${manifest} DESTINATION ${PBS_PLUGIN_INSTALL_DIR})
   endif()
 endfunction()
-
-# pbs_builtin_plugin(<name> SOURCES <files...> MANIFEST <file.json> STATIC_TARGET <objlib>)
-#
-# In-tree only: a built-in plugin is built twice from the same sources, as its own shared library
-# (what `pbs` loads) and into an object library with PBS_PLUGIN_STATIC (what unit tests link).
-function(pbs_builtin_plugin name)
-  cmake_parse_arguments(ARG "" "MANIFEST;STATIC_TARGET" "SOURCES" ${ARGN})
-  pbs_add_plugin(pbs_${name} SOURCES ${ARG_SOURCES} MANIFEST ${ARG_MANIFEST})
-  target_sources(${ARG_STATIC_TARGET} PRIVATE ${ARG_SOURCES})
-  add_dependencies(pbs_all_plugins pbs_${name})
-endfunction()

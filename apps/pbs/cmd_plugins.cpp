@@ -13,17 +13,19 @@ int RunPlugins(const Args& args) {
   ArgParser p("pbs plugins",
               "Lists every plugin found, with its parameters, defaults, ranges and units.",
               "[--json] [--config FILE] [--kind KIND]");
-  p.Switch("--json", "print JSON for machines")
+  p.Switch("--json", "print JSON for machines (a refused plugin has \"error\")")
       .Option("--config", "FILE", "strategy config (its plugin_paths and overrides apply)")
       .Option("--kind", "KIND", "only base_map, formula, condition, skill or backend")
       .Epilog(
           "Plugins are looked for in <pbs>/../lib/pbs/plugins, in each folder of\n"
-          "PBS_PLUGIN_PATH (':'-separated) and in the config's plugin_paths.");
+          "PBS_PLUGIN_PATH (':'-separated) and in the config's plugin_paths. A plugin that\n"
+          "cannot be loaded is listed with the reason, which also goes to stderr; the exit\n"
+          "status is then 2.");
   if (!p.Parse(args)) return 0;
   const StrategyConfig config = LoadStrategyConfigOrDefault(p.Value("--config"));
   PluginHost host;
   PreparePluginHost(host, config);
-  host.LoadAll();
+  const std::vector<std::string> refusals = host.LoadAllKeepGoing();
   const std::string kind = p.Value("--kind");
   if (!kind.empty() && kind != "base_map" && kind != "formula" && kind != "condition" &&
       kind != "skill" && kind != "backend")
@@ -34,6 +36,16 @@ int RunPlugins(const Args& args) {
   Json out = Json::array();
   for (const auto& info : host.plugins()) {
     if (!kind.empty() && kind != sdk::ToString(info->manifest.kind)) continue;
+    if (!info->loaded) {
+      out.push_back({{"name", info->manifest.name},
+                     {"kind", sdk::ToString(info->manifest.kind)},
+                     {"version", info->manifest.version},
+                     {"library", info->manifest.library},
+                     {"manifest", info->manifest.file},
+                     {"description", info->manifest.description},
+                     {"error", info->error}});
+      continue;
+    }
     const sdk::Params resolved =
         host.ResolveParams(info->manifest.name, config.OverridesFor(info->manifest.name));
     Json params = Json::array();
@@ -46,21 +58,24 @@ int RunPlugins(const Args& args) {
                         {"max", d.max},
                         {"unit", d.unit},
                         {"description", d.description},
-                        {"value", resolved[i]}});
+                        {"value", resolved.values()[i]}});
     }
     out.push_back({{"name", info->manifest.name},
                    {"kind", sdk::ToString(info->manifest.kind)},
                    {"version", info->manifest.version},
                    {"implementation", info->implementation},
                    {"abi", std::to_string(info->abi_major) + "." + std::to_string(info->abi_minor)},
+                   {"toolchain", info->toolchain},
                    {"library", info->manifest.library},
                    {"manifest", info->manifest.file},
                    {"description", info->manifest.description},
                    {"parameters", params}});
   }
+  for (const std::string& r : refusals) std::cerr << "pbs plugins: " << r << "\n";
+  const int status = refusals.empty() ? 0 : 2;
   if (p.Has("--json")) {
     std::cout << out.dump(2) << "\n";
-    return 0;
+    return status;
   }
   for (const auto& plugin : out) {
     std::cout << plugin["name"].get<std::string>() << "  (" << plugin["kind"].get<std::string>()
@@ -68,6 +83,10 @@ int RunPlugins(const Args& args) {
     if (!plugin["description"].get<std::string>().empty())
       std::cout << "    " << plugin["description"].get<std::string>() << "\n";
     std::cout << "    library: " << plugin["library"].get<std::string>() << "\n";
+    if (plugin.contains("error")) {
+      std::cout << "    REFUSED: " << plugin["error"].get<std::string>() << "\n";
+      continue;
+    }
     for (const auto& prm : plugin["parameters"]) {
       std::string unit = prm["unit"].get<std::string>();
       std::cout << "    - " << prm["name"].get<std::string>() << " ("
@@ -81,7 +100,7 @@ int RunPlugins(const Args& args) {
     }
   }
   if (out.empty()) std::cout << "no plugins found\n";
-  return 0;
+  return status;
 }
 
 }  // namespace pbs::app

@@ -66,7 +66,7 @@ Json FormulaParametersToJson(const PlayFormulas& formulas) {
   for (const FormulaInUse* f : {&formulas.pass, &formulas.goal}) {
     Json params = Json::object();
     for (std::size_t i = 0; i < f->params.size(); ++i)
-      params[f->params.decls()[i].name] = f->params[i];
+      params[f->params.decls()[i].name] = f->params.values()[i];
     out[f->name] = std::move(params);
   }
   return out;

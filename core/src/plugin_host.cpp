@@ -9,6 +9,8 @@
 
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
+#include "pbs/core/plugin_faults.h"
+#include "pbs/core/static_plugins.h"
 #include "plugin_library.h"
 
 namespace fs = std::filesystem;
@@ -180,8 +182,21 @@ void PluginHost::ScanDefaultDirs() {
   for (const auto& d : DefaultPluginDirs()) ScanDir(d);
 }
 
+bool RegisterStaticPlugins(std::initializer_list<PluginEntryFunction> entries) {
+  std::vector<PluginEntryFunction>& all =
+      const_cast<std::vector<PluginEntryFunction>&>(StaticPlugins());
+  all.insert(all.end(), entries.begin(), entries.end());
+  return true;
+}
+
+const std::vector<PluginEntryFunction>& StaticPlugins() {
+  static std::vector<PluginEntryFunction> entries;
+  return entries;
+}
+
 void PluginHost::AddStaticPlugins() {
-  for (const sdk::PluginEntry* e : sdk::StaticPluginEntries()) {
+  for (const PluginEntryFunction entry : StaticPlugins()) {
+    const sdk::PluginEntry* e = entry();
     if (Find(e->implementation)) continue;
     Manifest m;
     m.name = e->implementation;
@@ -221,6 +236,125 @@ const PluginInfo& PluginHost::Require(const std::string& name, sdk::PluginKind k
   return Load(name);
 }
 
+namespace {
+
+// What a library's entry point claims, checked before anything of it is called. The layout
+// past the first two fields is this major's, so nothing else is read for another major.
+std::string CheckEntry(const sdk::PluginEntry& e, sdk::PluginKind manifest_kind,
+                       const std::string& manifest_file, std::string* kind_error) {
+  const std::string found = std::to_string(e.abi_major) + "." + std::to_string(e.abi_minor);
+  if (e.abi_major != sdk::kAbiMajor)
+    return "ABI version " + found + ", this pbs expects " + std::to_string(sdk::kAbiMajor) +
+           ".x (rebuild the plugin against this SDK)";
+  if (e.abi_minor > sdk::kAbiMinor)
+    return "ABI version " + found + " is newer than this pbs's " + std::to_string(sdk::kAbiMajor) +
+           "." + std::to_string(sdk::kAbiMinor) +
+           " (it may use what this pbs does not have: update pbs, or rebuild the plugin against "
+           "this SDK)";
+  if (const std::string why = CheckToolchain(e.toolchain, sdk::ThisToolchain()); !why.empty())
+    return why;
+  if (!e.implementation || !*e.implementation)
+    return "the entry point has no implementation name (PBS_REGISTER_PLUGIN's second argument)";
+  if (static_cast<int>(e.kind) >= sdk::kPluginKindCount)
+    return "the entry point's kind " + std::to_string(static_cast<int>(e.kind)) +
+           " is not a plugin kind";
+  if (!e.create || !e.destroy)
+    return std::string("the entry point has no ") + (e.create ? "destroy" : "create") + " function";
+  if (e.kind != manifest_kind) {
+    *kind_error = manifest_file;
+    return std::string("manifest says '") + sdk::ToString(manifest_kind) +
+           "' but the library's plugin '" + e.implementation + "' is a '" + sdk::ToString(e.kind) +
+           "'";
+  }
+  return "";
+}
+
+// One object from the library's create(), or why not.
+sdk::Plugin* CreateChecked(const sdk::PluginEntry& e, std::string* why) {
+  sdk::Plugin* object = nullptr;
+  try {
+    object = e.create();
+  } catch (...) {
+    *why = "create() " + DescribeCurrentException();
+    return nullptr;
+  }
+  if (!object) *why = "create() returned null";
+  return object;
+}
+
+}  // namespace
+
+std::string CheckParamDecls(const std::vector<sdk::ParamDecl>& decls) {
+  for (std::size_t i = 0; i < decls.size(); ++i) {
+    const sdk::ParamDecl& d = decls[i];
+    if (d.name.empty()) return "parameter " + std::to_string(i) + " has no name";
+    const std::string who = "parameter '" + d.name + "'";
+    for (std::size_t j = 0; j < i; ++j)
+      if (decls[j].name == d.name) return who + " is declared twice";
+    if (std::isnan(d.default_value)) return who + ": default nan is not a number";
+    if (!std::isfinite(d.default_value))
+      return who + ": default " + FormatNumber(d.default_value) + " is not finite";
+    if (std::isnan(d.min) || std::isnan(d.max)) return who + ": min or max is not a number";
+    if (d.min > d.max)
+      return who + ": min " + FormatNumber(d.min) + " is above max " + FormatNumber(d.max);
+    if (d.default_value < d.min || d.default_value > d.max)
+      return who + ": default " + FormatNumber(d.default_value) + " is outside [" +
+             FormatNumber(d.min) + ", " + FormatNumber(d.max) + "]";
+    switch (d.type) {
+      case sdk::ParamType::kInteger:
+        for (const double v : {d.default_value, d.min, d.max})
+          if (std::isfinite(v) && std::floor(v) != v)
+            return who + ": an integer with " + FormatNumber(v) + " in its declaration";
+        break;
+      case sdk::ParamType::kBoolean:
+        if (d.min != 0 || d.max != 1) return who + ": a boolean's range must be [0, 1]";
+        if (d.default_value != 0 && d.default_value != 1)
+          return who + ": a boolean's default must be 0 or 1, not " + FormatNumber(d.default_value);
+        break;
+      case sdk::ParamType::kNumber:
+        break;
+      default:
+        return who + ": type " + std::to_string(static_cast<int>(d.type)) + " is not a type";
+    }
+  }
+  return "";
+}
+
+std::string ToolchainText(const sdk::Toolchain& t) {
+  std::string s;
+  switch (t.compiler) {
+    case sdk::Toolchain::kGcc:
+      s = "GCC " + std::to_string(t.compiler_major);
+      break;
+    case sdk::Toolchain::kClang:
+      s = "Clang " + std::to_string(t.compiler_major);
+      break;
+    default:
+      s = "an unknown compiler";
+  }
+  if (t.description && *t.description) s += std::string(" (") + t.description + ")";
+  switch (t.library) {
+    case sdk::Toolchain::kLibstdcxx:
+      s += t.library_abi ? ", libstdc++ with the C++11 ABI" : ", libstdc++ with the old ABI";
+      break;
+    case sdk::Toolchain::kLibcxx:
+      s += ", libc++ ABI " + std::to_string(t.library_abi);
+      break;
+    default:
+      s += ", an unknown C++ library";
+  }
+  return s + ", C++ " + std::to_string(t.cplusplus);
+}
+
+std::string CheckToolchain(const sdk::Toolchain& plugin, const sdk::Toolchain& host) {
+  if (plugin.compiler == host.compiler && plugin.compiler_major == host.compiler_major &&
+      plugin.library == host.library && plugin.library_abi == host.library_abi)
+    return "";
+  return "built with " + ToolchainText(plugin) + ", this pbs with " + ToolchainText(host) +
+         " (C++ classes cross the boundary: rebuild the plugin with the same compiler and "
+         "library)";
+}
+
 const PluginInfo& PluginHost::Load(const std::string& name) {
   PluginInfo* info = const_cast<PluginInfo*>(Find(name));
   if (!info)
@@ -230,55 +364,76 @@ const PluginInfo& PluginHost::Load(const std::string& name) {
                   return all;
                 }()));
   if (info->loaded) return *info;
-  std::shared_ptr<Library>& lib = libraries_[name];
-  if (!lib) {
-    lib = std::make_shared<Library>();
-    try {
-      lib->open = detail::OpenPluginLibrary(name, info->manifest.library);
-    } catch (...) {
-      lib.reset();
-      throw;
-    }
-    lib->entry = lib->open.entry;
-  }
-  const sdk::PluginEntry* e = lib->entry;
   const std::string who = "plugin '" + name + "' (" +
                           (info->manifest.library.empty() ? "built in" : info->manifest.library) +
                           ")";
-  if (e->abi_major != PBS_SDK_ABI_MAJOR) {
-    const std::string found = std::to_string(e->abi_major) + "." + std::to_string(e->abi_minor);
-    lib.reset();
-    throw Error(who + ": ABI version " + found + ", this pbs expects " +
-                std::to_string(PBS_SDK_ABI_MAJOR) + ".x (rebuild the plugin against this SDK)");
+  try {
+    std::shared_ptr<Library>& lib = libraries_[name];
+    if (!lib) {
+      auto opened = std::make_shared<Library>();
+      opened->open = detail::OpenPluginLibrary(name, info->manifest.library);
+      opened->entry = opened->open.entry;
+      lib = std::move(opened);
+    }
+    // Everything read from the entry is copied before a refusal unloads the library.
+    const sdk::PluginEntry* e = lib->entry;
+    std::string kind_file;
+    std::string why = CheckEntry(*e, info->manifest.kind, info->manifest.file, &kind_file);
+    if (!why.empty()) {
+      lib.reset();
+      libraries_.erase(name);
+      if (!kind_file.empty()) JsonFail(kind_file, "/kind", why);
+      throw Error(who + ": " + why);
+    }
+    // Ask the code for its declarations once, with a throwaway object.
+    std::vector<sdk::ParamDecl> decls;
+    sdk::Plugin* probe = CreateChecked(*e, &why);
+    if (probe) {
+      try {
+        decls = probe->Parameters();
+      } catch (...) {
+        why = "Parameters() " + DescribeCurrentException();
+      }
+      e->destroy(probe);
+    }
+    if (why.empty()) why = CheckParamDecls(decls);
+    if (!why.empty()) {
+      libraries_.erase(name);
+      throw Error(who + ": " + why);
+    }
+    std::vector<double> values;
+    for (const auto& d : decls) values.push_back(d.default_value);
+    sdk::Params params(decls, values);
+    ApplyOverrides(name, info->manifest.parameters, params);
+    info->implementation = e->implementation;
+    info->abi_major = e->abi_major;
+    info->abi_minor = e->abi_minor;
+    info->toolchain = ToolchainText(e->toolchain);
+    info->decls = std::move(decls);
+    info->defaults = std::move(params);
+    info->loaded = true;
+    info->error.clear();
+    return *info;
+  } catch (const std::exception& e) {
+    info->error = e.what();
+    throw;
   }
-  if (e->kind != info->manifest.kind) {
-    // Compose the message before unloading: `e` points into the library.
-    const std::string message = std::string("manifest says '") +
-                                sdk::ToString(info->manifest.kind) +
-                                "' but the library's plugin '" + e->implementation + "' is a '" +
-                                sdk::ToString(e->kind) + "'";
-    lib.reset();
-    JsonFail(info->manifest.file, "/kind", message);
-  }
-  // Ask the code for its declarations once, with a throwaway object.
-  sdk::Plugin* probe = e->create();
-  std::vector<sdk::ParamDecl> decls = probe->Parameters();
-  e->destroy(probe);
-  std::vector<double> values;
-  for (const auto& d : decls) values.push_back(d.default_value);
-  sdk::Params params(decls, values);
-  ApplyOverrides(name, info->manifest.parameters, params);
-  info->implementation = e->implementation;
-  info->abi_major = e->abi_major;
-  info->abi_minor = e->abi_minor;
-  info->decls = std::move(decls);
-  info->defaults = std::move(params);
-  info->loaded = true;
-  return *info;
 }
 
 void PluginHost::LoadAll() {
   for (const auto& p : plugins_) Load(p->manifest.name);
+}
+
+std::vector<std::string> PluginHost::LoadAllKeepGoing() {
+  std::vector<std::string> refusals;
+  for (const auto& p : plugins_) {
+    try {
+      Load(p->manifest.name);
+    } catch (const std::exception& e) {
+      refusals.push_back(e.what());
+    }
+  }
+  return refusals;
 }
 
 sdk::Params PluginHost::ResolveParams(const std::string& name,
@@ -295,10 +450,26 @@ std::shared_ptr<const sdk::Plugin> PluginHost::CreatePlugin(const std::string& n
     throw Error("plugin '" + name + "' is a " + sdk::ToString(info.manifest.kind) + ", not a " +
                 sdk::ToString(kind));
   std::shared_ptr<Library> lib = libraries_.at(name);
-  sdk::Plugin* object = lib->entry->create();
+  std::string why;
+  sdk::Plugin* object = CreateChecked(*lib->entry, &why);
+  if (!object)
+    throw Error("plugin '" + name + "' (" +
+                (info.manifest.library.empty() ? "built in" : info.manifest.library) + "): " + why);
   // The deleter holds the library: it stays loaded until the last object from it is gone.
   return std::shared_ptr<const sdk::Plugin>(
       object, [lib](const sdk::Plugin* p) { lib->entry->destroy(const_cast<sdk::Plugin*>(p)); });
+}
+
+std::shared_ptr<sdk::BackendSession> OpenBackendSession(PluginHost& host, const std::string& name,
+                                                        const std::string& options_json,
+                                                        const sdk::Params& params) {
+  std::shared_ptr<const sdk::Backend> backend = host.Create<sdk::Backend>(name);
+  std::unique_ptr<sdk::BackendSession> session = backend->Open(options_json, params);
+  if (!session) throw Error("backend '" + name + "': Open() returned no session");
+  // The deleter holds the backend, and the backend its library: the session's code (its
+  // destructor included) stays mapped until the session is gone.
+  sdk::BackendSession* raw = session.release();
+  return std::shared_ptr<sdk::BackendSession>(raw, [backend](sdk::BackendSession* s) { delete s; });
 }
 
 }  // namespace pbs

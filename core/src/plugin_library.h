@@ -15,7 +15,14 @@ struct OpenLibrary {
   const sdk::PluginEntry* entry = nullptr;
 };
 
-/// Opens `path` and calls its entry point; throws pbs::Error "plugin 'NAME' (PATH): REASON".
+/// "" when `path` is an ELF shared library for this machine whose headers and loadable segments
+/// lie inside the file, else why not ("truncated: 4096 bytes, its segment 2 ends at 12288
+/// bytes"). The loader maps segments without checking them against the file's size, and a
+/// truncated library then dies with SIGBUS inside dlopen(): this runs first.
+std::string CheckElfFile(const std::string& path);
+
+/// Checks `path` (CheckElfFile), opens it and calls its entry point; throws pbs::Error
+/// "plugin 'NAME' (PATH): REASON".
 OpenLibrary OpenPluginLibrary(const std::string& plugin, const std::string& path);
 
 }  // namespace pbs::detail

@@ -9,15 +9,18 @@
 
 namespace {
 
+// Declared in code: the manifest and the strategy config may only override these. The table is
+// checked when this file compiles (unique names, defaults inside their ranges), and each value
+// is read through the key of its name, so a typo does not compile.
+constexpr pbs::sdk::ParamTable kParams{
+    pbs::sdk::Number("radius_m", 2.0, 0.5, 8.0, "m", "distance of the warmest ring"),
+    pbs::sdk::Number("width_m", 0.5, 0.1, 3.0, "m", "how wide the ring is")};
+constexpr pbs::sdk::ParamKey kRadius = kParams.Key("radius_m");
+constexpr pbs::sdk::ParamKey kWidth = kParams.Key("width_m");
+
 class RingMap : public pbs::sdk::BaseMap {
  public:
-  enum Param { kRadius, kWidth };
-
-  // Declared in code: the manifest and the strategy config may only override these.
-  std::vector<pbs::sdk::ParamDecl> Parameters() const override {
-    return {pbs::sdk::Number("radius_m", 2.0, 0.5, 8.0, "m", "distance of the warmest ring"),
-            pbs::sdk::Number("width_m", 0.5, 0.1, 3.0, "m", "how wide the ring is")};
-  }
+  std::vector<pbs::sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   // Computed per robot, summed with the player state's weight.
   pbs::sdk::MapScope Scope() const override { return pbs::sdk::MapScope::kRobot; }
   pbs::sdk::MapKind Kind() const override { return pbs::sdk::MapKind::kInfluence; }

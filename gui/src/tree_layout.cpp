@@ -36,7 +36,8 @@ std::vector<std::string> ChangedParams(const sdk::Params& params) {
   std::vector<std::string> out;
   for (std::size_t i = 0; i < params.size(); ++i) {
     const sdk::ParamDecl& d = params.decls()[i];
-    if (params[i] != d.default_value) out.push_back(d.name + "=" + ValueText(d, params[i]));
+    if (params.values()[i] != d.default_value)
+      out.push_back(d.name + "=" + ValueText(d, params.values()[i]));
   }
   return out;
 }
@@ -55,9 +56,9 @@ std::string ParamsTooltip(const TreeTest& test) {
   std::string text = test.condition + " (" + (test.pointer.empty() ? "/" : test.pointer) + ")";
   for (std::size_t i = 0; i < test.params.size(); ++i) {
     const sdk::ParamDecl& d = test.params.decls()[i];
-    text += "\n  " + d.name + " = " + ValueText(d, test.params[i]);
+    text += "\n  " + d.name + " = " + ValueText(d, test.params.values()[i]);
     if (!d.unit.empty() && d.unit != "1" && d.type == sdk::ParamType::kNumber) text += " " + d.unit;
-    if (test.params[i] != d.default_value)
+    if (test.params.values()[i] != d.default_value)
       text += "  (default " + ValueText(d, d.default_value) + ")";
   }
   return text;

@@ -5,10 +5,6 @@
 
 namespace pbs::maps {
 
-std::vector<sdk::ParamDecl> CentreField::Parameters() const {
-  return {sdk::Number("power", 1.0, 0.1, 10.0, "1", "shape of the fall towards the side lines")};
-}
-
 float CentreField::Value(double y_m, const sdk::Field& field, const sdk::Params& p) {
   const double t = std::max(0.0, 1.0 - std::abs(y_m) / field.half_width());
   return static_cast<float>(std::pow(t, p[kPower]));

@@ -13,8 +13,10 @@ namespace pbs::maps {
 
 class CentreField : public sdk::BaseMap {
  public:
-  enum Param { kPower };
-  std::vector<sdk::ParamDecl> Parameters() const override;
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("power", 1.0, 0.1, 10.0, "1", "shape of the fall towards the side lines")};
+  static constexpr sdk::ParamKey kPower = kParams.Key("power");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   sdk::MapScope Scope() const override { return sdk::MapScope::kTeam; }
   sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
   bool IsStatic() const override { return true; }

@@ -2,10 +2,6 @@
 
 namespace pbs::maps {
 
-std::vector<sdk::ParamDecl> CircleField::Parameters() const {
-  return {sdk::Number("radius_m", 3.0, 0.1, 20.0, "m", "radius of the +1 disc around the robot")};
-}
-
 void CircleField::Placements(const sdk::MapContext& ctx, const sdk::Params&,
                              std::vector<sdk::Placement>& out) const {
   out.push_back({ctx.self().pose.position()});

@@ -13,8 +13,12 @@ namespace pbs::maps {
 
 class Distance : public sdk::BaseMap {
  public:
-  enum Param { kRadius, kBeta };
-  std::vector<sdk::ParamDecl> Parameters() const override;
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("radius_m", 5.0, 0.1, 30.0, "m", "radius r of the stamp around the robot"),
+      sdk::Number("beta", 1.0, 0.0, 10.0, "1", "slope factor beta of eq 7.7")};
+  static constexpr sdk::ParamKey kRadius = kParams.Key("radius_m");
+  static constexpr sdk::ParamKey kBeta = kParams.Key("beta");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   sdk::MapScope Scope() const override { return sdk::MapScope::kRobot; }
   sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
   double StampRadius(const sdk::Params& p) const override { return p[kRadius]; }

@@ -2,10 +2,6 @@
 
 namespace pbs::maps {
 
-std::vector<sdk::ParamDecl> DribbleRadius::Parameters() const {
-  return {sdk::Number("radius_m", 3.0, 0.5, 10.0, "m", "how far the robot may move with the ball")};
-}
-
 void DribbleRadius::Placements(const sdk::MapContext& ctx, const sdk::Params&,
                                std::vector<sdk::Placement>& out) const {
   if (!ctx.SelfHoldsBall()) return;

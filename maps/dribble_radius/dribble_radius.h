@@ -15,8 +15,10 @@ namespace pbs::maps {
 
 class DribbleRadius : public sdk::BaseMap {
  public:
-  enum Param { kRadius };
-  std::vector<sdk::ParamDecl> Parameters() const override;
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("radius_m", 3.0, 0.5, 10.0, "m", "how far the robot may move with the ball")};
+  static constexpr sdk::ParamKey kRadius = kParams.Key("radius_m");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   sdk::MapScope Scope() const override { return sdk::MapScope::kRobot; }
   sdk::MapKind Kind() const override { return sdk::MapKind::kRule; }
   double StampRadius(const sdk::Params& p) const override { return p[kRadius]; }

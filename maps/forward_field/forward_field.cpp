@@ -4,11 +4,6 @@
 
 namespace pbs::maps {
 
-std::vector<sdk::ParamDecl> ForwardField::Parameters() const {
-  return {sdk::Number("low", 0.0, -1.0, 1.0, "1", "value at our goal line"),
-          sdk::Number("high", 1.0, -1.0, 1.0, "1", "value at the opponent goal line")};
-}
-
 float ForwardField::Value(double x_m, const sdk::Field& field, const sdk::Params& p) {
   const double t = std::clamp((x_m + field.half_length()) / field.length_m, 0.0, 1.0);
   return static_cast<float>(p[kLow] + (p[kHigh] - p[kLow]) * t);

@@ -13,8 +13,12 @@ namespace pbs::maps {
 
 class ForwardField : public sdk::BaseMap {
  public:
-  enum Param { kLow, kHigh };
-  std::vector<sdk::ParamDecl> Parameters() const override;
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("low", 0.0, -1.0, 1.0, "1", "value at our goal line"),
+      sdk::Number("high", 1.0, -1.0, 1.0, "1", "value at the opponent goal line")};
+  static constexpr sdk::ParamKey kLow = kParams.Key("low");
+  static constexpr sdk::ParamKey kHigh = kParams.Key("high");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   sdk::MapScope Scope() const override { return sdk::MapScope::kTeam; }
   sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
   bool IsStatic() const override { return true; }

@@ -4,11 +4,6 @@
 
 namespace pbs::maps {
 
-std::vector<sdk::ParamDecl> IdealGoal::Parameters() const {
-  return {sdk::Number("best_distance_m", 5.0, 0.5, 15.0, "m", "ideal goal distance IGD"),
-          sdk::Number("sigma_m", 0.8, 0.05, 5.0, "m", "width sigma of the ring")};
-}
-
 float IdealGoal::Value(sdk::Vec2 cell, const sdk::Field& field, const sdk::Params& p) {
   const sdk::Vec2 g = field.their_goal();
   const double d = sdk::Distance(cell, g);

@@ -15,8 +15,12 @@ namespace pbs::maps {
 
 class IdealGoal : public sdk::BaseMap {
  public:
-  enum Param { kBest, kSigma };
-  std::vector<sdk::ParamDecl> Parameters() const override;
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("best_distance_m", 5.0, 0.5, 15.0, "m", "ideal goal distance IGD"),
+      sdk::Number("sigma_m", 0.8, 0.05, 5.0, "m", "width sigma of the ring")};
+  static constexpr sdk::ParamKey kBest = kParams.Key("best_distance_m");
+  static constexpr sdk::ParamKey kSigma = kParams.Key("sigma_m");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   sdk::MapScope Scope() const override { return sdk::MapScope::kTeam; }
   sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
   bool IsStatic() const override { return true; }

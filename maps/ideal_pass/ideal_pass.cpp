@@ -4,11 +4,6 @@
 
 namespace pbs::maps {
 
-std::vector<sdk::ParamDecl> IdealPass::Parameters() const {
-  return {sdk::Number("best_distance_m", 5.0, 0.5, 15.0, "m", "radius of the warmest ring (BDTA)"),
-          sdk::Number("sigma_m", 0.8, 0.05, 5.0, "m", "width sigma of the ring")};
-}
-
 float IdealPass::StampValue(double dx, double dy, int, const sdk::Params& p) const {
   const double d = std::hypot(dx, dy), off = d - p[kBest], s = p[kSigma];
   if (!sdk::WithinRadius(d, p[kBest] + 4 * s)) return 0.0f;

@@ -4,12 +4,6 @@
 
 namespace pbs::maps {
 
-std::vector<sdk::ParamDecl> OpponentsCone::Parameters() const {
-  return {
-      sdk::Number("radius_m", 3.0, 0.1, 10.0, "m", "radius r of each opponent's cone"),
-      sdk::Integer("directions", 360, 4, 3600, "1", "pre-rotated stamps (360: one per degree)")};
-}
-
 float OpponentsCone::Value(double dx, double dy, double ball_rad, double radius_m) {
   const double d = std::hypot(dx, dy);
   if (d < 1e-9 || !sdk::WithinRadius(d, radius_m)) return 0.0f;

@@ -17,8 +17,12 @@ namespace pbs::maps {
 
 class OpponentsCone : public sdk::BaseMap {
  public:
-  enum Param { kRadius, kDirections };
-  std::vector<sdk::ParamDecl> Parameters() const override;
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("radius_m", 3.0, 0.1, 10.0, "m", "radius r of each opponent's cone"),
+      sdk::Integer("directions", 360, 4, 3600, "1", "pre-rotated stamps (360: one per degree)")};
+  static constexpr sdk::ParamKey kRadius = kParams.Key("radius_m");
+  static constexpr sdk::ParamKey kDirections = kParams.Key("directions");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   sdk::MapScope Scope() const override { return sdk::MapScope::kTeam; }
   sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
   double StampRadius(const sdk::Params& p) const override { return p[kRadius]; }

@@ -4,11 +4,6 @@
 
 namespace pbs::maps {
 
-std::vector<sdk::ParamDecl> OutsideField::Parameters() const {
-  return {sdk::Number("margin_m", 0.0, -3.0, 1.0, "m",
-                      "grows (or, negative, shrinks) the allowed area")};
-}
-
 void OutsideField::FillField(const sdk::MapContext& ctx, const sdk::Params& p,
                              sdk::MapView out) const {
   const sdk::GridSpec& g = *ctx.grid;

@@ -13,8 +13,10 @@ namespace pbs::maps {
 
 class OutsideField : public sdk::BaseMap {
  public:
-  enum Param { kMargin };
-  std::vector<sdk::ParamDecl> Parameters() const override;
+  static constexpr sdk::ParamTable kParams{sdk::Number(
+      "margin_m", 0.0, -3.0, 1.0, "m", "grows (or, negative, shrinks) the allowed area")};
+  static constexpr sdk::ParamKey kMargin = kParams.Key("margin_m");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   sdk::MapScope Scope() const override { return sdk::MapScope::kTeam; }
   sdk::MapKind Kind() const override { return sdk::MapKind::kRule; }
   bool IsStatic() const override { return true; }

@@ -2,10 +2,6 @@
 
 namespace pbs::maps {
 
-std::vector<sdk::ParamDecl> RadiusWithBall::Parameters() const {
-  return {sdk::Number("radius_m", 3.0, 0.1, 20.0, "m", "radius of the dome around the robot")};
-}
-
 void RadiusWithBall::Placements(const sdk::MapContext& ctx, const sdk::Params&,
                                 std::vector<sdk::Placement>& out) const {
   out.push_back({ctx.self().pose.position()});

@@ -12,8 +12,10 @@ namespace pbs::maps {
 
 class RadiusWithBall : public sdk::BaseMap {
  public:
-  enum Param { kRadius };
-  std::vector<sdk::ParamDecl> Parameters() const override;
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("radius_m", 3.0, 0.1, 20.0, "m", "radius of the dome around the robot")};
+  static constexpr sdk::ParamKey kRadius = kParams.Key("radius_m");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   sdk::MapScope Scope() const override { return sdk::MapScope::kRobot; }
   sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
   double StampRadius(const sdk::Params& p) const override { return p[kRadius]; }

@@ -4,11 +4,6 @@
 
 namespace pbs::maps {
 
-std::vector<sdk::ParamDecl> Teammates::Parameters() const {
-  return {sdk::Number("radius_m", 3.0, 0.1, 10.0, "m", "radius r of each teammate's circle"),
-          sdk::Number("beta", 1.0, 0.0, 10.0, "1", "factor beta of eq 7.9")};
-}
-
 float Teammates::StampValue(double dx, double dy, int, const sdk::Params& p) const {
   const double d = std::hypot(dx, dy), r = p[kRadius];
   if (!sdk::WithinRadius(d, r)) return 0.0f;

@@ -14,8 +14,12 @@ namespace pbs::maps {
 
 class Teammates : public sdk::BaseMap {
  public:
-  enum Param { kRadius, kBeta };
-  std::vector<sdk::ParamDecl> Parameters() const override;
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("radius_m", 3.0, 0.1, 10.0, "m", "radius r of each teammate's circle"),
+      sdk::Number("beta", 1.0, 0.0, 10.0, "1", "factor beta of eq 7.9")};
+  static constexpr sdk::ParamKey kRadius = kParams.Key("radius_m");
+  static constexpr sdk::ParamKey kBeta = kParams.Key("beta");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   sdk::MapScope Scope() const override { return sdk::MapScope::kRobot; }
   sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
   double StampRadius(const sdk::Params& p) const override { return p[kRadius]; }

@@ -4,12 +4,6 @@
 
 namespace pbs::maps {
 
-std::vector<sdk::ParamDecl> Zone::Parameters() const {
-  return {
-      sdk::Number("radius_m", 6.0, 0.1, 30.0, "m", "radius r of the stamp around the zone centre"),
-      sdk::Number("beta", 1.0, 0.0, 10.0, "1", "slope factor beta of eq 7.7")};
-}
-
 float Zone::StampValue(double dx, double dy, int, const sdk::Params& p) const {
   const double d = std::hypot(dx, dy), r = p[kRadius];
   return sdk::WithinRadius(d, r) ? static_cast<float>(1.0 - p[kBeta] * d / r) : 0.0f;

@@ -7,11 +7,12 @@ namespace pbs::skills {
 
 class Attack : public sdk::Skill {
  public:
-  enum Param { kMaxSpeed, kSlowSpeed };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("max_speed_m_s", 2.5, 0.1, 5, "m/s", "approach speed"),
-            sdk::Number("slow_speed_m_s", 0.5, 0.05, 5, "m/s", "approach speed with P = 1")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("max_speed_m_s", 2.5, 0.1, 5, "m/s", "approach speed"),
+      sdk::Number("slow_speed_m_s", 0.5, 0.05, 5, "m/s", "approach speed with P = 1")};
+  static constexpr sdk::ParamKey kMaxSpeed = kParams.Key("max_speed_m_s");
+  static constexpr sdk::ParamKey kSlowSpeed = kParams.Key("slow_speed_m_s");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   int Id() const override { return sdk::kSkillAttack; }
   void Arguments(const sdk::SkillContext& ctx, const sdk::Params&,
                  sdk::SkillCommand& cmd) const override {

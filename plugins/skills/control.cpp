@@ -8,12 +8,12 @@ namespace pbs::skills {
 
 class Control : public sdk::Skill {
  public:
-  enum Param { kSpeed, kWeakKick };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {
-        sdk::Number("max_speed_m_s", 2.0, 0.1, 5, "m/s", "speed for a full displacement"),
-        sdk::Number("weak_kick", 0.35, 0.05, 1, "1", "strength of the weak kick (strong is 1)")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("max_speed_m_s", 2.0, 0.1, 5, "m/s", "speed for a full displacement"),
+      sdk::Number("weak_kick", 0.35, 0.05, 1, "1", "strength of the weak kick (strong is 1)")};
+  static constexpr sdk::ParamKey kSpeed = kParams.Key("max_speed_m_s");
+  static constexpr sdk::ParamKey kWeakKick = kParams.Key("weak_kick");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   int Id() const override { return sdk::kSkillControl; }
   void Arguments(const sdk::SkillContext& ctx, const sdk::Params&,
                  sdk::SkillCommand& cmd) const override {

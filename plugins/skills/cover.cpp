@@ -8,13 +8,14 @@ namespace pbs::skills {
 
 class Cover : public sdk::Skill {
  public:
-  enum Param { kAggressiveness, kGap, kSpeed };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("aggressiveness", 0.75, 0, 1, "1",
-                        "default fraction of the way to the opponent"),
-            sdk::Number("gap_m", 0.7, 0.3, 3, "m", "closest approach to the covered opponent"),
-            sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "speed")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("aggressiveness", 0.75, 0, 1, "1", "default fraction of the way to the opponent"),
+      sdk::Number("gap_m", 0.7, 0.3, 3, "m", "closest approach to the covered opponent"),
+      sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "speed")};
+  static constexpr sdk::ParamKey kAggressiveness = kParams.Key("aggressiveness");
+  static constexpr sdk::ParamKey kGap = kParams.Key("gap_m");
+  static constexpr sdk::ParamKey kSpeed = kParams.Key("speed_m_s");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   int Id() const override { return sdk::kSkillCover; }
   void Arguments(const sdk::SkillContext& ctx, const sdk::Params& p,
                  sdk::SkillCommand& cmd) const override {

@@ -10,15 +10,17 @@ namespace pbs::skills {
 
 class Defend : public sdk::Skill {
  public:
-  enum Param { kArcRadius, kSpeed, kClearRadius };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("arc_radius_m", 0.6, 0.3, 2, "m",
-                        "distance of the keeper from the goal's centre"),
-            sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "top speed"),
-            sdk::Number("clear_radius_m", 2.5, 0, 6, "m",
-                        "a loose ball this near the goal's centre and near the keeper is cleared "
-                        "(0: never)")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("arc_radius_m", 0.6, 0.3, 2, "m",
+                  "distance of the keeper from the goal's centre"),
+      sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "top speed"),
+      sdk::Number("clear_radius_m", 2.5, 0, 6, "m",
+                  "a loose ball this near the goal's centre and near the keeper is cleared "
+                  "(0: never)")};
+  static constexpr sdk::ParamKey kArcRadius = kParams.Key("arc_radius_m");
+  static constexpr sdk::ParamKey kSpeed = kParams.Key("speed_m_s");
+  static constexpr sdk::ParamKey kClearRadius = kParams.Key("clear_radius_m");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   int Id() const override { return sdk::kSkillDefend; }
   void Arguments(const sdk::SkillContext& ctx, const sdk::Params&,
                  sdk::SkillCommand& cmd) const override {

@@ -11,28 +11,25 @@ namespace pbs::skills {
 
 class Kick : public sdk::Skill {
  public:
-  enum Param {
-    kMaxMove,
-    kAimTolerance,
-    kPassStrengthPerM,
-    kSpeed,
-    kMaxKickSpeed,
-    kLobAngle,
-    kLobLanding
-  };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("max_move_m", 3.0, 0, 3, "m", "longest move with the ball (MSL: 3 m)"),
-            sdk::Number("aim_tolerance_rad", 0.06, 0.005, 0.5, "rad",
-                        "aim error accepted before kicking"),
-            sdk::Number("pass_strength_per_m", 0.06, 0.01, 0.5, "1/m",
-                        "pass strength per metre of pass"),
-            sdk::Number("speed_m_s", 1.2, 0.1, 3, "m/s", "speed while moving with the ball"),
-            sdk::Number("max_kick_speed_m_s", 9.0, 1, 20, "m/s",
-                        "ball speed of a full-strength kick (the kicker's calibration)"),
-            sdk::Number("lob_angle_rad", 0.87, 0.1, 1.4, "rad", "elevation of a lobbed kick"),
-            sdk::Number("lob_landing", 0.8, 0.3, 1.0, "1",
-                        "a lob's first bounce, as a fraction of the distance to the target")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("max_move_m", 3.0, 0, 3, "m", "longest move with the ball (MSL: 3 m)"),
+      sdk::Number("aim_tolerance_rad", 0.06, 0.005, 0.5, "rad",
+                  "aim error accepted before kicking"),
+      sdk::Number("pass_strength_per_m", 0.06, 0.01, 0.5, "1/m", "pass strength per metre of pass"),
+      sdk::Number("speed_m_s", 1.2, 0.1, 3, "m/s", "speed while moving with the ball"),
+      sdk::Number("max_kick_speed_m_s", 9.0, 1, 20, "m/s",
+                  "ball speed of a full-strength kick (the kicker's calibration)"),
+      sdk::Number("lob_angle_rad", 0.87, 0.1, 1.4, "rad", "elevation of a lobbed kick"),
+      sdk::Number("lob_landing", 0.8, 0.3, 1.0, "1",
+                  "a lob's first bounce, as a fraction of the distance to the target")};
+  static constexpr sdk::ParamKey kMaxMove = kParams.Key("max_move_m");
+  static constexpr sdk::ParamKey kAimTolerance = kParams.Key("aim_tolerance_rad");
+  static constexpr sdk::ParamKey kPassStrengthPerM = kParams.Key("pass_strength_per_m");
+  static constexpr sdk::ParamKey kSpeed = kParams.Key("speed_m_s");
+  static constexpr sdk::ParamKey kMaxKickSpeed = kParams.Key("max_kick_speed_m_s");
+  static constexpr sdk::ParamKey kLobAngle = kParams.Key("lob_angle_rad");
+  static constexpr sdk::ParamKey kLobLanding = kParams.Key("lob_landing");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   int Id() const override { return sdk::kSkillKick; }
   void Arguments(const sdk::SkillContext& ctx, const sdk::Params& p,
                  sdk::SkillCommand& cmd) const override {

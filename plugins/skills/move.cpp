@@ -7,11 +7,12 @@ namespace pbs::skills {
 
 class Move : public sdk::Skill {
  public:
-  enum Param { kMaxSpeed, kSlowSpeed };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("max_speed_m_s", 2.5, 0.1, 5, "m/s", "cruise speed"),
-            sdk::Number("slow_speed_m_s", 0.8, 0.1, 5, "m/s", "speed with the slow flag")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("max_speed_m_s", 2.5, 0.1, 5, "m/s", "cruise speed"),
+      sdk::Number("slow_speed_m_s", 0.8, 0.1, 5, "m/s", "speed with the slow flag")};
+  static constexpr sdk::ParamKey kMaxSpeed = kParams.Key("max_speed_m_s");
+  static constexpr sdk::ParamKey kSlowSpeed = kParams.Key("slow_speed_m_s");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   int Id() const override { return sdk::kSkillMove; }
   void Arguments(const sdk::SkillContext& ctx, const sdk::Params&,
                  sdk::SkillCommand& cmd) const override {

@@ -7,10 +7,10 @@ namespace pbs::skills {
 
 class Receive : public sdk::Skill {
  public:
-  enum Param { kSpeed };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("speed_m_s", 2.0, 0.1, 5, "m/s", "speed to step onto the ball's line")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("speed_m_s", 2.0, 0.1, 5, "m/s", "speed to step onto the ball's line")};
+  static constexpr sdk::ParamKey kSpeed = kParams.Key("speed_m_s");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   int Id() const override { return sdk::kSkillReceive; }
   void Arguments(const sdk::SkillContext& ctx, const sdk::Params&,
                  sdk::SkillCommand& cmd) const override {

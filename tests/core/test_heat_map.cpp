@@ -25,7 +25,7 @@ class CountingMap : public sdk::BaseMap {
   }
   sdk::MapScope Scope() const override { return sdk::MapScope::kRobot; }
   sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
-  double StampRadius(const sdk::Params& p) const override { return p[0]; }
+  double StampRadius(const sdk::Params& p) const override { return p.Get("radius_m"); }
   float StampValue(double, double, int, const sdk::Params&) const override {
     ++values;
     return 0.25f;
@@ -259,7 +259,7 @@ class BadMap : public sdk::BaseMap {
   }
   sdk::MapScope Scope() const override { return sdk::MapScope::kTeam; }
   sdk::MapKind Kind() const override { return kind_; }
-  double StampRadius(const sdk::Params& p) const override { return p[0]; }
+  double StampRadius(const sdk::Params& p) const override { return p.Get("radius_m"); }
   float StampValue(double dx, double, int, const sdk::Params&) const override {
     return dx > 0.15 ? value_ : 0.5f;
   }
@@ -283,15 +283,16 @@ void ExpectRefused(sdk::MapKind kind, float value, const std::string& regex) {
 }
 
 TEST(HeatMapEngine, RefusesPluginValuesItCannotUse) {
+  // An engine without a fault sink (the strategy's contains these, docs/plugins.md) throws.
   ExpectRefused(sdk::MapKind::kInfluence, std::numeric_limits<float>::quiet_NaN(),
-                "^base map 'bad': StampValue\\(0.2, -0.2, 0\\) = .* is not a finite number "
-                "\\(radius_m = 0.2\\)");
+                "^plugin 'bad': StampValue\\(\\) returned .* at \\(0.2, -0.2\\) of variant 0, not a "
+                "finite number \\(radius_m = 0.2\\)$");
   ExpectRefused(sdk::MapKind::kInfluence, std::numeric_limits<float>::infinity(),
-                "is not a finite number");
+                "not a finite number");
   ExpectRefused(sdk::MapKind::kRule, 1.5f,
-                "^base map 'bad': StampValue\\(0.2, -0.2, 0\\) = 1.5 is outside \\[0, 1\\], the "
-                "range of a rule");
-  ExpectRefused(sdk::MapKind::kRule, -0.5f, "= -0.5 is outside \\[0, 1\\]");
+                "^plugin 'bad': StampValue\\(\\) returned 1.5 at \\(0.2, -0.2\\) of variant 0, "
+                "outside \\[0, 1\\], the range of a rule");
+  ExpectRefused(sdk::MapKind::kRule, -0.5f, "returned -0.5 at .*, outside \\[0, 1\\]");
   // An influence may leave [-1, 1] (the sum is clipped after weighting).
   test::MapFixture f;
   auto map = std::make_shared<BadMap>(sdk::MapKind::kInfluence, 3.0f);
@@ -316,9 +317,9 @@ class KeepOff : public sdk::BaseMap {
   }
   sdk::MapScope Scope() const override { return sdk::MapScope::kTeam; }
   sdk::MapKind Kind() const override { return sdk::MapKind::kRule; }
-  double StampRadius(const sdk::Params& p) const override { return p[0]; }
+  double StampRadius(const sdk::Params& p) const override { return p.Get("radius_m"); }
   float StampValue(double dx, double dy, int, const sdk::Params& p) const override {
-    return std::hypot(dx, dy) <= p[0] + 1e-9 ? 0.0f : 1.0f;
+    return std::hypot(dx, dy) <= p.Get("radius_m") + 1e-9 ? 0.0f : 1.0f;
   }
   void Placements(const sdk::MapContext& ctx, const sdk::Params&,
                   std::vector<sdk::Placement>& out) const override {

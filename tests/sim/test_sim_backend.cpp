@@ -1,5 +1,6 @@
 // The `sim` backend plugin, loaded from its real .so: report datagrams in the codec's bytes,
-// commands decoded and obeyed, simulated time, junk and bad options refused.
+// commands decoded and obeyed, simulated time, junk and bad options refused, and a session that
+// keeps the backend's library loaded after the host and the backend object are gone.
 #include <cmath>
 
 #include "pbs/core/error.h"
@@ -13,15 +14,11 @@ namespace {
 
 class SimBackendBase : public ::testing::Test {
  protected:
-  void SetUp() override {
-    host_.ScanDir(PBS_BUILD_PLUGIN_DIR, /*must_exist=*/true);
-    backend_ = host_.Create<sdk::Backend>("sim");
-  }
-  std::unique_ptr<sdk::BackendSession> Open(const std::string& options) {
-    return backend_->Open(options, host_.ResolveParams("sim"));
+  void SetUp() override { host_.ScanDir(PBS_BUILD_PLUGIN_DIR, /*must_exist=*/true); }
+  std::shared_ptr<sdk::BackendSession> Open(const std::string& options) {
+    return OpenBackendSession(host_, "sim", options, host_.ResolveParams("sim"));
   }
   PluginHost host_;
-  std::shared_ptr<const sdk::Backend> backend_;
 };
 
 class SimBackendTest : public SimBackendBase, public ::testing::WithParamInterface<const char*> {};
@@ -68,6 +65,22 @@ TEST_P(SimBackendTest, ReportsInTheCodecAndCommandsObeyed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Codecs, SimBackendTest, ::testing::Values("native", "lar-text"));
+
+TEST(SimBackend, ASessionKeepsItsLibraryLoadedAfterTheHostAndTheBackendAreGone) {
+  std::shared_ptr<sdk::BackendSession> session;
+  {
+    PluginHost host;
+    host.ScanDir(PBS_BUILD_PLUGIN_DIR, /*must_exist=*/true);
+    session =
+        OpenBackendSession(host, "sim", R"({"opponent": "static"})", host.ResolveParams("sim"));
+  }
+  // Nothing but the session refers to the library now: its code must still be mapped.
+  session->Advance(0.2);
+  std::vector<sdk::Datagram> got;
+  session->Poll(got);
+  EXPECT_EQ(got.size(), 25u);  // five robots, 25 Hz, 0.2 s
+  session.reset();             // its destructor runs in the library, which then goes
+}
 
 TEST_F(SimBackendBase, RefusesBadOptions) {
   EXPECT_THROW_MSG(Open(R"({"opponent": "pbs"})"), Error, "expected ball-chaser or static");

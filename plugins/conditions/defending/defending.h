@@ -18,12 +18,13 @@ namespace pbs::conditions {
 
 class Defending : public sdk::Condition {
  public:
-  enum Param { kRadius, kUseAssignment };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("radius_m", 3, 0, 20, "m",
-                        "an opponent this close whom we are nearest to is ours to defend"),
-            sdk::Boolean("use_assignment", true, "the previous tick's Cover assignment counts")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("radius_m", 3, 0, 20, "m",
+                  "an opponent this close whom we are nearest to is ours to defend"),
+      sdk::Boolean("use_assignment", true, "the previous tick's Cover assignment counts")};
+  static constexpr sdk::ParamKey kRadius = kParams.Key("radius_m");
+  static constexpr sdk::ParamKey kUseAssignment = kParams.Key("use_assignment");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   bool Evaluate(const sdk::ConditionContext& c, const sdk::Params& p,
                 sdk::NodeMemory& m) const override {
     (void)m;

@@ -16,12 +16,13 @@ namespace pbs::conditions {
 
 class Free : public sdk::Condition {
  public:
-  enum Param { kUnowned, kRadius };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("unowned_s", 5, 0, 60, "s", "a ball nobody held this long is free"),
-            sdk::Number("radius_m", 1, 0, 10, "m",
-                        "no robot this close to the ball: free (0: rule off)")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("unowned_s", 5, 0, 60, "s", "a ball nobody held this long is free"),
+      sdk::Number("radius_m", 1, 0, 10, "m",
+                  "no robot this close to the ball: free (0: rule off)")};
+  static constexpr sdk::ParamKey kUnowned = kParams.Key("unowned_s");
+  static constexpr sdk::ParamKey kRadius = kParams.Key("radius_m");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   bool Evaluate(const sdk::ConditionContext& c, const sdk::Params& p,
                 sdk::NodeMemory& m) const override {
     (void)m;

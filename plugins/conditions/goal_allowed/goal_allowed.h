@@ -22,13 +22,13 @@ namespace pbs::conditions {
 
 class GoalAllowed : public sdk::Condition {
  public:
-  enum Param { kAfterRestart, kMinX };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {
-        sdk::Boolean("after_restart", true,
-                     "refuse shots until a second robot of ours played a restart"),
-        sdk::Number("min_x_m", -11, -20, 20, "m", "no shots from behind this x (we attack +x)")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Boolean("after_restart", true,
+                   "refuse shots until a second robot of ours played a restart"),
+      sdk::Number("min_x_m", -11, -20, 20, "m", "no shots from behind this x (we attack +x)")};
+  static constexpr sdk::ParamKey kAfterRestart = kParams.Key("after_restart");
+  static constexpr sdk::ParamKey kMinX = kParams.Key("min_x_m");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   bool Evaluate(const sdk::ConditionContext& c, const sdk::Params& p,
                 sdk::NodeMemory& m) const override {
     (void)m;

@@ -15,10 +15,10 @@ namespace pbs::conditions {
 
 class InPath : public sdk::Condition {
  public:
-  enum Param { kAlternative };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Boolean("include_alternative", false, "the alternative play counts too")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Boolean("include_alternative", false, "the alternative play counts too")};
+  static constexpr sdk::ParamKey kAlternative = kParams.Key("include_alternative");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   bool Evaluate(const sdk::ConditionContext& c, const sdk::Params& p,
                 sdk::NodeMemory& m) const override {
     (void)m;

@@ -14,11 +14,10 @@ namespace pbs::conditions {
 
 class KnownBall : public sdk::Condition {
  public:
-  enum Param { kMinConfidence };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {
-        sdk::Number("min_confidence", 0.1, 0, 1, "1", "least fused confidence of a known ball")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("min_confidence", 0.1, 0, 1, "1", "least fused confidence of a known ball")};
+  static constexpr sdk::ParamKey kMinConfidence = kParams.Key("min_confidence");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   bool Evaluate(const sdk::ConditionContext& c, const sdk::Params& p,
                 sdk::NodeMemory& m) const override {
     (void)m;

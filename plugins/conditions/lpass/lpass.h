@@ -18,13 +18,14 @@ namespace pbs::conditions {
 
 class Lpass : public sdk::Condition {
  public:
-  enum Param { kThreshold, kMargin, kAny };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {
-        sdk::Number("threshold", 0.225, 0, 1, "1", "least pass probability of an available line"),
-        sdk::Number("margin", 0, 0, 0.5, "1", "half-width of the hysteresis band"),
-        sdk::Boolean("any_robot", false, "a line to any teammate counts, not only to this robot")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("threshold", 0.225, 0, 1, "1", "least pass probability of an available line"),
+      sdk::Number("margin", 0, 0, 0.5, "1", "half-width of the hysteresis band"),
+      sdk::Boolean("any_robot", false, "a line to any teammate counts, not only to this robot")};
+  static constexpr sdk::ParamKey kThreshold = kParams.Key("threshold");
+  static constexpr sdk::ParamKey kMargin = kParams.Key("margin");
+  static constexpr sdk::ParamKey kAny = kParams.Key("any_robot");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   bool Evaluate(const sdk::ConditionContext& c, const sdk::Params& p,
                 sdk::NodeMemory& m) const override {
     const sdk::PlaySummary& play = *c.play;

@@ -20,12 +20,12 @@ namespace pbs::conditions {
 
 class NearBall : public sdk::Condition {
  public:
-  enum Param { kMargin, kGoalkeeper };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("margin_m", 0.2, 0, 5, "m",
-                        "how much nearer another robot must be to take over"),
-            sdk::Boolean("include_goalkeeper", false, "the goalkeeper may be the nearest")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("margin_m", 0.2, 0, 5, "m", "how much nearer another robot must be to take over"),
+      sdk::Boolean("include_goalkeeper", false, "the goalkeeper may be the nearest")};
+  static constexpr sdk::ParamKey kMargin = kParams.Key("margin_m");
+  static constexpr sdk::ParamKey kGoalkeeper = kParams.Key("include_goalkeeper");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   bool Evaluate(const sdk::ConditionContext& c, const sdk::Params& p,
                 sdk::NodeMemory& m) const override {
     if (!c.has_robot()) return false;

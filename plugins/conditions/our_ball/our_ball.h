@@ -24,12 +24,12 @@ namespace pbs::conditions {
 
 class OurBall : public sdk::Condition {
  public:
-  enum Param { kClosest, kKeep };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {
-        sdk::Boolean("closest", false, "Table 6 meaning: nobody owns it and ours is the nearest"),
-        sdk::Number("keep_s", 5, 0, 60, "s", "an unowned ball we held last stays ours this long")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Boolean("closest", false, "Table 6 meaning: nobody owns it and ours is the nearest"),
+      sdk::Number("keep_s", 5, 0, 60, "s", "an unowned ball we held last stays ours this long")};
+  static constexpr sdk::ParamKey kClosest = kParams.Key("closest");
+  static constexpr sdk::ParamKey kKeep = kParams.Key("keep_s");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   bool Evaluate(const sdk::ConditionContext& c, const sdk::Params& p,
                 sdk::NodeMemory& m) const override {
     (void)m;

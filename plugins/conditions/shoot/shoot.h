@@ -17,12 +17,13 @@ namespace pbs::conditions {
 
 class Shoot : public sdk::Condition {
  public:
-  enum Param { kThreshold, kMargin };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("threshold", 0.225, 0, 1, "1",
-                        "shot probability at the middle of the hysteresis band"),
-            sdk::Number("margin", 0.04, 0, 0.5, "1", "half-width of the hysteresis band")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("threshold", 0.225, 0, 1, "1",
+                  "shot probability at the middle of the hysteresis band"),
+      sdk::Number("margin", 0.04, 0, 0.5, "1", "half-width of the hysteresis band")};
+  static constexpr sdk::ParamKey kThreshold = kParams.Key("threshold");
+  static constexpr sdk::ParamKey kMargin = kParams.Key("margin");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   bool Evaluate(const sdk::ConditionContext& c, const sdk::Params& p,
                 sdk::NodeMemory& m) const override {
     const double value = HasHolder(*c.play) ? c.play->Edge(c.play->holder, sdk::kGoalNode) : 0.0;

@@ -18,11 +18,10 @@ namespace pbs::conditions {
 
 class Timeout : public sdk::Condition {
  public:
-  enum Param { kTimeout };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("timeout_s", 3, 0, 60, "s",
-                        "how long we press a holder before the state changes")};
-  }
+  static constexpr sdk::ParamTable kParams{sdk::Number(
+      "timeout_s", 3, 0, 60, "s", "how long we press a holder before the state changes")};
+  static constexpr sdk::ParamKey kTimeout = kParams.Key("timeout_s");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   bool Evaluate(const sdk::ConditionContext& c, const sdk::Params& p,
                 sdk::NodeMemory& m) const override {
     if (c.world->ball.owner != sdk::BallOwner::kOpponent) {

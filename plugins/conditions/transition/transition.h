@@ -23,14 +23,16 @@ namespace pbs::conditions {
 
 class Transition : public sdk::Condition {
  public:
-  enum Param { kWindow, kMaxAngle, kMinSpeed };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("window_s", 0.5, 0, 5, "s", "always a transition this soon after the kick"),
-            sdk::Number("max_angle_rad", 0.17453292519943295, 0, 3.14159265358979, "rad",
-                        "ball heading this close to the kick target: still in transition"),
-            sdk::Number("min_speed_m_s", 0.3, 0, 20, "m/s",
-                        "slower than this, the ball is no longer travelling")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("window_s", 0.5, 0, 5, "s", "always a transition this soon after the kick"),
+      sdk::Number("max_angle_rad", 0.17453292519943295, 0, 3.14159265358979, "rad",
+                  "ball heading this close to the kick target: still in transition"),
+      sdk::Number("min_speed_m_s", 0.3, 0, 20, "m/s",
+                  "slower than this, the ball is no longer travelling")};
+  static constexpr sdk::ParamKey kWindow = kParams.Key("window_s");
+  static constexpr sdk::ParamKey kMaxAngle = kParams.Key("max_angle_rad");
+  static constexpr sdk::ParamKey kMinSpeed = kParams.Key("min_speed_m_s");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   bool Evaluate(const sdk::ConditionContext& c, const sdk::Params& p,
                 sdk::NodeMemory& m) const override {
     (void)m;

@@ -36,14 +36,6 @@ double CoveredLength(Interval* shadows, std::size_t count) {
 
 }  // namespace
 
-std::vector<sdk::ParamDecl> GoalOpenAngle::Parameters() const {
-  return {sdk::Number("best_distance_m", 5, 0, 30, "m", "shot distance with the highest success"),
-          sdk::Number("deviation_m", 8, 0.1, 50, "m",
-                      "spread of the normal curve around the best distance"),
-          sdk::Number("robot_size_m", 0.5, 0, 2, "m",
-                      "radius of the disc an opponent shadows the goal mouth with")};
-}
-
 double GoalOpenAngle::OpenFraction(const sdk::ActionQuery& q, double r,
                                    std::vector<sdk::Influence>* explain) {
   const sdk::Field default_field;

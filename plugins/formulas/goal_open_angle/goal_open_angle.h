@@ -25,8 +25,16 @@ namespace pbs::formulas {
 
 class GoalOpenAngle : public sdk::Formula {
  public:
-  enum Param { kBestDistance, kDeviation, kRobotSize };
-  std::vector<sdk::ParamDecl> Parameters() const override;
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("best_distance_m", 5, 0, 30, "m", "shot distance with the highest success"),
+      sdk::Number("deviation_m", 8, 0.1, 50, "m",
+                  "spread of the normal curve around the best distance"),
+      sdk::Number("robot_size_m", 0.5, 0, 2, "m",
+                  "radius of the disc an opponent shadows the goal mouth with")};
+  static constexpr sdk::ParamKey kBestDistance = kParams.Key("best_distance_m");
+  static constexpr sdk::ParamKey kDeviation = kParams.Key("deviation_m");
+  static constexpr sdk::ParamKey kRobotSize = kParams.Key("robot_size_m");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   double Probability(const sdk::ActionQuery& query, const sdk::Params& params,
                      std::vector<sdk::Influence>* explain) const override;
   /// The uncovered fraction of the mouth alone, in [0, 1] (for tests and the docs).

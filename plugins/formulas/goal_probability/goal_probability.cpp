@@ -1,24 +1,5 @@
-#include "goal_probability.h"
+// The default goal formula: eq 7.2-7.3 on the line from the shooter to the centre of the
+// opponent goal, with its own parameters (line_formula.h).
+#include "../line_formula.h"
 
-namespace pbs::formulas {
-
-std::vector<sdk::ParamDecl> GoalProbability::Parameters() const {
-  return {sdk::Number("best_distance_m", 5, 0, 30, "m", "shot distance with the highest success"),
-          sdk::Number("deviation_m", 8, 0.1, 50, "m",
-                      "spread of the normal curve around the best distance"),
-          sdk::Number("robot_size_m", 0.5, 0, 2, "m",
-                      "an opponent nearer than this to the line of the shot blocks it (S_robot)"),
-          sdk::Number("influence_factor", 2, 1, 10, "1",
-                      "opponents within robot_size_m times this of the line weaken the shot "
-                      "(dist_start_infl)")};
-}
-
-double GoalProbability::Probability(const sdk::ActionQuery& q, const sdk::Params& p,
-                                    std::vector<sdk::Influence>* explain) const {
-  const double tp = sdk::IdealDistanceCurve(sdk::ActionLength(q), p[kBestDistance], p[kDeviation]);
-  return tp * sdk::LineInfluence(q, p[kRobotSize], p[kInfluenceFactor], explain);
-}
-
-}  // namespace pbs::formulas
-
-PBS_REGISTER_PLUGIN(pbs::formulas::GoalProbability, "goal_probability")
+PBS_REGISTER_PLUGIN(pbs::formulas::LineFormula<false>, "goal_probability")

@@ -1,25 +1,4 @@
-#include "pass_probability.h"
+// The default pass formula: eq 7.2-7.3 on the line between two of our robots (line_formula.h).
+#include "../line_formula.h"
 
-namespace pbs::formulas {
-
-std::vector<sdk::ParamDecl> PassProbability::Parameters() const {
-  return {
-      sdk::Number("best_distance_m", 5, 0, 30, "m", "pass length with the highest success (BDTA)"),
-      sdk::Number("deviation_m", 8, 0.1, 50, "m",
-                  "spread of the normal curve around the best distance"),
-      sdk::Number("robot_size_m", 0.5, 0, 2, "m",
-                  "an opponent nearer than this to the line blocks the pass (S_robot)"),
-      sdk::Number("influence_factor", 2, 1, 10, "1",
-                  "opponents within robot_size_m times this of the line weaken the pass "
-                  "(dist_start_infl)")};
-}
-
-double PassProbability::Probability(const sdk::ActionQuery& q, const sdk::Params& p,
-                                    std::vector<sdk::Influence>* explain) const {
-  const double tp = sdk::IdealDistanceCurve(sdk::ActionLength(q), p[kBestDistance], p[kDeviation]);
-  return tp * sdk::LineInfluence(q, p[kRobotSize], p[kInfluenceFactor], explain);
-}
-
-}  // namespace pbs::formulas
-
-PBS_REGISTER_PLUGIN(pbs::formulas::PassProbability, "pass_probability")
+PBS_REGISTER_PLUGIN(pbs::formulas::LineFormula<true>, "pass_probability")

@@ -1,7 +1,10 @@
-// The plugin host: finds plugin manifests, loads plugin libraries with Boost.DLL, checks their
-// ABI version, resolves their parameters (code default, manifest, strategy config) and creates
-// plugin objects that keep their library loaded for as long as they live.
-// Not for deciding which plugins a strategy uses: the strategy config names them.
+// The plugin host: finds plugin manifests, loads plugin libraries with Boost.DLL, checks them
+// against the SDK's contract (pbs/sdk/plugin.h: the ELF file, the entry point, the ABI version,
+// the toolchain, the parameter declarations), resolves their parameters (code default,
+// manifest, strategy config) and creates plugin objects that keep their library loaded for as
+// long as they live. Every refusal names the plugin, its file and the reason.
+// Not for deciding which plugins a strategy uses (the strategy config names them), nor for the
+// faults of plugin calls in a tick (plugin_faults.h).
 #pragma once
 
 #include <map>
@@ -9,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "pbs/sdk/backend.h"
 #include "pbs/sdk/plugin.h"
 
 namespace pbs {
@@ -40,8 +44,10 @@ struct PluginInfo {
   bool loaded = false;
   std::string implementation;  ///< the name its library registered
   std::uint32_t abi_major = 0, abi_minor = 0;
+  std::string toolchain;              ///< what built it (ToolchainText)
   std::vector<sdk::ParamDecl> decls;  ///< declared in code
   sdk::Params defaults;               ///< code defaults with the manifest's overrides applied
+  std::string error;                  ///< why the last Load() refused it ("" when it did not)
 };
 
 /// Where manifests are looked for, in order: the build's plugin folder, the install folder
@@ -70,8 +76,11 @@ class PluginHost {
 
   /// Loads the library of `name` (if not yet) and checks it; throws naming the plugin and reason.
   const PluginInfo& Load(const std::string& name);
-  /// Loads every plugin found (what `pbs plugins` shows); throws on the first failure.
+  /// Loads every plugin found; throws on the first failure.
   void LoadAll();
+  /// Loads every plugin found and keeps going past a refusal (what `pbs plugins` shows): returns
+  /// the refusals' messages, in the plugins' order; each refused PluginInfo has its `error`.
+  std::vector<std::string> LoadAllKeepGoing();
 
   const std::vector<std::unique_ptr<PluginInfo>>& plugins() const { return plugins_; }
   const PluginInfo* Find(const std::string& name) const;
@@ -107,5 +116,23 @@ class PluginHost {
 /// of range.
 void ApplyOverrides(const std::string& plugin, const std::vector<ParamOverride>& overrides,
                     sdk::Params& params);
+
+/// "" when a plugin's declarations keep the SDK's rules, else the first broken one: "parameter
+/// 'x': default nan is not a number" (names non-empty and unique; default, min and max numbers,
+/// min <= max, the default inside [min, max]; integers integral; booleans 0 or 1).
+std::string CheckParamDecls(const std::vector<sdk::ParamDecl>& decls);
+
+/// "" when a plugin built by `plugin` may be loaded by a host built by `host` (same compiler and
+/// major version, same standard library and ABI), else why not, naming both.
+std::string CheckToolchain(const sdk::Toolchain& plugin, const sdk::Toolchain& host);
+/// "GCC 12 (12.2.0), libstdc++ with the C++11 ABI, C++ 202002".
+std::string ToolchainText(const sdk::Toolchain& t);
+
+/// A backend session that keeps the backend's library loaded for as long as it lives (the
+/// session's code is in that library, and Backend::Open's unique_ptr alone would not hold it).
+/// Use this, never backend->Open() directly. Throws what Open() throws, naming the plugin.
+std::shared_ptr<sdk::BackendSession> OpenBackendSession(PluginHost& host, const std::string& name,
+                                                        const std::string& options_json,
+                                                        const sdk::Params& params);
 
 }  // namespace pbs
