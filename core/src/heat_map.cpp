@@ -6,9 +6,11 @@
 #include <cstring>
 #include <limits>
 
+#include "map_calls.h"
 #include "pbs/core/config.h"
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
+#include "pbs/core/plugin_faults.h"
 #include "pbs/core/plugin_host.h"
 
 namespace pbs {
@@ -24,7 +26,8 @@ struct HeatMapEngine::Slot {
 
   // Precomputed once per parameter change.
   bool ready = false;
-  int half = 0;  // stamp half-width in cells
+  bool broken = false;  // the precompute failed (a fault): left out until the parameters change
+  int half = 0;         // stamp half-width in cells
   int side = 1;
   int variants = 1;
   float background = 0;
@@ -33,6 +36,7 @@ struct HeatMapEngine::Slot {
 
   // This tick.
   bool used = false;
+  bool team_failed = false;  // this tick's team FillField() failed: the map sits the tick out
   std::vector<sdk::Placement> team_placements;
   std::vector<float> team_field;
 
@@ -90,16 +94,43 @@ bool IsValid(const Slot& s, float value) {
 std::string ParamsText(const sdk::Params& p) {
   std::string text;
   for (std::size_t i = 0; i < p.size(); ++i)
-    text += (i ? ", " : "") + p.decls()[i].name + " = " + FormatNumber(p[i]);
+    text += (i ? ", " : "") + p.decls()[i].name + " = " + FormatNumber(p.values()[i]);
   return text.empty() ? "no parameters" : text;
 }
 
+// A plugin call of the precompute that failed: which call, and how.
+struct PrepareFault {
+  const char* call;
+  std::string what;
+};
+
+template <class F>
+auto Call(const char* call, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (...) {
+    throw PrepareFault{call, DescribeCurrentException()};
+  }
+}
+
 template <class Slot>
-void CheckValue(const Slot& s, float value, const std::string& where) {
+void CheckValue(const Slot& s, float value, const char* call, const std::string& where) {
   if (IsValid(s, value)) return;
-  throw Error("base map '" + s.name + "': " + where + " = " + FormatNumber(value) + " is " +
-              (Finite(value) ? "outside [0, 1], the range of a rule" : "not a finite number") +
-              " (" + ParamsText(s.params) + ")");
+  throw PrepareFault{
+      call, "returned " + FormatNumber(value) + where + ", " +
+                (Finite(value) ? "outside [0, 1], the range of a rule" : "not a finite number") +
+                " (" + ParamsText(s.params) + ")"};
+}
+
+// The shape of a map, asked when it is added or its parameters change: a throw there is the
+// map's refusal, named like a load error.
+template <class F>
+auto Ask(const std::string& name, const char* call, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (...) {
+    throw Error("base map '" + name + "': " + call + "() " + DescribeCurrentException());
+  }
 }
 
 }  // namespace
@@ -122,12 +153,19 @@ int HeatMapEngine::AddMap(std::string name, std::shared_ptr<const sdk::BaseMap> 
   if (IndexOf(name) >= 0) throw Error("base map '" + name + "' added twice");
   auto slot = std::make_unique<Slot>();
   slot->name = std::move(name);
-  slot->scope = map->Scope();
-  slot->kind = map->Kind();
+  slot->scope = Ask(slot->name, "Scope", [&] { return map->Scope(); });
+  slot->kind = Ask(slot->name, "Kind", [&] { return map->Kind(); });
+  if (slot->scope != sdk::MapScope::kTeam && slot->scope != sdk::MapScope::kRobot)
+    throw Error("base map '" + slot->name + "': Scope() returned " +
+                std::to_string(static_cast<int>(slot->scope)) + ", neither kTeam nor kRobot");
+  if (slot->kind != sdk::MapKind::kInfluence && slot->kind != sdk::MapKind::kRule)
+    throw Error("base map '" + slot->name + "': Kind() returned " +
+                std::to_string(static_cast<int>(slot->kind)) + ", neither kInfluence nor kRule");
   slot->params = std::move(params);
   slot->map = std::move(map);
-  slot->is_stamp = slot->map->StampRadius(slot->params) > 0;
-  slot->is_static = !slot->is_stamp && slot->map->IsStatic();
+  const Slot& sl = *slot;
+  slot->is_stamp = Ask(sl.name, "StampRadius", [&] { return sl.map->StampRadius(sl.params); }) > 0;
+  slot->is_static = !slot->is_stamp && Ask(sl.name, "IsStatic", [&] { return sl.map->IsStatic(); });
   const int index = static_cast<int>(slots_.size());
   if (slot->is_static) {
     (slot->rule() ? impl_->static_rules : impl_->static_influences).push_back(index);
@@ -159,10 +197,18 @@ void HeatMapEngine::SetParams(int index, sdk::Params params) {
   if (params.values() == s.params.values()) return;  // what is cached is still right
   s.params = std::move(params);
   s.ready = false;
+  s.broken = false;
   // A stamp map may become a whole-field map or back when its radius changes.
   const bool was_static = s.is_static;
-  s.is_stamp = s.map->StampRadius(s.params) > 0;
-  s.is_static = !s.is_stamp && s.map->IsStatic();
+  bool stamp = false, fixed = false;
+  if (!Contain(faults_, s.name, "StampRadius", [&] { stamp = s.map->StampRadius(s.params) > 0; }) ||
+      !Contain(faults_, s.name, "IsStatic", [&] { fixed = !stamp && s.map->IsStatic(); })) {
+    s.broken = true;  // its shape is unknown with these parameters: left out until they change
+    fixed = was_static;
+    stamp = s.is_stamp;
+  }
+  s.is_stamp = stamp;
+  s.is_static = fixed;
   if (was_static != s.is_static) {
     auto& list = s.rule() ? impl_->static_rules : impl_->static_influences;
     if (s.is_static) {
@@ -199,26 +245,32 @@ MapWeights HeatMapEngine::MakeWeights(const std::vector<WeightEntry>& entries,
 void HeatMapEngine::Prepare(Slot& s) {
   if (s.ready) return;
   ++precompute_count_;
-  s.background = s.map->Background(s.params);
+  s.background = Call("Background", [&] { return s.map->Background(s.params); });
   if (s.is_stamp) {
-    const double radius = s.map->StampRadius(s.params);
+    const double radius = Call("StampRadius", [&] { return s.map->StampRadius(s.params); });
+    if (std::string why = detail::StampRadiusProblem(radius); !why.empty())
+      throw PrepareFault{"StampRadius", std::move(why)};
     s.half = std::min(grid_.StampHalfCells(radius), std::max(grid_.cols, grid_.rows));
     s.side = 2 * s.half + 1;
-    s.variants = std::max(1, s.map->StampVariants(s.params));
+    s.variants = std::max(1, Call("StampVariants", [&] { return s.map->StampVariants(s.params); }));
+    if (s.variants > 3600)
+      throw PrepareFault{"StampVariants",
+                         "returned " + std::to_string(s.variants) + ", more than 3600"};
     const std::size_t area = static_cast<std::size_t>(s.side) * static_cast<std::size_t>(s.side);
     s.stamps.assign(area * static_cast<std::size_t>(s.variants), 0.0f);
-    CheckValue(s, s.background, "Background()");
+    CheckValue(s, s.background, "Background", "");
     const float shift = s.rule() ? 0.0f : s.background;
     for (int v = 0; v < s.variants; ++v) {
       float* out = s.stamps.data() + area * static_cast<std::size_t>(v);
       for (int j = -s.half; j <= s.half; ++j)
         for (int i = -s.half; i <= s.half; ++i) {
           const double dx = i * grid_.cell_m, dy = j * grid_.cell_m;
-          const float value = s.map->StampValue(dx, dy, v, s.params);
+          const float value =
+              Call("StampValue", [&] { return s.map->StampValue(dx, dy, v, s.params); });
           if (!IsValid(s, value))
-            CheckValue(s, value,
-                       "StampValue(" + FormatNumber(dx) + ", " + FormatNumber(dy) + ", " +
-                           std::to_string(v) + ")");
+            CheckValue(s, value, "StampValue",
+                       " at (" + FormatNumber(dx) + ", " + FormatNumber(dy) + ") of variant " +
+                           std::to_string(v));
           *out++ = value - shift;
         }
     }
@@ -227,16 +279,38 @@ void HeatMapEngine::Prepare(Slot& s) {
     sdk::MapContext ctx;
     ctx.field = &field_;
     ctx.grid = &grid_;
-    s.map->FillField(ctx, s.params, sdk::MapView{s.field.data(), &grid_});
+    Call("FillField", [&] {
+      s.map->FillField(ctx, s.params, sdk::MapView{s.field.data(), &grid_});
+    });
     for (int i = 0; i < grid_.size(); ++i) {
       const float value = s.field[static_cast<std::size_t>(i)];
       if (IsValid(s, value)) continue;
       const sdk::Vec2 at = grid_.CellCentre(i);
-      CheckValue(s, value,
-                 "FillField() at (" + FormatNumber(at.x) + ", " + FormatNumber(at.y) + ")");
+      CheckValue(s, value, "FillField",
+                 " at (" + FormatNumber(at.x) + ", " + FormatNumber(at.y) + ")");
     }
   }
   s.ready = true;
+}
+
+bool HeatMapEngine::Ready(Slot& s) {
+  if (s.ready) return true;
+  if (s.broken) return false;
+  try {
+    Prepare(s);
+    return true;
+  } catch (const PrepareFault& f) {
+    s.broken = true;
+    s.stamps.clear();
+    s.field.clear();
+    ReportFault(faults_, s.name, f.call, f.what);
+  } catch (...) {  // what the engine itself could not do with the map's answers (memory)
+    s.broken = true;
+    s.stamps.clear();
+    s.field.clear();
+    ReportFault(faults_, s.name, "precompute", DescribeCurrentException());
+  }
+  return false;
 }
 
 const float* HeatMapEngine::StaticInfluenceSum(const MapWeights& w) {
@@ -254,7 +328,7 @@ const float* HeatMapEngine::StaticInfluenceSum(const MapWeights& w) {
     const float weight = m.key[k];
     if (weight == 0) continue;
     Slot& s = *slots_[static_cast<std::size_t>(m.static_influences[k])];
-    Prepare(s);
+    if (!Ready(s)) continue;
     const float* src = s.field.data();
     float* dst = c.values.data();
     for (int i = 0, n = grid_.size(); i < n; ++i) dst[i] += weight * src[i];
@@ -283,7 +357,7 @@ const float* HeatMapEngine::StaticRuleProduct(const MapWeights& w) {
     const float weight = m.key[k];
     if (weight == 0) continue;
     Slot& s = *slots_[static_cast<std::size_t>(m.static_rules[k])];
-    Prepare(s);
+    if (!Ready(s)) continue;
     for (int i = 0, n = grid_.size(); i < n; ++i)
       c.values[static_cast<std::size_t>(i)] *=
           EffectiveRule(weight, s.field[static_cast<std::size_t>(i)]);
@@ -315,15 +389,18 @@ void HeatMapEngine::AddStamps(const Slot& s, const std::vector<sdk::Placement>& 
 
 // The values of one rule map over the whole grid into `dst`: its background, then its stamps
 // (the value furthest from the background wins where they overlap), or its field.
-void HeatMapEngine::RuleLayer(const Slot& s, const sdk::MapContext& ctx, float* dst) {
+bool HeatMapEngine::RuleLayer(const Slot& s, const sdk::MapContext& ctx, float* dst) {
   const int n = grid_.size();
   if (s.is_static) {
     std::memcpy(dst, s.field.data(), sizeof(float) * static_cast<std::size_t>(n));
-    return;
+    return true;
   }
   if (!s.is_stamp) {
-    s.map->FillField(ctx, s.params, sdk::MapView{dst, &grid_});
-    return;
+    if (detail::FillWholeField(faults_, s.name, *s.map, true, ctx, s.params,
+                               sdk::MapView{dst, &grid_}))
+      return true;
+    std::fill(dst, dst + n, 1.0f);  // a failed rule does not apply
+    return false;
   }
   const std::vector<sdk::Placement>& placements = s.team() ? s.team_placements : impl_->placements;
   std::fill(dst, dst + n, s.background);
@@ -343,6 +420,7 @@ void HeatMapEngine::RuleLayer(const Slot& s, const sdk::MapContext& ctx, float* 
         if (std::abs(src[k] - bg) > std::abs(out[k] - bg)) out[k] = src[k];
     }
   }
+  return true;
 }
 
 // Multiplies `rules` by a stamp rule without a whole-grid layer: the cells outside the stamps'
@@ -428,17 +506,19 @@ void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInp
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     Slot& s = *slots_[i];
     s.used = false;
+    s.team_failed = false;
+    s.team_placements.clear();
     for (const RobotMapInput& r : robots)
       if (r.weights && (*r.weights)[i] > 0) s.used = true;
     if (!s.used) continue;
-    Prepare(s);
+    if (!Ready(s)) continue;
     if (!s.team() || s.is_static) continue;
     if (s.is_stamp) {
-      s.team_placements.clear();
-      s.map->Placements(team_ctx, s.params, s.team_placements);
+      detail::PlaceStamps(faults_, s.name, *s.map, team_ctx, s.params, s.team_placements);
     } else {
       s.team_field.resize(nn);
-      s.map->FillField(team_ctx, s.params, sdk::MapView{s.team_field.data(), &grid_});
+      s.team_failed = !detail::FillWholeField(faults_, s.name, *s.map, s.rule(), team_ctx, s.params,
+                                              sdk::MapView{s.team_field.data(), &grid_});
     }
   }
 
@@ -470,7 +550,8 @@ void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInp
     for (std::size_t i = 0; i < slots_.size(); ++i) {
       const Slot& s = *slots_[i];
       const float weight = w[i];
-      if (weight == 0 || s.rule() || !s.team() || s.is_static) continue;
+      if (weight == 0 || s.rule() || !s.team() || s.is_static || s.broken || s.team_failed)
+        continue;
       if (s.is_stamp) {
         if (s.team_placements.empty()) continue;
         AddStamps(s, s.team_placements, weight, sum);
@@ -495,16 +576,17 @@ void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInp
       for (std::size_t i = 0; i < slots_.size(); ++i) {
         const Slot& s = *slots_[i];
         const float weight = w[i];
-        if (weight == 0 || s.rule() || s.team()) continue;
+        if (weight == 0 || s.rule() || s.team() || s.broken) continue;
         if (s.is_stamp) {
-          m.placements.clear();
-          s.map->Placements(ctx, s.params, m.placements);
+          detail::PlaceStamps(faults_, s.name, *s.map, ctx, s.params, m.placements);
           if (m.placements.empty()) continue;
           AddStamps(s, m.placements, weight, out);
           offset += weight * s.background;
         } else {
           m.fill.resize(nn);
-          s.map->FillField(ctx, s.params, sdk::MapView{m.fill.data(), &grid_});
+          if (!detail::FillWholeField(faults_, s.name, *s.map, false, ctx, s.params,
+                                      sdk::MapView{m.fill.data(), &grid_}))
+            continue;
           for (std::size_t c = 0; c < nn; ++c) out[c] += weight * m.fill[c];
         }
       }
@@ -515,13 +597,12 @@ void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInp
       for (std::size_t i = 0; i < slots_.size(); ++i) {
         const Slot& s = *slots_[i];
         const float weight = w[i];
-        if (weight == 0 || !s.rule() || s.is_static) continue;
+        if (weight == 0 || !s.rule() || s.is_static || s.broken || s.team_failed) continue;
         if (s.is_stamp) {
           if (s.team()) {
             if (s.team_placements.empty()) continue;
           } else {
-            m.placements.clear();
-            s.map->Placements(ctx, s.params, m.placements);
+            detail::PlaceStamps(faults_, s.name, *s.map, ctx, s.params, m.placements);
             if (m.placements.empty()) continue;
           }
         }
@@ -541,8 +622,8 @@ void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInp
         m.layer.resize(nn);
         if (s.team())
           std::memcpy(m.layer.data(), s.team_field.data(), sizeof(float) * nn);
-        else
-          RuleLayer(s, ctx, m.layer.data());
+        else if (!RuleLayer(s, ctx, m.layer.data()))
+          continue;
         for (std::size_t c = 0; c < nn; ++c) rule_buf[c] *= EffectiveRule(weight, m.layer[c]);
       }
       if (copied) rules = m.robot_rules[k].data();
@@ -601,7 +682,7 @@ void HeatMapEngine::Contribution(const sdk::World& world, const RobotMapInput& r
   const float weight = robot.weights ? (*robot.weights)[static_cast<std::size_t>(index)] : 0.0f;
   out.assign(nn, s.rule() ? 1.0f : 0.0f);
   if (weight == 0) return;
-  Prepare(s);
+  if (!Ready(s)) return;
   sdk::MapContext ctx;
   ctx.world = &world;
   ctx.field = &field_;
@@ -613,21 +694,23 @@ void HeatMapEngine::Contribution(const sdk::World& world, const RobotMapInput& r
   }
   std::vector<sdk::Placement>& placements = s.team() ? s.team_placements : impl_->placements;
   if (s.is_stamp) {
-    placements.clear();
-    s.map->Placements(ctx, s.params, placements);
+    detail::PlaceStamps(faults_, s.name, *s.map, ctx, s.params, placements);
     if (placements.empty()) return;
   }
   if (s.rule()) {
-    RuleLayer(s, ctx, out.data());
+    if (!RuleLayer(s, ctx, out.data())) return;
     for (float& v : out) v = EffectiveRule(weight, v);
   } else if (s.is_stamp) {
     std::fill(out.begin(), out.end(), weight * s.background);
     AddStamps(s, placements, weight, out.data());
   } else {
-    if (s.is_static)
+    if (s.is_static) {
       out = s.field;
-    else
-      s.map->FillField(ctx, s.params, sdk::MapView{out.data(), &grid_});
+    } else if (!detail::FillWholeField(faults_, s.name, *s.map, false, ctx, s.params,
+                                       sdk::MapView{out.data(), &grid_})) {
+      std::fill(out.begin(), out.end(), 0.0f);
+      return;
+    }
     for (float& v : out) v *= weight;
   }
 }

@@ -5,6 +5,7 @@
 
 #include "pbs/core/config.h"
 #include "pbs/core/error.h"
+#include "pbs/core/plugin_faults.h"
 #include "pbs/core/plugin_host.h"
 
 namespace pbs {
@@ -147,7 +148,13 @@ PlayGenerator::PlayGenerator(PlayFormulas formulas) : formulas_(std::move(formul
   if (!pass_ || !goal_)
     throw Error(std::string("play generator: no ") + (pass_ ? "goal" : "pass") +
                 " formula was given");
-  pass_symmetric_ = pass_ && pass_->IsSymmetric();
+  // Asked once, here: a throw is the formula's refusal to be used, named like a load error.
+  try {
+    pass_symmetric_ = pass_->IsSymmetric();
+  } catch (...) {
+    throw Error("formula '" + formulas_.pass.name + "': IsSymmetric() " +
+                DescribeCurrentException());
+  }
 }
 
 sdk::ActionQuery PlayGenerator::Query(int from, int to) const {
@@ -160,9 +167,18 @@ sdk::ActionQuery PlayGenerator::Query(int from, int to) const {
   return q;
 }
 
+double PlayGenerator::Score(const FormulaInUse& use, const sdk::ActionQuery& query,
+                            std::vector<sdk::Influence>* explain) const {
+  double p = 0;
+  if (!Contain(faults_, use.name, "Probability",
+               [&] { p = use.formula->Probability(query, use.params, explain); }))
+    return 0;
+  if (p >= 0 && p <= 1) return p;
+  ReportFault(faults_, use.name, "Probability", OutOfRange(p, 0, 1));
+  return 0;
+}
+
 void PlayGenerator::SetEdge(int from, int to, double p) {
-  if (!(p > 0)) p = 0;  // also NaN: a formula that cannot tell scores the action impossible
-  if (p > 1) p = 1;
   const std::size_t i = static_cast<std::size_t>(from * (summary_.team_size + 1) + to);
   summary_.edge_probability[i] = p;
   summary_.edge_weight[i] = EdgeWeight(p);
@@ -181,15 +197,13 @@ const sdk::PlaySummary& PlayGenerator::Generate(const sdk::World& world, const s
   summary_.team_size = n;
   summary_.edge_probability.assign(n1 * n1, 0.0);
   summary_.edge_weight.assign(n1 * n1, kMaxEdgeWeight);
-  const sdk::Params& pass_params = formulas_.pass.params;
-  const sdk::Params& goal_params = formulas_.goal.params;
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
-      const double p = pass_->Probability(Query(i, j), pass_params, nullptr);
+      const double p = Score(formulas_.pass, Query(i, j), nullptr);
       SetEdge(i, j, p);
-      SetEdge(j, i, pass_symmetric_ ? p : pass_->Probability(Query(j, i), pass_params, nullptr));
+      SetEdge(j, i, pass_symmetric_ ? p : Score(formulas_.pass, Query(j, i), nullptr));
     }
-    SetEdge(i, n, goal_->Probability(Query(i, n), goal_params, nullptr));
+    SetEdge(i, n, Score(formulas_.goal, Query(i, n), nullptr));
   }
 
   summary_.holder =
@@ -233,9 +247,7 @@ void PlayGenerator::ToSummaryPath(const std::vector<int>& nodes, std::vector<int
 
 double PlayGenerator::Explain(int from, int to, std::vector<sdk::Influence>* explain) const {
   const bool shot = to == sdk::kGoalNode;
-  const sdk::Formula* f = shot ? goal_ : pass_;
-  return f->Probability(Query(from, to), shot ? formulas_.goal.params : formulas_.pass.params,
-                        explain);
+  return Score(shot ? formulas_.goal : formulas_.pass, Query(from, to), explain);
 }
 
 }  // namespace pbs

@@ -49,6 +49,13 @@ struct Strategy::Impl {
   bool restart_unplayed = false;
   int restart_first_owner = -1;
 
+  // Each robot's last command from a skill that did not fault, and when (the fault fallback).
+  struct GoodCommand {
+    sdk::SkillCommand command;
+    double time_s = 0;
+  };
+  std::map<int, GoodCommand> last_good;  // by robot id
+
   Hungarian hungarian;
   std::vector<double> cost;
   std::vector<const TreeLeaf*> states;
@@ -67,11 +74,13 @@ struct Strategy::Impl {
 Strategy::Strategy(const StrategyConfig& config, PluginHost& host)
     : config_(config), host_(host), impl_(std::make_unique<Impl>()) {
   play_ = std::make_unique<PlayGenerator>(CreatePlayFormulas(host, config));
+  play_->SetFaults(&faults_);
   maps_ = std::make_unique<HeatMapEngine>(config.field, config.cell_m, config.target_tolerance);
+  maps_->SetFaults(&faults_);
   LoadBaseMaps(host, config, *maps_);
   std::vector<std::string> map_names;
   for (int i = 0; i < maps_->map_count(); ++i) map_names.push_back(maps_->name(i));
-  TreeOptions options{&host, map_names, &config.plugin_params};
+  TreeOptions options{&host, map_names, &config.plugin_params, &faults_};
   const std::string trees_dir = ShareDir() + "/trees/";
   game_tree_ = std::make_unique<TreeSource>(
       config.game_tree.empty() ? trees_dir + "game.json" : config.game_tree, TreeKind::kGame,
@@ -107,6 +116,7 @@ void Strategy::Reset() {
   im.slow_robot_id = -1;
   im.restart_unplayed = false;
   im.restart_first_owner = -1;
+  im.last_good.clear();
 }
 
 void Strategy::RestoreTickMaps() {
@@ -201,6 +211,7 @@ std::string Strategy::ReloadTreesIfChanged() {
 
 const Decision& Strategy::Tick(const TickInput& input) {
   const auto t0 = Clock::now();
+  faults_.BeginTick(input.time_s);
   for (const auto& r : input.refbox) game_.Apply(r.command, r.team, input.time_s);
   const FusedWorld& fused = fusion_.Update(input.reports, input.time_s);
   const auto t1 = Clock::now();
@@ -215,6 +226,7 @@ const Decision& Strategy::Tick(const TickInput& input) {
 
 const Decision& Strategy::Decide(const sdk::World& world, bool apply_world_refbox) {
   const auto t0 = Clock::now();
+  faults_.BeginTick(world.time_s);
   if (apply_world_refbox) {
     // A situation states the RefBox's last command: replay it onto the machine (a set piece
     // then START plays; the set piece alone waits).
@@ -636,8 +648,29 @@ void Strategy::DecideFused(const sdk::World& world_in, const sdk::BallHistory& h
     r.command = sdk::SkillCommand{};
     r.command.skill_id = id;
     const Impl::SkillInUse& use = im.skills[static_cast<std::size_t>(id)];
-    use.plugin->Arguments(sc, use.params, r.command);
+    const char* plugin = kSkillPlugins[static_cast<std::size_t>(id)];
+    bool ok = Contain(&faults_, plugin, "Arguments",
+                      [&] { use.plugin->Arguments(sc, use.params, r.command); });
+    for (std::size_t k = 0; ok && k < r.command.args.size(); ++k)
+      if (!std::isfinite(r.command.args[k])) {
+        faults_.Report(plugin, "Arguments",
+                       "returned argument " + std::to_string(k + 1) + " = " +
+                           FormatNumber(r.command.args[k]) + ", not a finite number");
+        ok = false;
+      }
+    if (!ok) {
+      // The robot keeps its last good command for a moment, then stops.
+      r.skill_fault = true;
+      const auto last = im.last_good.find(r.id);
+      r.command = last != im.last_good.end() &&
+                          world.time_s - last->second.time_s <= tick_.skill_fault_hold_s
+                      ? last->second.command
+                      : sdk::SkillCommand{};
+      r.skill = names[static_cast<std::size_t>(r.command.skill_id)];
+      continue;
+    }
     r.command.skill_id = id;
+    im.last_good[r.id] = {r.command, world.time_s};
     r.skill = names[static_cast<std::size_t>(id)];
     if (id == sdk::kSkillKick) {
       const bool shot = r.command.args[2] != 0;
@@ -649,6 +682,7 @@ void Strategy::DecideFused(const sdk::World& world_in, const sdk::BallHistory& h
       fusion_.NoteKickCommand(r.id, {r.command.args[0], r.command.args[1]}, shot, receiver);
     }
   }
+  d.faults = faults_.tick();
 }
 
 std::vector<RobotCommand> Strategy::Commands() const {
@@ -683,11 +717,13 @@ Json DecisionToJson(const Decision& d, Strategy& strategy, bool explain) {
             {"zone", r.zone.empty() ? Json(nullptr) : Json(r.zone)}};
     if (r.slow_approach) rj["slow_approach"] = true;
     if (r.ball_outlier) rj["ball_outlier"] = true;
+    if (r.skill_fault) rj["skill_fault"] = true;
     robots.push_back(rj);
     if (r.cover_opponent >= 0) cover.push_back({{"robot", r.id}, {"opponent", r.cover_opponent}});
   }
   j["robots"] = robots;
   j["cover"] = cover;
+  if (!d.faults.empty()) j["faults"] = FaultsToJson(d.faults);
   j["world"] = SituationToJson(d.world);
   j["timing_us"] = {{"fusion", d.timing.fusion},         {"play", d.timing.play},
                     {"trees", d.timing.trees},           {"maps", d.timing.maps},

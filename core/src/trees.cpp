@@ -8,6 +8,7 @@
 
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
+#include "pbs/core/plugin_faults.h"
 
 namespace pbs {
 namespace {
@@ -398,6 +399,7 @@ std::shared_ptr<const Tree> Tree::Parse(const std::string& text, const std::stri
   tree->kind_ = kind;
   tree->file_ = file;
   tree->base_maps_ = options.base_maps;
+  tree->faults_ = options.faults;
   TreeBuilder(*tree, options).Build(doc);
   tree->serial_ = next_serial.fetch_add(1);
   return tree;
@@ -440,7 +442,15 @@ const TreeLeaf& Tree::Evaluate(const sdk::ConditionContext& ctx, TreeMemory& mem
       sdk::NodeMemory& m = memory.tests[t];
       if (memory.visited_at[t] + 1 != now) m = sdk::NodeMemory{};
       memory.visited_at[t] = now;
-      if (tests_[t].plugin->Evaluate(ctx, tests_[t].params, m)) {
+      const TreeTest& test = tests_[t];
+      const sdk::NodeMemory before = m;
+      bool holds = false;
+      if (!Contain(faults_, test.condition, "Evaluate",
+                   [&] { holds = test.plugin->Evaluate(ctx, test.params, m); })) {
+        m = before;
+        continue;
+      }
+      if (holds) {
         branch = i;
         break;
       }

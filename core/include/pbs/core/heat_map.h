@@ -37,6 +37,7 @@
 namespace pbs {
 
 class PluginHost;
+class PluginFaults;
 struct StrategyConfig;
 
 /// The weights of one player state over an engine's maps (index = the engine's map index).
@@ -87,7 +88,14 @@ class HeatMapEngine {
   const sdk::Field& field() const { return field_; }
   float target_tolerance() const { return tolerance_; }
 
-  /// Adds a base map under `name` with resolved `params`; returns its index.
+  /// Where base-map faults go (the strategy's): a map whose call throws or returns values the
+  /// engine cannot use (plugin_faults.h) contributes nothing to that call's map: a failed
+  /// precompute leaves the map out until its parameters change, a failed Placements() or
+  /// FillField() for that tick and robot. Without a sink a fault throws PluginError.
+  void SetFaults(PluginFaults* faults) { faults_ = faults; }
+
+  /// Adds a base map under `name` with resolved `params`; returns its index. Throws pbs::Error
+  /// naming the map when its Scope(), Kind(), StampRadius() or IsStatic() throws.
   int AddMap(std::string name, std::shared_ptr<const sdk::BaseMap> map, sdk::Params params);
   int map_count() const { return static_cast<int>(slots_.size()); }
   /// Index of the map called `name`, or -1.
@@ -124,11 +132,13 @@ class HeatMapEngine {
   struct Slot;
   struct Group;
   void Prepare(Slot& slot);
+  /// Prepare(), contained: false (the map is left out until its parameters change) on a fault.
+  bool Ready(Slot& slot);
   const float* StaticInfluenceSum(const MapWeights& w);
   const float* StaticRuleProduct(const MapWeights& w);
   void AddStamps(const Slot& slot, const std::vector<sdk::Placement>& placements, float weight,
                  float* dst) const;
-  void RuleLayer(const Slot& slot, const sdk::MapContext& ctx, float* dst);
+  bool RuleLayer(const Slot& slot, const sdk::MapContext& ctx, float* dst);
   void ApplyStampRule(const Slot& slot, const std::vector<sdk::Placement>& placements, float weight,
                       float* rules);
 
@@ -137,6 +147,7 @@ class HeatMapEngine {
   float tolerance_;
   std::vector<std::unique_ptr<Slot>> slots_;
   int precompute_count_ = 0;
+  PluginFaults* faults_ = nullptr;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

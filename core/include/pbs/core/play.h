@@ -28,6 +28,7 @@
 namespace pbs {
 
 class PluginHost;
+class PluginFaults;
 struct StrategyConfig;
 
 /// One formula plugin in use: the name it was configured by, the object and its parameters.
@@ -76,9 +77,16 @@ class PlaySearch {
 };
 
 /// Builds the graph and finds the play every tick. Holds the formulae and all scratch buffers.
+///
+/// Every formula call is contained (plugin_faults.h): one that throws, or returns a
+/// probability outside [0, 1] (NaN and infinities included), is a fault of that formula and its
+/// edge scores 0 (weight kMaxEdgeWeight), so the search goes around it.
 class PlayGenerator {
  public:
   explicit PlayGenerator(PlayFormulas formulas);
+
+  /// Where formula faults go (the strategy's). Without one a fault throws PluginError.
+  void SetFaults(PluginFaults* faults) { faults_ = faults; }
 
   /// The play for `world`: the holder is our robot named by world.ball (owner kOurs); without
   /// one the summary has no path (has_play() is false) but the edges are still filled. Every
@@ -95,11 +103,15 @@ class PlayGenerator {
 
  private:
   sdk::ActionQuery Query(int from, int to) const;
+  /// The formula's probability of the action, or 0 for a fault (reported).
+  double Score(const FormulaInUse& use, const sdk::ActionQuery& query,
+               std::vector<sdk::Influence>* explain) const;
   void SetEdge(int from, int to, double probability);
   double PathProbability(const std::vector<int>& nodes) const;
   void ToSummaryPath(const std::vector<int>& nodes, std::vector<int>& out) const;
 
   PlayFormulas formulas_;
+  PluginFaults* faults_ = nullptr;
   const sdk::Formula* pass_ = nullptr;
   const sdk::Formula* goal_ = nullptr;
   bool pass_symmetric_ = false;

@@ -17,6 +17,8 @@
 //  7. RefBox situations: Stop for everyone when stopped; at a set piece nobody Attacks, kicks or
 //     receives before START, robots keep their distance at the opponent's restart and the
 //     taker waits behind the ball at ours, whose first Attack after START is slow.
+// Every call into a plugin is contained (plugin_faults.h): a fault is named, counted, listed in
+// the decision record and falls back (docs/plugins.md, "Faults"); the tick always completes.
 // Not for I/O: reports come in and commands go out as plain messages (robot link, simulator).
 #pragma once
 
@@ -31,6 +33,7 @@
 #include "pbs/core/game_state.h"
 #include "pbs/core/json.h"
 #include "pbs/core/messages.h"
+#include "pbs/core/plugin_faults.h"
 #include "pbs/sdk/base_map.h"
 #include "pbs/sdk/play.h"
 #include "pbs/sdk/world.h"
@@ -69,6 +72,8 @@ struct RobotDecision {
   int cover_opponent = -1;    ///< index into world.opponents when covering
   bool ball_outlier = false;  ///< its ball detection disagreed with the fusion
   bool slow_approach = false;
+  /// Its skill's Arguments() failed this tick: `command` is its previous tick's (or Stop).
+  bool skill_fault = false;
 };
 
 /// Microseconds per stage of the last tick.
@@ -87,6 +92,7 @@ struct Decision {
   std::vector<std::string> game_skills;
   std::vector<RobotDecision> robots;  ///< in world.team order
   std::vector<int> ball_outliers;     ///< robot ids
+  std::vector<PluginFault> faults;    ///< the plugin faults of this tick (usually none)
   StageTimes timing;
 };
 
@@ -105,6 +111,9 @@ struct TickParams {
   double cover_aggressiveness = 0.75;  ///< Cover's A argument
   double taker_distance_m = 0.5;       ///< our set piece: the taker waits this far behind the ball
   double park_margin_m = 0.5;          ///< PARK: this far outside the side line
+  /// A robot whose skill's Arguments() faults keeps its last good command for this long, then
+  /// is sent Stop (a fault that persists must not leave a robot running on an old command).
+  double skill_fault_hold_s = 0.5;
 };
 
 class Strategy {
@@ -159,6 +168,8 @@ class Strategy {
   TreeSource& player_tree() { return *player_tree_; }
   const GameStateMachine& game_state() const { return game_; }
   Fusion& fusion() { return fusion_; }
+  /// The plugin faults: this tick's and the counts since the start (Reset() keeps them).
+  const PluginFaults& faults() const { return faults_; }
 
  private:
   struct Impl;
@@ -168,6 +179,7 @@ class Strategy {
 
   StrategyConfig config_;
   PluginHost& host_;
+  PluginFaults faults_;  // before the parts that report into it
   std::unique_ptr<PlayGenerator> play_;
   std::unique_ptr<HeatMapEngine> maps_;
   std::unique_ptr<TreeSource> game_tree_, player_tree_;

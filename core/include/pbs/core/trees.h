@@ -32,6 +32,8 @@
 
 namespace pbs {
 
+class PluginFaults;
+
 /// A game tree's leaves are skill lists for the team; a player tree's are player states.
 enum class TreeKind : std::uint8_t { kGame, kPlayer };
 
@@ -53,6 +55,9 @@ struct TreeOptions {
   /// Parameter overrides of the strategy config by plugin name, applied before a node's own
   /// "params" (null: none).
   const std::map<std::string, std::vector<ParamOverride>>* plugin_params = nullptr;
+  /// Where condition faults go when the trees are evaluated (the strategy's; must outlive the
+  /// trees). Null: a fault throws PluginError.
+  PluginFaults* faults = nullptr;
 };
 
 /// One leaf: the end of exactly one path, so its path is stored with it.
@@ -123,6 +128,9 @@ class Tree {
   /// out for another tree (before a reload) is adapted first: a test keeps its memory when the
   /// new tree has a test at the same JSON pointer naming the same condition, otherwise starts
   /// fresh. A test not visited on the previous evaluation also starts fresh.
+  /// A condition that throws is a fault (TreeOptions::faults) and does not hold: a test node
+  /// takes its '!' branch, a cases node tries its next case (then "otherwise"); the test's
+  /// memory stays as it was before the call.
   const TreeLeaf& Evaluate(const sdk::ConditionContext& ctx, TreeMemory& memory) const;
 
   TreeKind kind() const { return kind_; }
@@ -147,6 +155,7 @@ class Tree {
   std::vector<TreeTest> tests_;
   std::vector<TreeLeaf> leaves_;
   std::vector<std::string> base_maps_;
+  PluginFaults* faults_ = nullptr;
   std::uint64_t serial_ = 0;
 };
 
