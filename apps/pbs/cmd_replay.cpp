@@ -9,12 +9,14 @@
 #include "commands.h"
 #include "pbs/core/cli.h"
 #include "pbs/core/config.h"
+#include "pbs/core/decision_diff.h"
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/recorder.h"
 #include "pbs/core/replay.h"
 #include "pbs/core/station.h"
+#include "pbs/core/station_rerun.h"
 #include "pbs/core/strategy.h"
 
 namespace pbs::app {

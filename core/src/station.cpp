@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -227,6 +226,10 @@ StationStatus Station::TakeStatus() {
   }
   s.game_leaf = strategy_.last().game_leaf;
   s.tree_reload_error = tree_reload_error_;
+  const PluginFaults& faults = strategy_.faults();
+  s.plugin_faults = faults.total();
+  s.plugin_faults_by_plugin = faults.by_plugin();
+  if (faults.total() > 0) s.last_plugin_fault = FormatFault(faults.last());
   period_ticks_ = 0;
   tick_sum_us_ = tick_max_us_ = loop_sum_us_ = loop_max_us_ = 0;
   return s;
@@ -269,6 +272,12 @@ Json StatusToJson(const StationStatus& s) {
            {"records", s.log_records}}},
          {"robots", robots}};
   if (!s.tree_reload_error.empty()) j["tree_reload_error"] = s.tree_reload_error;
+  Json by_plugin = Json::object();
+  for (const auto& [name, n] : s.plugin_faults_by_plugin) by_plugin[name] = n;
+  j["plugin_faults"] = {
+      {"total", s.plugin_faults},
+      {"by_plugin", by_plugin},
+      {"last", s.last_plugin_fault.empty() ? Json(nullptr) : Json(s.last_plugin_fault)}};
   return j;
 }
 
@@ -290,188 +299,14 @@ std::string FormatStatus(const StationStatus& s) {
     o << "\n";
   }
   if (!s.tree_reload_error.empty()) o << "  tree reload refused: " << s.tree_reload_error << "\n";
+  if (s.plugin_faults > 0) {
+    o << "  plugin faults " << s.plugin_faults << " (";
+    const char* sep = "";
+    for (const auto& [name, n] : s.plugin_faults_by_plugin)
+      o << sep << name << " " << n, sep = ", ";
+    o << "), the tick goes on; last: " << s.last_plugin_fault << "\n";
+  }
   return o.str();
-}
-
-// ---------------------------------------------------------------------------------------------
-// Diffs.
-
-namespace {
-
-const nlohmann::json& Member(const nlohmann::json& j, const char* key) {
-  static const nlohmann::json kNull;
-  if (!j.is_object()) return kNull;
-  auto it = j.find(key);
-  return it == j.end() ? kNull : *it;
-}
-
-std::map<int, nlohmann::json> RobotsById(const nlohmann::json& decision) {
-  std::map<int, nlohmann::json> out;
-  const nlohmann::json& robots = Member(decision, "robots");
-  if (!robots.is_array()) return out;
-  for (const auto& r : robots)
-    if (r.is_object() && r.contains("id") && r["id"].is_number_integer())
-      out[r["id"].get<int>()] = r;
-  return out;
-}
-
-std::string LeafOf(const nlohmann::json& decision) {
-  const nlohmann::json& leaf = Member(Member(decision, "game_tree"), "leaf");
-  return leaf.is_string() ? leaf.get<std::string>() : leaf.dump();
-}
-
-}  // namespace
-
-DecisionDiff DiffDecisions(const std::string& recorded_text, const std::string& fresh_text) {
-  DecisionDiff diff;
-  auto recorded = nlohmann::json::parse(recorded_text, nullptr, false);
-  auto fresh = nlohmann::json::parse(fresh_text, nullptr, false);
-  if (recorded.is_discarded() || fresh.is_discarded()) {
-    if (recorded_text != fresh_text) diff.other_keys.push_back("(not JSON)");
-    return diff;
-  }
-  diff.game_leaf_recorded = LeafOf(recorded);
-  diff.game_leaf_fresh = LeafOf(fresh);
-  diff.game_leaf_changed = diff.game_leaf_recorded != diff.game_leaf_fresh;
-  diff.play_changed = Member(recorded, "play") != Member(fresh, "play");
-  const auto a = RobotsById(recorded), b = RobotsById(fresh);
-  std::vector<int> ids;
-  for (const auto& [id, _] : a) ids.push_back(id);
-  for (const auto& [id, _] : b)
-    if (!a.count(id)) ids.push_back(id);
-  std::sort(ids.begin(), ids.end());
-  for (const int id : ids) {
-    DecisionDiff::Robot r;
-    r.id = id;
-    auto ia = a.find(id), ib = b.find(id);
-    r.recorded = ia == a.end() ? nlohmann::json() : ia->second;
-    r.fresh = ib == b.end() ? nlohmann::json() : ib->second;
-    if (r.recorded == r.fresh) continue;
-    for (const char* key : {"skill", "args", "target", "player_state"})
-      if (Member(r.recorded, key) != Member(r.fresh, key)) r.changed.push_back(key);
-    if (r.changed.empty()) r.changed.push_back("other");
-    diff.robots.push_back(std::move(r));
-  }
-  std::vector<std::string> keys;
-  for (const auto& [k, _] : recorded.items()) keys.push_back(k);
-  for (const auto& [k, _] : fresh.items())
-    if (!recorded.contains(k)) keys.push_back(k);
-  for (const std::string& k : keys) {
-    if (k == "timing_us" || k == "robots" || k == "play" || k == "game_tree") continue;
-    if (Member(recorded, k.c_str()) != Member(fresh, k.c_str())) diff.other_keys.push_back(k);
-  }
-  // The game tree's path and skills count with its leaf.
-  if (!diff.game_leaf_changed && Member(recorded, "game_tree") != Member(fresh, "game_tree"))
-    diff.other_keys.push_back("game_tree");
-  return diff;
-}
-
-Json DiffToJson(const DecisionDiff& diff) {
-  Json robots = Json::array();
-  for (const auto& r : diff.robots) {
-    Json rj{{"id", r.id}, {"changed", r.changed}};
-    for (const char* key : {"skill", "args", "target"}) {
-      if (std::find(r.changed.begin(), r.changed.end(), key) == r.changed.end()) continue;
-      rj[key] = {{"recorded", Json::parse(Member(r.recorded, key).dump())},
-                 {"now", Json::parse(Member(r.fresh, key).dump())}};
-    }
-    robots.push_back(std::move(rj));
-  }
-  Json j{{"game_leaf_changed", diff.game_leaf_changed}};
-  if (diff.game_leaf_changed)
-    j["game_leaf"] = {{"recorded", diff.game_leaf_recorded}, {"now", diff.game_leaf_fresh}};
-  j["play_changed"] = diff.play_changed;
-  j["robots"] = robots;
-  j["other"] = diff.other_keys;
-  return j;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Re-run.
-
-struct StationRerun::Impl {
-  Strategy& strategy;
-  link::NetworkConfig config;
-  link::MemoryNetwork network;
-  link::ManualClock clock;
-  std::unique_ptr<link::RobotLink> link;
-  std::map<int, std::unique_ptr<link::DatagramSocket>> senders;  // by robot id
-  refbox::Parser parser;
-  std::deque<refbox::RefboxEvent> pending;
-  std::vector<RobotReport> reports;
-
-  Impl(Strategy& s, link::NetworkConfig c)
-      : strategy(s), config(std::move(c)), parser(TeamAddressFor(config.base_station)) {
-    link = std::make_unique<link::RobotLink>(config, network, clock.clock());
-    // Each robot's reports come from where the config says it sends them, so the link's sender
-    // check passes as it did for the robot at the match.
-    for (const link::RobotAddress& a : config.robots)
-      senders[a.id] = network.Open({a.address, a.report_source_port});
-  }
-};
-
-StationRerun::StationRerun(const LogHeader& header, Strategy& strategy) {
-  if (header.network_config_text.empty())
-    throw Error("the log's header has no network config (not written by pbs station?)");
-  const std::string name =
-      header.network_config_path.empty() ? "(log header)" : header.network_config_path;
-  link::NetworkConfig config =
-      link::ParseNetworkConfig(ParseJson(header.network_config_text, name), name);
-  impl_ = std::make_unique<Impl>(strategy, std::move(config));
-  strategy.Reset();
-}
-
-StationRerun::~StationRerun() = default;
-
-const link::RobotLink& StationRerun::link() const {
-  return *impl_->link;
-}
-
-const std::vector<RobotReport>& StationRerun::reports() const {
-  return impl_->reports;
-}
-
-std::string StationRerun::Tick(const RecordedTick& input) {
-  Impl& im = *impl_;
-  for (const LogRecord& r : input.refbox) {
-    if (r.direction != LogDirection::kIn) continue;
-    if (auto e = im.parser.Parse(r.payload)) im.pending.push_back(std::move(*e));
-  }
-  const auto recorded = nlohmann::json::parse(input.recorded_decision, nullptr, false);
-  const nlohmann::json& time = Member(recorded, "time");
-  const double tick_s = time.is_number() ? time.get<double>() : input.time_s;
-  // The station polled once per tick, so every report of the tick carries that poll's time.
-  double poll_s = tick_s;
-  bool any = false;
-  for (const LogRecord& r : input.packets) {
-    if (r.direction != LogDirection::kIn || r.channel != LogChannel::kGame) continue;
-    auto it = im.senders.find(r.robot_id);
-    if (it == im.senders.end()) continue;
-    if (!any) poll_s = r.time_s;
-    any = true;
-    it->second->SendTo(
-        std::span(reinterpret_cast<const std::uint8_t*>(r.payload.data()), r.payload.size()),
-        im.link->report_endpoint(r.robot_id));
-  }
-  im.clock.Set(poll_s);
-  im.reports.clear();
-  im.link->Poll(im.reports);
-  TickInput in;
-  in.time_s = tick_s;
-  in.reports = im.reports;
-  const nlohmann::json& n_json = Member(recorded, kRefboxEventsKey);
-  const std::size_t n = n_json.is_number_unsigned() ? n_json.get<std::size_t>() : im.pending.size();
-  std::vector<refbox::RefboxEvent> events;
-  for (std::size_t i = 0; i < n && !im.pending.empty(); ++i) {
-    events.push_back(std::move(im.pending.front()));
-    im.pending.pop_front();
-  }
-  in.refbox = ToRefboxInputs(events);
-  const Decision& d = im.strategy.Tick(in);
-  Json j = DecisionToJson(d, im.strategy);
-  // Only where the recorded record has the count (a station's): a match's records have none.
-  if (n_json.is_number_unsigned()) j[kRefboxEventsKey] = events.size();
-  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
 }  // namespace pbs

@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "pbs/core/decision_diff.h"
 #include "pbs/core/error.h"
 #include "pbs/core/station.h"
 #include "pbs/gui/replay.h"

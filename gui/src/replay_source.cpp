@@ -10,6 +10,7 @@
 #include "pbs/core/link/network_config.h"
 #include "pbs/core/refbox/protocol.h"
 #include "pbs/core/station.h"
+#include "pbs/core/station_rerun.h"
 #include "pbs/core/strategy.h"
 #include "pbs/core/tree_edit.h"
 #include "pbs/core/trees.h"
@@ -91,7 +92,7 @@ ReplaySource::ReplaySource(const ReplaySourceOptions& o) : path_(o.log_path) {
     // A match log from before match logs named their network config: the embedded match's link
     // is the only one such a log can come from (a station always wrote its config). Its codec is
     // not recorded; the default one is the likely one.
-    header_.network_config_text = sim::MatchNetworkJson("native").dump(2);
+    header_.network_config_text = link::MatchNetworkJson("native").dump(2);
     AddNote(note_,
             "the log names no network config: its packets are decoded as the embedded match's "
             "(native codec)");

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "link_test_util.h"
+#include "pbs/core/decision_diff.h"
 #include "pbs/core/error.h"
 #include "pbs/core/link/robot_side.h"
 #include "pbs/core/link/transport.h"
@@ -27,6 +28,8 @@
 #include "pbs/core/refbox/protocol.h"
 #include "pbs/core/refbox/server.h"
 #include "pbs/core/station.h"
+#include "pbs/core/station_rerun.h"
+#include "station_test_util.h"
 #include "test_util.h"
 
 namespace pbs {
@@ -42,18 +45,11 @@ std::string Source(const std::string& rel) {
   return std::string(PBS_SOURCE_DIR) + "/" + rel;
 }
 
-int RunPbs(const std::string& args, std::string* out, std::string* err) {
-  const std::string o = Fresh("out.txt"), e = Fresh("err.txt");
-  const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs " + args + " >" + o + " 2>" + e;
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const std::string& path) {
-    std::ifstream in(path);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  *out = slurp(o);
-  *err = slurp(e);
-  return WEXITSTATUS(status);
-}
+using test::FakeTeam;
+using test::FillStationPorts;
+using test::FreePortTeam;
+using test::ReportOf;
+using test::RunPbs;
 
 // A network whose sockets keep a copy of every datagram they receive: what the robots got on the
 // wire, byte for byte.
@@ -97,46 +93,6 @@ class TapNetwork final : public link::Network {
   link::Network& inner_;
   std::mutex mu_;
   std::map<std::uint16_t, std::vector<std::string>> received_;
-};
-
-// Robot `id`'s report in a plausible situation: five robots spread over our half and the centre,
-// the ball ahead of robot 4, every robot seeing it.
-RobotReport ReportOf(int id) {
-  RobotReport r;
-  const double x = -4.5 + 1.4 * (id - 1), y = (id % 2 == 0 ? 1.2 : -1.0);
-  r.pose = {x, y, 0};
-  const sdk::Vec2 ball{0.8, 0.3};
-  r.ball.seen = true;
-  r.ball.relative = {ball.x - x, ball.y - y};
-  r.ball.confidence = 0.9;
-  r.opponents.push_back({{2.5 - x, -0.5 - y}, 0.8});
-  r.diagnostics.battery_pct = 80 + id;
-  return r;
-}
-
-class FakeTeam {
- public:
-  FakeTeam(const link::NetworkConfig& config, link::Network& network) {
-    for (const link::RobotAddress& a : config.robots)
-      robots_.push_back(std::make_unique<link::RobotSide>(config, a.id, network));
-    ids_.reserve(config.robots.size());
-    for (const link::RobotAddress& a : config.robots) ids_.push_back(a.id);
-  }
-  void Report() {
-    for (std::size_t i = 0; i < robots_.size(); ++i) robots_[i]->SendReport(ReportOf(ids_[i]));
-  }
-  /// The commands each robot received since the last call (decoded by its codec).
-  std::map<int, std::vector<RobotCommand>> Commands() {
-    std::map<int, std::vector<RobotCommand>> out;
-    for (std::size_t i = 0; i < robots_.size(); ++i) robots_[i]->PollCommands(out[ids_[i]]);
-    return out;
-  }
-  link::RobotSide& robot(std::size_t i) { return *robots_[i]; }
-  std::size_t size() const { return robots_.size(); }
-
- private:
-  std::vector<std::unique_ptr<link::RobotSide>> robots_;
-  std::vector<int> ids_;
 };
 
 StrategyConfig ShippedConfig() {
@@ -274,57 +230,13 @@ TEST(Station, TheRealFieldPresetParsesAndIsNotLoopback) {
   EXPECT_EQ(TeamAddressFor(0x0A000001), refbox::kLoopbackTeam);  // outside the /24 rule
 }
 
-// Gives every base-station port of `c` that is 0 a free one.
-void FillStationPorts(link::NetworkConfig& c) {
-  const auto ports = test::FreeUdpPorts(2 * c.robots.size());
-  for (std::size_t i = 0; i < c.robots.size(); ++i) {
-    if (c.robots[i].report_port == 0) c.robots[i].report_port = ports[2 * i];
-    if (c.robots[i].debug_port == 0) c.robots[i].debug_port = ports[2 * i + 1];
-  }
-}
-
-// Robots on free ports: they bind first, their ports go into the config file, the station binds
-// free report ports, and the robots are pointed at them.
-struct FreePortTeam {
-  FreePortTeam(const std::string& codec, link::Network& network, std::uint16_t refbox_port) {
-    link::NetworkConfig c;
-    c.codec = codec;
-    c.refbox_port = refbox_port;
-    for (int id = 1; id <= 5; ++id) {
-      link::RobotAddress a;
-      a.id = id;
-      a.address = 0x7F000001;
-      c.robots.push_back(a);
-    }
-    team = std::make_unique<FakeTeam>(c, network);
-    for (std::size_t i = 0; i < 5; ++i) {
-      c.robots[i].command_port = team->robot(i).command_endpoint().port;
-      c.robots[i].debug_robot_port = team->robot(i).debug_endpoint().port;
-    }
-    FillStationPorts(c);
-    path = Fresh("network.json");
-    std::ofstream(path) << test::NetworkConfigText(c);
-    config = link::LoadNetworkConfig(path);
-  }
-  void Aim(Station& station) {
-    for (std::size_t i = 0; i < 5; ++i) {
-      const int id = config.robots[i].id;
-      team->robot(i).set_report_target(station.link().report_endpoint(id));
-      team->robot(i).set_debug_target(station.link().debug_endpoint(id));
-    }
-  }
-  std::string path;
-  link::NetworkConfig config;
-  std::unique_ptr<FakeTeam> team;
-};
-
 // A couple of seconds of the real loop (Station::Run at 25 Hz) with robots reporting at 25 Hz
 // from another thread and a referee: STOP, KICKOFF ours, START. Returns the log's path.
 std::string RecordShortMatch(const std::string& codec) {
   refbox::Server server({.port = 0});
   const std::uint16_t port = server.Start();
   link::UdpNetwork udp(/*loopback_only=*/true);
-  FreePortTeam robots(codec, udp, port);
+  FreePortTeam robots(codec, udp, port, Fresh("network.json"));
   PluginHost host;
   host.AddStaticPlugins();
   Strategy strategy(ShippedConfig(), host);

@@ -17,11 +17,13 @@
 #include <thread>
 
 #include "gui_test_util.h"
+#include "pbs/core/decision_diff.h"
 #include "pbs/core/error.h"
 #include "pbs/core/recorder.h"
 #include "pbs/core/refbox/protocol.h"
 #include "pbs/core/replay.h"
 #include "pbs/core/station.h"
+#include "pbs/core/station_rerun.h"
 #include "pbs/core/tree_edit.h"
 #include "pbs/gui/field_widget.h"
 #include "pbs/gui/json_view.h"

@@ -1,9 +1,10 @@
 // The base station loop without a window (`pbs station`, and what the GUI wraps): at the robots'
 // rate it polls the robot link, takes the RefBox's events, runs the strategy tick on them, sends
 // every robot its command, hands the RefBox our world state, and records all of it (every packet
-// in and out, the RefBox traffic both ways, each tick's decision record) in a match log. Also the
-// other half of a log: re-running the strategy on a station's recorded inputs and saying how the
-// new decisions differ from the recorded ones (`pbs replay --config`).
+// in and out, the RefBox traffic both ways, each tick's decision record) in a match log. Its
+// status says how the loop keeps time, how each robot's link is, and which plugins failed.
+// The other half of a log is elsewhere: station_rerun.h re-runs the strategy on a station's
+// recorded inputs, decision_diff.h says how the new decisions differ from the recorded ones.
 // Not for windows, plots or people: the GUI draws what StationStatus and the decisions say.
 //
 // Threading: one thread drives a Station (Step or Run); the RefBox client and the recorder have
@@ -22,7 +23,6 @@
 #include "pbs/core/link/network_config.h"
 #include "pbs/core/link/robot_link.h"
 #include "pbs/core/recorder.h"
-#include "pbs/core/replay.h"
 #include "pbs/core/strategy.h"
 
 namespace pbs {
@@ -71,6 +71,11 @@ struct StationStatus {
   std::uint64_t log_records = 0;
   std::string game_leaf;          ///< of the last tick
   std::string tree_reload_error;  ///< the last refusal of a changed tree file ("" when none)
+  /// Plugin calls that failed since the start (plugin_faults.h), in all and by plugin, and the
+  /// newest fault as one line ("" before the first). The tick goes on through them.
+  std::uint64_t plugin_faults = 0;
+  std::map<std::string, std::uint64_t> plugin_faults_by_plugin;
+  std::string last_plugin_fault;
 };
 
 /// One JSON object (`pbs station --json` prints one a line).
@@ -142,55 +147,6 @@ class Station {
   int period_ticks_ = 0;
   double tick_sum_us_ = 0, tick_max_us_ = 0, loop_sum_us_ = 0, loop_max_us_ = 0;
   std::string tree_reload_error_;
-};
-
-/// How one re-run decision differs from the recorded one.
-struct DecisionDiff {
-  struct Robot {
-    int id = 0;
-    std::vector<std::string> changed;  ///< of "skill", "args", "target", "player_state"
-    Json recorded, fresh;              ///< the robot's entries (null when absent)
-  };
-  bool game_leaf_changed = false;
-  std::string game_leaf_recorded, game_leaf_fresh;
-  bool play_changed = false;
-  std::vector<Robot> robots;  ///< only robots with a change
-  /// Top-level keys that differ other than the above (and "timing_us", which never counts).
-  std::vector<std::string> other_keys;
-  bool empty() const {
-    return !game_leaf_changed && !play_changed && robots.empty() && other_keys.empty();
-  }
-};
-
-/// Compares two decision records (JSON texts of DecisionToJson plus the station's keys).
-DecisionDiff DiffDecisions(const std::string& recorded, const std::string& fresh);
-Json DiffToJson(const DecisionDiff& diff);
-
-/// The strategy tick re-run on a station's log: the recorded robot packets go through a robot link
-/// on an in-memory network with the recorded times (the same codec, config, sequence checks and
-/// diagnostics carry-over as at the match), the recorded RefBox messages are parsed into the same
-/// events, and the tick gets the recorded tick time. Wrong-sender drops at the match are not
-/// reproduced (the log keeps bytes, not senders).
-class StationRerun {
- public:
-  /// Reads the network config the header names (its text as recorded). Throws pbs::Error when the
-  /// log has none or it does not parse.
-  StationRerun(const LogHeader& header, Strategy& strategy);
-  ~StationRerun();
-  StationRerun(const StationRerun&) = delete;
-  StationRerun& operator=(const StationRerun&) = delete;
-
-  /// One recorded tick in, the JSON text of the decision the strategy makes now out.
-  std::string Tick(const RecordedTick& input);
-  /// The re-run's robot link (its figures as at the recorded moment) and the reports the last
-  /// Tick decoded (what a replay window shows in the robots' boxes).
-  const link::RobotLink& link() const;
-  const std::vector<RobotReport>& reports() const;
-
-  struct Impl;
-
- private:
-  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace pbs
