@@ -1,18 +1,26 @@
-# The `pbs` command: one executable, one file per subcommand.
+# The `pbs` command: one file per subcommand. It links core only: the simulator's commands
+# (match, sim) are in `pbs-simulator`, which `pbs` execs for them, so the base station
+# (`pbs station`) never maps Simbody (tests/core/test_station.cpp checks its /proc/PID/maps).
 add_executable(pbs
   pbs/main.cpp
+  pbs/dispatch.cpp
   pbs/cmd_plugins.cpp
   pbs/cmd_eval.cpp
-  pbs/cmd_match.cpp
   pbs/cmd_station.cpp
-  pbs/cmd_sim.cpp
   pbs/cmd_refbox.cpp
   pbs/cmd_replay.cpp
   pbs/cmd_log.cpp
 )
-target_link_libraries(pbs PRIVATE pbs::core pbs::sim)
-add_dependencies(pbs pbs_all_plugins)
-install(TARGETS pbs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+target_link_libraries(pbs PRIVATE pbs::core)
+add_executable(pbs-simulator
+  pbs/simulator_main.cpp
+  pbs/dispatch.cpp
+  pbs/cmd_match.cpp
+  pbs/cmd_sim.cpp
+)
+target_link_libraries(pbs-simulator PRIVATE pbs::core pbs::sim)
+add_dependencies(pbs pbs-simulator pbs_all_plugins)
+install(TARGETS pbs pbs-simulator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The base station window.
 add_executable(pbs-gui pbs-gui/main.cpp)

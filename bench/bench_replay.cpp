@@ -10,6 +10,7 @@
 #include <string>
 
 #include "pbs/core/config.h"
+#include "pbs/core/link/network_config.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/recorder.h"
 #include "pbs/gui/replay.h"
@@ -33,7 +34,7 @@ const std::string& TenMinuteLog() {
     pbs::PluginHost host;
     pbs::PreparePluginHost(host, o.ours);
     pbs::LogHeader h = pbs::MakeLogHeader(Config(), "", "bench_replay");
-    h.network_config_text = pbs::sim::MatchNetworkJson(o.codec).dump(2);
+    h.network_config_text = pbs::link::MatchNetworkJson(o.codec).dump(2);
     pbs::RecorderOptions ro;
     ro.path = p.string();
     pbs::Recorder recorder(ro, h);

@@ -6,6 +6,7 @@
 #include "pbs/core/cli.h"
 #include "pbs/core/config.h"
 #include "pbs/core/error.h"
+#include "pbs/core/link/network_config.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/recorder.h"
 #include "pbs/sim/match.h"
@@ -87,7 +88,7 @@ int RunMatch(const Args& args) {
         MakeLogHeader(p.Value("--config"), "", "pbs match --seed " + std::to_string(o.seed));
     // The match's in-memory link config, so that `pbs replay --config` and the GUI's replay
     // decode the recorded packets through the same link and codec.
-    header.network_config_text = sim::MatchNetworkJson(o.codec).dump(2);
+    header.network_config_text = link::MatchNetworkJson(o.codec).dump(2);
     recorder = std::make_unique<Recorder>(ro, header);
     o.recorder = recorder.get();
   }

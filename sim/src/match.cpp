@@ -28,7 +28,7 @@ namespace {
 constexpr const char* kTeamAddress[kTeams] = {refbox::kLoopbackTeam, "224.16.32.128"};
 
 link::NetworkConfig MatchNetwork(const std::string& codec) {
-  return link::ParseNetworkConfig(MatchNetworkJson(codec), "(match network)");
+  return link::ParseNetworkConfig(link::MatchNetworkJson(codec, kRobotsPerTeam), "(match network)");
 }
 
 double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
@@ -36,22 +36,6 @@ double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_cloc
 }
 
 }  // namespace
-
-// The in-memory network of a match: the loopback preset's robots and ports, with the codec of
-// the options (the memory network has no kernel, so the ports are just names).
-Json MatchNetworkJson(const std::string& codec) {
-  Json j = {{"codec", codec}, {"base_station", {{"address", "127.0.0.1"}}}};
-  Json robots = Json::array();
-  for (int id = 1; id <= kRobotsPerTeam; ++id)
-    robots.push_back({{"id", id},
-                      {"address", "127.0.0.1"},
-                      {"report_port", 23000 + 10 * id},
-                      {"command_port", 23100 + 10 * id},
-                      {"debug_port", 23200 + id},
-                      {"debug_robot_port", 23210 + id}});
-  j["robots"] = robots;
-  return j;
-}
 
 const char* ToString(OpponentKind kind) {
   switch (kind) {

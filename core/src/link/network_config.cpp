@@ -128,4 +128,18 @@ NetworkConfig LoadNetworkConfigOrDefault(const std::string& path) {
   return LoadNetworkConfig(path.empty() ? DefaultNetworkConfigPath() : path);
 }
 
+Json MatchNetworkJson(const std::string& codec, int robots) {
+  Json j = {{"codec", codec}, {"base_station", {{"address", "127.0.0.1"}}}};
+  Json list = Json::array();
+  for (int id = 1; id <= robots; ++id)
+    list.push_back({{"id", id},
+                    {"address", "127.0.0.1"},
+                    {"report_port", 23000 + 10 * id},
+                    {"command_port", 23100 + 10 * id},
+                    {"debug_port", 23200 + id},
+                    {"debug_robot_port", 23210 + id}});
+  j["robots"] = list;
+  return j;
+}
+
 }  // namespace pbs::link

@@ -55,11 +55,6 @@ enum class OpponentKind : std::uint8_t {
 /// "pbs", "ball-chaser", "static".
 const char* ToString(OpponentKind kind);
 
-/// The network config of a match's in-memory robot link (the loopback preset's robots and ports
-/// with `codec`) as network-config JSON: what a match log's header records as its network config,
-/// so that the log re-runs (StationRerun) through the same link and codec.
-Json MatchNetworkJson(const std::string& codec);
-
 struct MatchOptions {
   std::uint32_t seed = 1;
   double duration_s = 1200;      ///< simulated, both halves

@@ -54,4 +54,10 @@ std::string DefaultNetworkConfigPath();
 /// `path`, or the default preset when `path` is empty.
 NetworkConfig LoadNetworkConfigOrDefault(const std::string& path);
 
+/// The network of a simulated match on an in-memory network (`pbs match`, the GUI's embedded
+/// match, and the logs they write): the loopback preset's robots 1 to `robots` and their ports,
+/// with `codec` (the memory network has no kernel, so the ports are just names). Its text goes
+/// into a match log's header, so that a re-run reads the log as a station's.
+Json MatchNetworkJson(const std::string& codec, int robots = 5);
+
 }  // namespace pbs::link
