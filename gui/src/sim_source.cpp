@@ -5,6 +5,7 @@
 
 #include "pbs/core/config.h"
 #include "pbs/core/error.h"
+#include "pbs/core/link/network_config.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/recorder.h"
 #include "pbs/core/tree_edit.h"
@@ -41,7 +42,7 @@ class SimSource final : public Source {
       LogHeader header = MakeLogHeader(o.config_path, "",
                                        "pbs-gui embedded match --seed " + std::to_string(o.seed));
       // The match's in-memory link config, so the log replays through the same link and codec.
-      header.network_config_text = sim::MatchNetworkJson(o.codec).dump(2);
+      header.network_config_text = link::MatchNetworkJson(o.codec).dump(2);
       recorder_ = std::make_unique<Recorder>(ro, header);
       mo.recorder = recorder_.get();
     }
@@ -82,6 +83,7 @@ class SimSource final : public Source {
     f.tree_reload_error = reload_error_;
     f.finished = match_->finished();
     f.manual = manual_;
+    FillPluginFaults(f, s);
     for (int id = 1; id <= 5; ++id) f.truth.push_back({1, id, match_->state().robot(1, id).pose});
     if (view.want_map) FillHeatMap(f, view, match_->decision(0) != nullptr, s, *this);
   }

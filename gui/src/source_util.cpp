@@ -17,6 +17,12 @@ std::string LastRefboxCommand(const Json& decision) {
   return c != r->end() && c->is_string() ? c->get<std::string>() : "";
 }
 
+void FillPluginFaults(Frame& f, const Strategy& strategy) {
+  const PluginFaults& faults = strategy.faults();
+  f.plugin_faults = faults.total();
+  f.last_plugin_fault = faults.total() > 0 ? FormatFault(faults.last()) : std::string();
+}
+
 std::string CheckTreeFiles(Strategy& strategy, TreeWeightEditor* editor) {
   std::string error;
   if (editor) {

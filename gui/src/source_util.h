@@ -19,6 +19,9 @@ class Source;
 /// The RefBox command a decision record says was last taken ("" when it has none).
 std::string LastRefboxCommand(const Json& decision);
 
+/// The plugin faults of `strategy` into the frame (Frame::plugin_faults, last_plugin_fault).
+void FillPluginFaults(Frame& frame, const Strategy& strategy);
+
 /// Reloads the tree files when they changed on disk (the strategy's trees and the tuning
 /// editor's text). Returns "" or the refusal of a file (the old tree is kept).
 std::string CheckTreeFiles(Strategy& strategy, TreeWeightEditor* editor);

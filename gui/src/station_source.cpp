@@ -84,6 +84,7 @@ class StationSource final : public Source {
     f.log_path = st.log_path;
     f.tree_reload_error = reload_error_.empty() ? st.tree_reload_error : reload_error_;
     f.manual = manual_;
+    FillPluginFaults(f, *strategy_);
     if (view.want_map) FillHeatMap(f, view, ticks_ > 0, *strategy_, *this);
   }
 

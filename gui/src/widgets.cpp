@@ -184,6 +184,10 @@ StatusLine::StatusLine(QWidget* parent) : QWidget(parent) {
   message_ = Field(this, layout, 1);
   refbox_ = Field(this, layout);
   network_ = Field(this, layout);
+  faults_ = Field(this, layout);
+  faults_->setObjectName("status-plugin-faults");
+  faults_->setStyleSheet("color: rgb(200, 0, 0)");
+  faults_->hide();
   clock_ = Field(this, layout);
 }
 
@@ -226,12 +230,31 @@ void StatusLine::Update(const Frame& f) {
   clock_->setText(QDateTime::currentDateTime().toString("yyyy-MM-dd HH:mm:ss"));
   if (!f.tree_reload_error.empty())
     message_->setText("tree refused: " + QString::fromStdString(f.tree_reload_error));
+  // A plugin that failed: how often, and the newest fault (a replay: the recorded tick's).
+  QString faults;
+  if (f.plugin_faults > 0) {
+    faults = QString("plugin faults %1: %2")
+                 .arg(f.plugin_faults)
+                 .arg(QString::fromStdString(f.last_plugin_fault));
+  } else if (f.decision.is_object() && f.decision.contains("faults") &&
+             f.decision["faults"].is_array() && !f.decision["faults"].empty()) {
+    const Json& first = f.decision["faults"][0];
+    faults = QString("plugin faults in this tick: plugin '%1' %2: %3")
+                 .arg(QString::fromStdString(first.value("plugin", std::string("?"))))
+                 .arg(QString::fromStdString(first.value("call", std::string("?"))))
+                 .arg(QString::fromStdString(first.value("what", std::string())));
+  }
+  faults_->setText(faults);
+  faults_->setToolTip(faults);
+  faults_->setVisible(!faults.isEmpty());
 }
 
 QString StatusLine::text() const {
-  return QStringList{loop_->text(),   machine_->text(), log_->text(),  message_->text(),
-                     refbox_->text(), network_->text(), clock_->text()}
-      .join("  |  ");
+  QStringList parts{loop_->text(),    machine_->text(), log_->text(),
+                    message_->text(), refbox_->text(),  network_->text()};
+  if (!faults_->text().isEmpty()) parts << faults_->text();
+  parts << clock_->text();
+  return parts.join("  |  ");
 }
 
 }  // namespace pbs::gui

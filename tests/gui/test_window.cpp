@@ -1,7 +1,8 @@
 // The window as a whole: every tab renders a seeded match, F-keys and digits do what Table 8
 // says, the RefBox buttons reach the strategy through the protocol (the embedded match, and a
 // station's emulator over TCP), the robot boxes turn pink when a robot on real UDP goes quiet
-// (and say so), and F6 closes the window with the log saved.
+// (and say so), a plugin that fails in the tick is named in the status bar while the match goes
+// on, and F6 closes the window with the log saved.
 #include <QAction>
 #include <QApplication>
 #include <QPushButton>
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "core/faulty_config.h"
 #include "gui_test_util.h"
 #include "pbs/core/recorder.h"
 #include "pbs/gui/json_view.h"
@@ -131,6 +133,27 @@ TEST(GuiWindow, BoxOfARobotThatStopsReportingTurnsPinkAndIsSaid) {
   test::Shot(*u.window, "udp-robot-2-lost");
   EXPECT_NE(u.window->status_line()->text().indexOf("network 1/2 robots"), -1)
       << u.window->status_line()->text().toStdString();
+}
+
+TEST(GuiWindow, StatusBarNamesAFailingPluginWhileTheMatchGoesOn) {
+  // Our strategy (and the opponent's, the same config) on the deliberately faulty test plugins.
+  const std::string config =
+      test::WriteFaultyConfig(test::FreshDir("gui-faults", "config"), {.formula = 1, .map = 2});
+  SimWindow w(test::SimOptions(1, config));
+  w.Tick(10);
+  const QString before = w.window->status_line()->text();
+  EXPECT_NE(before.indexOf("plugin faults "), -1) << before.toStdString();
+  auto* label = w.window->status_line()->findChild<QLabel*>("status-plugin-faults");
+  ASSERT_NE(label, nullptr);
+  EXPECT_TRUE(label->isVisible());
+  EXPECT_THAT(label->text().toStdString(),
+              ::testing::MatchesRegex("plugin faults [0-9]+: plugin 'faulty_(formula|map)' "
+                                      "(Probability|Placements): threw .*"));
+  const double t = w.frame().game_time_s;
+  w.Tick(25);
+  EXPECT_GT(w.frame().game_time_s, t + 0.9);  // still playing
+  EXPECT_GT(w.frame().plugin_faults, 0u);
+  EXPECT_TRUE(w.frame().decision.contains("faults"));
 }
 
 TEST(GuiWindow, RefboxButtonGoesOverTcpThroughTheEmulatorToTheStation) {

@@ -82,7 +82,12 @@ struct Frame {
   double real_time_factor = 0;    ///< simulated seconds per wall second (sim), 1 live
   std::string log_path;           ///< "" when not recording
   std::string tree_reload_error;  ///< the last refusal of an edited tree file
-  bool finished = false;          ///< the match or the log is over
+  /// Plugin calls of our strategy that failed since the start (they fall back; the match goes
+  /// on), and the newest fault as one line ("" before the first). A replay has none of its own:
+  /// the recorded decision's "faults" say what failed at that tick.
+  std::uint64_t plugin_faults = 0;
+  std::string last_plugin_fault;
+  bool finished = false;  ///< the match or the log is over
   /// The selected robot's heat map (ViewRequest::want_map), and for which robot.
   bool has_map = false;
   int map_robot = 0;

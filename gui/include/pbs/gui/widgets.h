@@ -56,7 +56,7 @@ class RobotBoxes : public QWidget {
 };
 
 /// The status bar's contents: tick and loop time, base station CPU and memory, RefBox, network,
-/// packet rates, the log, date and time.
+/// packet rates, the log, plugin faults (shown, in red, once there is one), date and time.
 class StatusLine : public QWidget {
   Q_OBJECT
  public:
@@ -72,6 +72,7 @@ class StatusLine : public QWidget {
   QLabel* network_;
   QLabel* log_;
   QLabel* message_;
+  QLabel* faults_;
   QLabel* clock_;
   double last_cpu_s_ = -1, last_wall_s_ = 0;
   double cpu_pct_ = 0;
