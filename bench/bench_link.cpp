@@ -8,6 +8,7 @@
 
 #include "pbs/core/link/robot_link.h"
 #include "pbs/core/link/robot_side.h"
+#include "pbs/core/percentile.h"
 
 namespace {
 
@@ -187,15 +188,9 @@ void BM_LoopbackRoundTrip(benchmark::State& state, const char* codec_name) {
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
             .count());
   }
-  std::sort(latencies_us.begin(), latencies_us.end());
-  auto pct = [&](double p) {
-    return latencies_us[std::min(
-        latencies_us.size() - 1,
-        static_cast<std::size_t>(p * static_cast<double>(latencies_us.size())))];
-  };
-  state.counters["p50_us"] = pct(0.50);
-  state.counters["p99_us"] = pct(0.99);
-  state.counters["max_us"] = latencies_us.back();
+  state.counters["p50_us"] = Percentile(latencies_us, 0.50);
+  state.counters["p99_us"] = Percentile(latencies_us, 0.99);
+  state.counters["max_us"] = *std::max_element(latencies_us.begin(), latencies_us.end());
 }
 
 BENCHMARK_CAPTURE(BM_EncodeReport, native, "native");

@@ -14,6 +14,7 @@
 #include "pbs/core/config.h"
 #include "pbs/core/link/robot_side.h"
 #include "pbs/core/link/transport.h"
+#include "pbs/core/percentile.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/station.h"
 #include "pbs/core/strategy.h"
@@ -95,15 +96,9 @@ void BM_StationPacketToCommand(benchmark::State& state, const char* codec, bool 
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
             .count());
   }
-  std::sort(latencies_us.begin(), latencies_us.end());
-  auto pct = [&](double p) {
-    return latencies_us[std::min(
-        latencies_us.size() - 1,
-        static_cast<std::size_t>(p * static_cast<double>(latencies_us.size())))];
-  };
-  state.counters["p50_us"] = pct(0.50);
-  state.counters["p99_us"] = pct(0.99);
-  state.counters["max_us"] = latencies_us.back();
+  state.counters["p50_us"] = Percentile(latencies_us, 0.50);
+  state.counters["p99_us"] = Percentile(latencies_us, 0.99);
+  state.counters["max_us"] = *std::max_element(latencies_us.begin(), latencies_us.end());
   state.counters["tick_us"] = strategy.last().timing.total;
   std::filesystem::remove(log);
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pbs/core/config.h"
+#include "pbs/core/percentile.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/strategy.h"
 #include "pbs/core/trees.h"
@@ -63,9 +64,8 @@ void BM_Tick(benchmark::State& state) {
     times.push_back(d.timing.total);
     benchmark::DoNotOptimize(d.robots.data());
   }
-  std::sort(times.begin(), times.end());
-  state.counters["p50_us"] = times[times.size() / 2];
-  state.counters["p99_us"] = times[std::min(times.size() - 1, times.size() * 99 / 100)];
+  state.counters["p50_us"] = pbs::Percentile(times, 0.50);
+  state.counters["p99_us"] = pbs::Percentile(times, 0.99);
 }
 BENCHMARK(BM_Tick)
     ->Args({5, 5, 10})

@@ -13,6 +13,7 @@
 #include "pbs/core/link/robot_link.h"
 #include "pbs/core/link/robot_side.h"
 #include "pbs/core/link/transport.h"
+#include "pbs/core/percentile.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/recorder.h"
 #include "pbs/core/refbox/protocol.h"
@@ -300,10 +301,7 @@ struct Match::Impl {
       for (float v : tick_us) sum += v;
       stats.tick_mean_us = sum / static_cast<double>(tick_us.size());
       std::vector<float> sorted = tick_us;
-      const std::size_t k = std::min(sorted.size() - 1, sorted.size() * 99 / 100);
-      std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k),
-                       sorted.end());
-      stats.tick_p99_us = sorted[k];
+      stats.tick_p99_us = Percentile(sorted, 0.99);
       stats.tick_max_us = *std::max_element(tick_us.begin(), tick_us.end());
     }
   }
