@@ -90,5 +90,18 @@ inline CliRun RunBuilt(const std::string& program, const std::string& args) {
 inline CliRun RunPbs(const std::string& args) {
   return RunBuilt("pbs", args);
 }
+/// Runs `pbs ARGS`; returns its exit status, what it printed in `out` and `err` (either may be
+/// null).
+inline int RunPbs(const std::string& args, std::string* out, std::string* err) {
+  CliRun r = RunBuilt("pbs", args);
+  if (out) *out = std::move(r.out);
+  if (err) *err = std::move(r.err);
+  return r.status;
+}
+/// The whole content of a file ("" when it cannot be read).
+inline std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
 #endif
 }  // namespace pbs::test

@@ -41,42 +41,25 @@ TEST(ArgParser, BadCommandLinesAreOneClearLine) {
 }
 
 // The real executable: an unknown command or flag is one line on stderr and exit status 2.
-int RunPbs(const std::string& args, std::string* err) {
-  // One file per test: ctest runs tests of this executable in parallel processes.
-  const std::string file = ::testing::TempDir() + "/pbs_stderr_" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
-  const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs " + args + " >/dev/null 2>" + file;
-  const int status = std::system(cmd.c_str());
-  FILE* f = std::fopen(file.c_str(), "r");
-  err->clear();
-  if (f) {
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) err->append(buf, n);
-    std::fclose(f);
-  }
-  return WEXITSTATUS(status);
-}
-
 TEST(PbsCommand, UnknownCommandAndFlagExitTwoWithOneLine) {
   std::string err;
-  EXPECT_EQ(RunPbs("evl", &err), 2);
+  EXPECT_EQ(test::RunPbs("evl", nullptr, &err), 2);
   EXPECT_EQ(err, "pbs: unknown command 'evl' (did you mean 'eval'?) (see pbs --help)\n");
-  EXPECT_EQ(RunPbs("plugins --jsonn", &err), 2);
+  EXPECT_EQ(test::RunPbs("plugins --jsonn", nullptr, &err), 2);
   EXPECT_EQ(
       err,
       "pbs plugins: unknown flag '--jsonn' (did you mean '--json'?) (see pbs plugins --help)\n");
-  EXPECT_EQ(RunPbs("plugins --config /no/such.json", &err), 2);
+  EXPECT_EQ(test::RunPbs("plugins --config /no/such.json", nullptr, &err), 2);
   EXPECT_EQ(err, "pbs plugins: /no/such.json: cannot open: No such file or directory\n");
 }
 
 TEST(PbsCommand, EveryCommandExplainsItself) {
   std::string err;
   for (const char* c : {"match", "eval", "station", "sim", "refbox", "replay", "plugins"}) {
-    EXPECT_EQ(RunPbs(std::string(c) + " --help", &err), 0) << c;
+    EXPECT_EQ(test::RunPbs(std::string(c) + " --help", nullptr, &err), 0) << c;
     EXPECT_EQ(err, "") << c;
   }
-  EXPECT_EQ(RunPbs("--help", &err), 0);
+  EXPECT_EQ(test::RunPbs("--help", nullptr, &err), 0);
 }
 
 TEST(PbsCommand, PluginsListsBuiltInsAsJson) {

@@ -19,12 +19,8 @@ namespace fs = std::filesystem;
 using test::DataPath;
 
 using test::CliRun;
-CliRun Pbs(const std::string& args) {
-  return test::RunPbs(args);
-}
-
 TEST(EvalCli, PrintsTheDecisionWithTheKeysOfTheSpec) {
-  const CliRun r = Pbs("eval " + DataPath("situations/one.json"));
+  const CliRun r = test::RunPbs("eval " + DataPath("situations/one.json"));
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_EQ(r.out_lines().size(), 1u);
   const Json d = Json::parse(r.out);
@@ -61,7 +57,7 @@ TEST(EvalCli, PrintsTheDecisionWithTheKeysOfTheSpec) {
 }
 
 TEST(EvalCli, JsonLinesInGiveOneDecisionPerLineAndNoHolderGivesNoPlay) {
-  const CliRun r = Pbs("eval " + DataPath("situations/several.jsonl"));
+  const CliRun r = test::RunPbs("eval " + DataPath("situations/several.jsonl"));
   ASSERT_EQ(r.status, 0) << r.err;
   const auto lines = r.out_lines();
   ASSERT_EQ(lines.size(), 3u);  // the blank line is skipped
@@ -79,20 +75,20 @@ TEST(EvalCli, JsonLinesInGiveOneDecisionPerLineAndNoHolderGivesNoPlay) {
 }
 
 TEST(EvalCli, PrettyIndentsTheSameDecision) {
-  const CliRun r = Pbs("eval --pretty " + DataPath("situations/one.json"));
+  const CliRun r = test::RunPbs("eval --pretty " + DataPath("situations/one.json"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_GT(r.out_lines().size(), 10u);
   EXPECT_EQ(Json::parse(r.out)["play"]["path"].front(), 2);
 }
 
 TEST(EvalCli, ReadsStandardInput) {
-  const CliRun r = Pbs("eval - < " + DataPath("situations/several.jsonl"));
+  const CliRun r = test::RunPbs("eval - < " + DataPath("situations/several.jsonl"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out_lines().size(), 3u);
 }
 
 TEST(EvalCli, RepeatAddsTheMeanTickTime) {
-  const CliRun r = Pbs("eval --repeat 50 " + DataPath("situations/several.jsonl"));
+  const CliRun r = test::RunPbs("eval --repeat 50 " + DataPath("situations/several.jsonl"));
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_EQ(r.out_lines().size(), 3u);
   for (const auto& line : r.out_lines()) {
@@ -101,13 +97,13 @@ TEST(EvalCli, RepeatAddsTheMeanTickTime) {
     EXPECT_GT(t["mean_us"].get<double>(), 0.0);
     EXPECT_EQ(t["repeat"], 50);
   }
-  const CliRun bad = Pbs("eval --repeat 0 " + DataPath("situations/one.json"));
+  const CliRun bad = test::RunPbs("eval --repeat 0 " + DataPath("situations/one.json"));
   EXPECT_EQ(bad.status, 2);
   EXPECT_THAT(bad.err, ::testing::HasSubstr("--repeat expects a count of at least 1"));
 }
 
 TEST(EvalCli, ExplainAddsTheInfluencesOfEachEdge) {
-  const CliRun r = Pbs("eval --explain " + DataPath("situations/several.jsonl"));
+  const CliRun r = test::RunPbs("eval --explain " + DataPath("situations/several.jsonl"));
   ASSERT_EQ(r.status, 0) << r.err;
   const Json d = Json::parse(r.out_lines()[0]);
   // Robots 2 (0, 0) and 3 (5, 1), the opponent at (2.5, 0.7): delta ~0.2 m from the line, blocked.
@@ -126,7 +122,8 @@ TEST(EvalCli, ExplainAddsTheInfluencesOfEachEdge) {
 TEST(EvalCli, ConfigSelectsTheFormulae) {
   const fs::path cfg = fs::path(::testing::TempDir()) / "pbs_eval_open_angle.json";
   std::ofstream(cfg) << R"({"formulas": {"goal": "goal_open_angle"}})";
-  const CliRun r = Pbs("eval --config " + cfg.string() + " " + DataPath("situations/one.json"));
+  const CliRun r =
+      test::RunPbs("eval --config " + cfg.string() + " " + DataPath("situations/one.json"));
   ASSERT_EQ(r.status, 0) << r.err;
   const Json d = Json::parse(r.out);
   EXPECT_TRUE(d["parameters"].contains("goal_open_angle"));
@@ -134,25 +131,25 @@ TEST(EvalCli, ConfigSelectsTheFormulae) {
 }
 
 TEST(EvalCli, BadSituationIsOneLineOnStderrAndExitTwo) {
-  const CliRun line = Pbs("eval " + DataPath("situations/bad_line.jsonl"));
+  const CliRun line = test::RunPbs("eval " + DataPath("situations/bad_line.jsonl"));
   EXPECT_EQ(line.status, 2);
   ASSERT_EQ(line.err_lines().size(), 1u) << line.err;
   EXPECT_THAT(line.err,
               ::testing::ContainsRegex("bad_line\\.jsonl:2: /team/0/x: expected a number"));
   EXPECT_EQ(line.out_lines().size(), 1u);  // the good first line was decided
 
-  const CliRun syntax = Pbs("eval " + DataPath("situations/bad_syntax.jsonl"));
+  const CliRun syntax = test::RunPbs("eval " + DataPath("situations/bad_syntax.jsonl"));
   EXPECT_EQ(syntax.status, 2);
   ASSERT_EQ(syntax.err_lines().size(), 1u) << syntax.err;
   EXPECT_THAT(syntax.err, ::testing::ContainsRegex("bad_syntax\\.jsonl:2:[0-9]+: not valid JSON"));
 
-  const CliRun pretty = Pbs("eval " + DataPath("situations/bad_pretty.json"));
+  const CliRun pretty = test::RunPbs("eval " + DataPath("situations/bad_pretty.json"));
   EXPECT_EQ(pretty.status, 2);
   ASSERT_EQ(pretty.err_lines().size(), 1u) << pretty.err;
   EXPECT_THAT(pretty.err,
               ::testing::ContainsRegex("bad_pretty\\.json: /ball/owner: robot 3 is not in /team"));
 
-  const CliRun missing = Pbs("eval " + DataPath("situations/nope.json"));
+  const CliRun missing = test::RunPbs("eval " + DataPath("situations/nope.json"));
   EXPECT_EQ(missing.status, 2);
   EXPECT_EQ(missing.err_lines().size(), 1u);
   EXPECT_THAT(missing.err, ::testing::HasSubstr("nope.json: cannot open"));

@@ -13,6 +13,8 @@
 namespace pbs {
 namespace {
 
+using test::RunPbs;
+
 namespace fs = std::filesystem;
 
 std::string Fresh(const std::string& name) {
@@ -105,20 +107,6 @@ TEST(LogStats, SequenceNumbersCountLossWhenADecoderIsGiven) {
 }
 
 // The real `pbs` executable; returns the exit status, fills stdout and stderr.
-int RunPbs(const std::string& args, std::string* out, std::string* err) {
-  const std::string o = ::testing::TempDir() + "/" + test::OwnName("out.txt");
-  const std::string e = ::testing::TempDir() + "/" + test::OwnName("err.txt");
-  const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs " + args + " >" + o + " 2>" + e;
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const std::string& path) {
-    std::ifstream in(path);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  *out = slurp(o);
-  *err = slurp(e);
-  return WEXITSTATUS(status);
-}
-
 TEST(PbsLogStats, TableAndJson) {
   const std::string path = MatchLog();
   std::string out, err;

@@ -17,6 +17,8 @@
 namespace pbs::refbox {
 namespace {
 
+using test::RunPbs;
+
 namespace fs = std::filesystem;
 using sdk::RefboxCommand;
 using sdk::TeamSide;
@@ -32,20 +34,6 @@ std::string Script(const std::string& name, const std::string& text) {
   const fs::path p = dir / Own(name);
   std::ofstream(p) << text;
   return p.string();
-}
-
-int RunPbs(const std::string& args, std::string* out, std::string* err) {
-  const std::string o = ::testing::TempDir() + "/" + Own("out.txt");
-  const std::string e = ::testing::TempDir() + "/" + Own("err.txt");
-  const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs " + args + " >" + o + " 2>" + e;
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const std::string& path) {
-    std::ifstream in(path);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  *out = slurp(o);
-  *err = slurp(e);
-  return WEXITSTATUS(status);
 }
 
 TEST(PbsRefbox, BadScriptLinesExitTwoBeforeServing) {

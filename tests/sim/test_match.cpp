@@ -172,33 +172,29 @@ TEST_F(MatchTest, RefusesBadOptions) {
 }
 
 using test::CliRun;
-CliRun Pbs(const std::string& args) {
-  return test::RunPbs(args);
-}
-
 TEST(MatchCli, HelpAndBadFlagsExitTwo) {
-  CliRun r = Pbs("match --help");
+  CliRun r = test::RunPbs("match --help");
   EXPECT_EQ(r.status, 0);
   EXPECT_THAT(r.out, ::testing::HasSubstr("--opponent"));
   EXPECT_THAT(r.out, ::testing::HasSubstr("--matches"));
-  r = Pbs("match --seeed 3");
+  r = test::RunPbs("match --seeed 3");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, ::testing::HasSubstr("did you mean '--seed'"));
-  r = Pbs("match --opponent ball-chasr");
+  r = test::RunPbs("match --opponent ball-chasr");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, ::testing::HasSubstr("did you mean 'ball-chaser'"));
-  r = Pbs("match --codec lar");
+  r = test::RunPbs("match --codec lar");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, ::testing::HasSubstr("expected native or lar-text"));
-  r = Pbs("match --duration -5");
+  r = test::RunPbs("match --duration -5");
   EXPECT_EQ(r.status, 2);
-  r = Pbs("match --matches 2 --log x.pbslog");
+  r = test::RunPbs("match --matches 2 --log x.pbslog");
   EXPECT_EQ(r.status, 2);
 }
 
 TEST(MatchCli, OpponentFromAStrategyConfigFilePlaysPbsWithThatConfig) {
-  const CliRun r = Pbs("match --duration 8 --json --codec lar-text --opponent " +
-                       std::string(PBS_SOURCE_DIR) + "/config/strategy.json");
+  const CliRun r = test::RunPbs("match --duration 8 --json --codec lar-text --opponent " +
+                                std::string(PBS_SOURCE_DIR) + "/config/strategy.json");
   ASSERT_EQ(r.status, 0) << r.err;
   const Json j = Json::parse(r.out);
   EXPECT_EQ(j["opponent"], "pbs");
@@ -208,7 +204,8 @@ TEST(MatchCli, OpponentFromAStrategyConfigFilePlaysPbsWithThatConfig) {
 }
 
 TEST(MatchCli, JsonTotalsOfSeededMatches) {
-  const CliRun r = Pbs("match --opponent static --duration 20 --matches 2 --seed 4 --json");
+  const CliRun r =
+      test::RunPbs("match --opponent static --duration 20 --matches 2 --seed 4 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const Json j = Json::parse(r.out);
   ASSERT_EQ(j["matches"].size(), 2u);
