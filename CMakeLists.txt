@@ -13,6 +13,7 @@ endif()
 option(PBS_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PBS_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(PBS_BUILD_FUZZERS "Build the libFuzzer targets of the robot-link decoders (clang only)" OFF)
+option(PBS_WERROR "Treat compiler warnings as errors (scripts/setup.sh, and so CI, turn it on)" OFF)
 
 find_program(PBS_CCACHE ccache)
 if(PBS_CCACHE)
@@ -34,8 +35,12 @@ if(NOT CMAKE_INSTALL_LIBDIR STREQUAL "lib")
 endif()
 file(MAKE_DIRECTORY ${PBS_PLUGIN_BUILD_DIR} ${PBS_SHARE_BUILD_DIR})
 
-set(PBS_WARNINGS -Wall -Wextra -Wpedantic)
-add_compile_options(${PBS_WARNINGS})
+# The project's warnings are a target: everything built here links pbs::sdk, which carries them
+# in the build tree only, so a plugin built against the installed SDK keeps its own flags.
+add_library(pbs_warnings INTERFACE)
+add_library(pbs::warnings ALIAS pbs_warnings)
+target_compile_options(pbs_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${PBS_WERROR}>:-Werror>)
 if(PBS_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "PBS_BUILD_FUZZERS needs clang: -DCMAKE_CXX_COMPILER=clang++ (see docs/fuzzing.md)")

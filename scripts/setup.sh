@@ -26,7 +26,10 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+# Warnings are errors here (and so in CI, which runs this): a warning fails the build it is in.
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DPBS_WERROR=ON >/dev/null
+elif ! grep -q '^PBS_WERROR:BOOL=ON$' "$build/CMakeCache.txt"; then
+  cmake -S "$root" -B "$build" -DPBS_WERROR=ON >/dev/null
 fi
 cmake --build "$build" -j"$(nproc)"

@@ -6,7 +6,7 @@ find_package(Simbody 3.7 REQUIRED CONFIG)
 
 add_library(pbs_sim_simbody OBJECT src/ball_physics.cpp)
 set_target_properties(pbs_sim_simbody PROPERTIES CXX_STANDARD 17)
-target_link_libraries(pbs_sim_simbody PRIVATE SimTKsimbody)
+target_link_libraries(pbs_sim_simbody PRIVATE SimTKsimbody pbs_warnings)
 
 add_library(pbs_sim STATIC
   src/sim_world.cpp
