@@ -228,19 +228,56 @@ TEST(PbsStation, NeverMapsTheSimulator) {
   EXPECT_TRUE(run.statuses.back()["plugin_faults"]["last"].is_null());
 }
 
-TEST(PbsStation, RefusesToStartOnALibraryThatBreaksTheContract) {
-  const fs::path dir = test::FreshDir("station_faults", "broken");
-  const std::string env = "PBS_PLUGIN_PATH=" + test::TestPluginDir("broken") + " ";
-  const int status = std::system((env + PBS_BUILD_BIN_DIR + "/pbs station --no-refbox --no-log " +
-                                  "--duration 1 --loopback-only >" + (dir / "out").string() +
-                                  " 2>" + (dir / "err").string())
-                                     .c_str());
-  ASSERT_TRUE(WIFEXITED(status));
+// A folder on PBS_PLUGIN_PATH with one library that breaks the contract at load (a copy of one
+// of tests/plugins/broken/, or a truncated copy of a good one): pbs station stops before its
+// first tick, exit 2, naming that library and the reason; never a crash.
+class BrokenOnThePath : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(BrokenOnThePath, StopsPbsStationBeforeItsFirstTickNamingTheLibrary) {
+  const auto& [name, reason] = GetParam();
+  const fs::path dir = test::FreshDir("station_faults", std::string("broken_") + name);
+  const fs::path plugins = dir / "plugins";
+  fs::create_directories(plugins);
+  const std::string library = "libpbs_test_broken_" + std::string(name) + ".so";
+  if (std::string(name) == "truncated") {
+    const std::string good = test::ReadFile(test::TestPluginDir("good/libpbs_test_good_map.so"));
+    std::ofstream(plugins / library, std::ios::binary) << good.substr(0, good.size() / 3);
+  } else {
+    fs::copy_file(test::TestPluginDir("broken/" + library), plugins / library);
+  }
+  std::ofstream(plugins / "broken.json")
+      << R"({"name": ")" << name << R"(", "kind": "base_map", "version": "1", )"
+      << R"("library": ")" << library << R"("})";
+  const int status =
+      std::system(("PBS_PLUGIN_PATH=" + plugins.string() + " " + PBS_BUILD_BIN_DIR +
+                   "/pbs station --no-refbox --no-log " + "--duration 1 --loopback-only >" +
+                   (dir / "out").string() + " 2>" + (dir / "err").string())
+                      .c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << "pbs station died of a signal";
   EXPECT_EQ(WEXITSTATUS(status), 2);
   EXPECT_THAT(test::ReadFile((dir / "err").string()),
-              ::testing::MatchesRegex("pbs station: plugin '[a-z_]+' \\(.*/broken/"
-                                      "libpbs_test_broken_[a-z_]+\\.so\\): .*\n"));
+              ::testing::MatchesRegex("pbs station: plugin '" + std::string(name) + "' \\(" +
+                                      plugins.string() + "/" + library + "\\): " + reason + "\n"));
+  EXPECT_EQ(test::ReadFile((dir / "out").string()), "");
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Libraries, BrokenOnThePath,
+    ::testing::Values(
+        std::pair{"truncated",
+                  "cannot load library: truncated: [0-9]+ bytes, its segment [0-9]+ "
+                  "ends at [0-9]+ bytes"},
+        std::pair{"null_create", "the entry point has no create function"},
+        std::pair{"create_null", "create\\(\\) returned null"},
+        std::pair{"null_name", "the entry point has no implementation name .*"},
+        std::pair{"create_throws_int", "create\\(\\) threw a non-standard exception \\(int\\)"},
+        std::pair{"abi_major", "ABI version 99\\.3, this pbs expects 2\\.x .*"},
+        std::pair{"compiler", "built with Clang 99 .*"},
+        std::pair{"nan_default", "parameter 'radius_m': default nan is not a number"},
+        std::pair{"min_above_max", "parameter 'radius_m': min 10 is above max 0"},
+        std::pair{"default_outside", "parameter 'radius_m': default 12 is outside \\[0, 10\\]"},
+        std::pair{"duplicate_name", "parameter 'radius_m' is declared twice"}),
+    [](const auto& info) { return std::string(info.param.first); });
 
 TEST(PbsPlugins, ListsEveryPluginAndEachRefusalOfABrokenFolder) {
   const fs::path dir = test::FreshDir("station_faults", "plugins");

@@ -17,16 +17,18 @@
 //
 // @code
 //   // A warm ring 2 m around the robot, as a stamp of radius 3 m.
+//   constexpr pbs::sdk::ParamTable kParams{
+//       pbs::sdk::Number("radius_m", 2.0, 0.5, 8.0, "m", "distance of the warmest ring")};
+//   constexpr pbs::sdk::ParamKey kRadius = kParams.Key("radius_m");
+//
 //   class Ring : public pbs::sdk::BaseMap {
 //    public:
-//     std::vector<pbs::sdk::ParamDecl> Parameters() const override {
-//       return {pbs::sdk::Number("radius_m", 2.0, 0.5, 8.0, "m", "distance of the warmest ring")};
-//     }
+//     std::vector<pbs::sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
 //     pbs::sdk::MapScope Scope() const override { return pbs::sdk::MapScope::kRobot; }
 //     pbs::sdk::MapKind Kind() const override { return pbs::sdk::MapKind::kInfluence; }
-//     double StampRadius(const pbs::sdk::Params& p) const override { return p[0] + 1.0; }
+//     double StampRadius(const pbs::sdk::Params& p) const override { return p[kRadius] + 1.0; }
 //     float StampValue(double dx, double dy, int, const pbs::sdk::Params& p) const override {
-//       return std::exp(-std::pow(std::hypot(dx, dy) - p[0], 2));
+//       return std::exp(-std::pow(std::hypot(dx, dy) - p[kRadius], 2));
 //     }
 //     void Placements(const pbs::sdk::MapContext& ctx, const pbs::sdk::Params&,
 //                     std::vector<pbs::sdk::Placement>& out) const override {
@@ -48,6 +50,10 @@
 //   - A stamp map that places nothing this tick contributes nothing: an influence adds 0, a rule
 //     does not apply (the dribble radius when the robot has no ball).
 //   - A map whose weight is 0 for every robot is never asked for anything.
+//   - A call that throws, or values the engine cannot use (NaN, infinities, a rule outside
+//     [0, 1], a placement that is not a finite point), is a fault of the map that the engine
+//     contains: the map contributes nothing to that call's map (a failed precompute: until its
+//     parameters change), and the fault is named in the station's status and the log.
 #pragma once
 
 #include <cmath>

@@ -3,14 +3,17 @@
 // the situation the strategy tick hands it (world, best play, ball history, one robot).
 //
 // @code
+//   constexpr pbs::sdk::ParamTable kParams{
+//       pbs::sdk::Number("distance_m", 4, 0, 30, "m", "how far is far")};
+//   constexpr pbs::sdk::ParamKey kDistance = kParams.Key("distance_m");
+//
 //   class BallFar : public pbs::sdk::Condition {
 //    public:
-//     std::vector<pbs::sdk::ParamDecl> Parameters() const override {
-//       return {pbs::sdk::Number("distance_m", 4, 0, 30, "m", "how far is far")};
-//     }
+//     std::vector<pbs::sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
 //     bool Evaluate(const pbs::sdk::ConditionContext& c, const pbs::sdk::Params& p,
 //                   pbs::sdk::NodeMemory&) const override {
-//       return pbs::sdk::Distance(c.self().pose.position(), c.world->ball.position) > p[0];
+//       return pbs::sdk::Distance(c.self().pose.position(), c.world->ball.position) >
+//              p[kDistance];
 //     }
 //   };
 //   PBS_REGISTER_PLUGIN(BallFar, "ball_far")
@@ -90,6 +93,8 @@ class PBS_SDK_API Condition : public Plugin {
  public:
   static constexpr PluginKind kKind = PluginKind::kCondition;
   /// The outcome of the test. `memory` belongs to this node and robot and survives between ticks.
+  /// A throw is a fault of this plugin that the host contains: the test does not hold, and
+  /// `memory` is put back as it was before the call (docs/plugins.md).
   virtual bool Evaluate(const ConditionContext& ctx, const Params& params,
                         NodeMemory& memory) const = 0;
 };

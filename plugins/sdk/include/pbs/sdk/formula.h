@@ -7,14 +7,16 @@
 // influence of eq 7.3) are what the built-in formulae are made of; a new formula may reuse them.
 //
 // @code
+//   constexpr pbs::sdk::ParamTable kParams{
+//       pbs::sdk::Number("deviation_m", 4, 0.1, 50, "m", "spread of the curve")};
+//   constexpr pbs::sdk::ParamKey kDeviation = kParams.Key("deviation_m");
+//
 //   class Precise : public pbs::sdk::Formula {
 //    public:
-//     std::vector<pbs::sdk::ParamDecl> Parameters() const override {
-//       return {pbs::sdk::Number("deviation_m", 4, 0.1, 50, "m", "spread of the curve")};
-//     }
+//     std::vector<pbs::sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
 //     double Probability(const pbs::sdk::ActionQuery& q, const pbs::sdk::Params& p,
 //                        std::vector<pbs::sdk::Influence>* explain) const override {
-//       return pbs::sdk::IdealDistanceCurve(pbs::sdk::ActionLength(q), 5.0, p[0]) *
+//       return pbs::sdk::IdealDistanceCurve(pbs::sdk::ActionLength(q), 5.0, p[kDeviation]) *
 //              pbs::sdk::LineInfluence(q, 0.5, 2.0, explain);
 //     }
 //     bool IsSymmetric() const override { return true; }
@@ -53,7 +55,8 @@ class PBS_SDK_API Formula : public Plugin {
  public:
   static constexpr PluginKind kKind = PluginKind::kFormula;
   /// Probability of success in [0, 1]. When `explain` is not null, append one Influence per
-  /// opponent that changed the result.
+  /// opponent that changed the result. A throw, or a result outside [0, 1] (NaN included), is a
+  /// fault of this plugin that the host contains: the action scores 0 (docs/plugins.md).
   virtual double Probability(const ActionQuery& query, const Params& params,
                              std::vector<Influence>* explain) const = 0;
   /// True when the probability of from -> to always equals that of to -> from (a pass formula
