@@ -25,6 +25,7 @@ struct Fixture {
                   {"centre_field", "circle_field", "distance", "dribble_radius", "forward_field",
                    "ideal_goal", "ideal_pass", "opponents_circle", "opponents_cone",
                    "outside_field", "radius_with_ball", "teammates", "zone"},
+                  nullptr,
                   nullptr};
     game = Tree::Load(std::string(PBS_SOURCE_DIR) + "/trees/game.json", TreeKind::kGame, o);
     player = Tree::Load(std::string(PBS_SOURCE_DIR) + "/trees/player.json", TreeKind::kPlayer, o);
@@ -106,7 +107,7 @@ BENCHMARK(BM_PlayerTreeOneRobot);
 
 void BM_LoadPlayerTree(benchmark::State& state) {
   Fixture f;
-  TreeOptions o{&f.host, f.player->base_maps(), nullptr};
+  TreeOptions o{&f.host, f.player->base_maps(), nullptr, nullptr};
   for (auto _ : state)
     benchmark::DoNotOptimize(
         Tree::Load(std::string(PBS_SOURCE_DIR) + "/trees/player.json", TreeKind::kPlayer, o));
@@ -117,7 +118,7 @@ BENCHMARK(BM_LoadPlayerTree)->Unit(benchmark::kMicrosecond);
 // memory only: the file is read once and never written), which re-validates the whole tree.
 void BM_SetWeight(benchmark::State& state) {
   Fixture f;
-  TreeOptions o{&f.host, f.player->base_maps(), nullptr};
+  TreeOptions o{&f.host, f.player->base_maps(), nullptr, nullptr};
   TreeSource source(std::string(PBS_SOURCE_DIR) + "/trees/player.json", TreeKind::kPlayer, o);
   TreeWeightEditor editor(source);
   int step = 0;

@@ -34,6 +34,12 @@ add_test(NAME out_of_tree_plugin
   COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_SOURCE_DIR}/scripts/test_out_of_tree_plugin.sh
     ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/examples/base_map_tutorial ${CMAKE_BINARY_DIR}/out_of_tree)
 set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)
+# The same for a skill: the tutorial's Wave, listed, handed out by `pbs eval`, played by
+# `pbs match` (docs/plugins.md, Skills). It installs into its own prefix.
+add_test(NAME out_of_tree_skill
+  COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_SOURCE_DIR}/scripts/test_out_of_tree_skill.sh
+    ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/examples/skill_tutorial ${CMAKE_BINARY_DIR}/out_of_tree_skill)
+set_tests_properties(out_of_tree_skill PROPERTIES TIMEOUT 600)
 
 # The command line, end to end.
 add_test(NAME cli_unknown_command COMMAND pbs frobnicate)

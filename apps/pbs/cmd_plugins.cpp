@@ -6,6 +6,7 @@
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
 #include "pbs/core/plugin_host.h"
+#include "pbs/core/skill_registry.h"
 
 namespace pbs::app {
 
@@ -31,6 +32,8 @@ int RunPlugins(const Args& args) {
         "pbs plugins: --kind expects base_map, formula, condition, skill or backend, got '" + kind +
         "'");
 
+  // What each skill declares in code (wire id, tree name, role, arguments).
+  const std::shared_ptr<const SkillRegistry> skills = SkillRegistry::Load(host, config);
   Json out = Json::array();
   for (const auto& info : host.plugins()) {
     if (!kind.empty() && kind != sdk::ToString(info->manifest.kind)) continue;
@@ -57,6 +60,21 @@ int RunPlugins(const Args& args) {
                    {"manifest", info->manifest.file},
                    {"description", info->manifest.description},
                    {"parameters", params}});
+    for (const LoadedSkill& s : skills->skills()) {
+      if (s.plugin != info->manifest.name) continue;
+      Json args = Json::array();
+      for (const sdk::SkillArg& a : s.decl.args)
+        args.push_back({{"name", a.name},
+                        {"kind", sdk::ToString(a.kind)},
+                        {"min", a.min},
+                        {"max", a.max},
+                        {"unit", a.unit},
+                        {"description", a.description}});
+      out.back()["skill"] = {{"id", s.decl.id},
+                             {"name", s.decl.name},
+                             {"role", sdk::ToString(s.decl.role)},
+                             {"arguments", args}};
+    }
   }
   if (p.Has("--json")) {
     std::cout << out.dump(2) << "\n";
@@ -68,6 +86,16 @@ int RunPlugins(const Args& args) {
     if (!plugin["description"].get<std::string>().empty())
       std::cout << "    " << plugin["description"].get<std::string>() << "\n";
     std::cout << "    library: " << plugin["library"].get<std::string>() << "\n";
+    if (plugin.contains("skill")) {
+      const Json& s = plugin["skill"];
+      std::cout << "    skill " << s["id"].get<int>() << " '" << s["name"].get<std::string>()
+                << "', handed out as " << s["role"].get<std::string>() << "; arguments:";
+      for (const auto& a : s["arguments"])
+        std::cout << " " << a["name"].get<std::string>() << " (" << a["kind"].get<std::string>()
+                  << (a["unit"] == "1" ? std::string() : ", " + a["unit"].get<std::string>())
+                  << ")";
+      std::cout << (s["arguments"].empty() ? " none\n" : "\n");
+    }
     for (const auto& prm : plugin["parameters"]) {
       std::string unit = prm["unit"].get<std::string>();
       std::cout << "    - " << prm["name"].get<std::string>() << " ("

@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "pbs/core/cli.h"
+#include "pbs/core/config.h"
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
 #include "pbs/core/link/network_config.h"
@@ -22,9 +23,12 @@ int RunSim(const Args& args) {
               "The simulator as its own process, in real time: our five robots speak the robot "
               "link over UDP where the network config puts real robots, so `pbs station` drives "
               "them as it would drive real ones; the opponent team is driven in-process.",
-              "[--network FILE] [--seed N] [--opponent ball-chaser|static] [--duration SECONDS] "
-              "[--referee] [--json]");
+              "[--network FILE] [--config FILE] [--seed N] [--opponent ball-chaser|static] "
+              "[--duration SECONDS] [--referee] [--json]");
   p.Option("--network", "FILE", "network config (default config/network/loopback.json)")
+      .Option("--config", "FILE",
+              "strategy config whose plugin folders and skill parameters our robots use "
+              "(default: the built-in one)")
       .Option("--seed", "N", "random seed (default 1)")
       .Option("--opponent", "KIND", "ball-chaser (default) or static")
       .Option("--duration", "SECONDS", "stop after this long (default: run until killed)")
@@ -51,9 +55,10 @@ int RunSim(const Args& args) {
   o.referee = p.Has("--referee");
   if (o.referee) o.referee_config.duration_s = duration_s > 0 ? duration_s : 1200;
 
+  const StrategyConfig config = LoadStrategyConfigOrDefault(p.Value("--config"));
   PluginHost host;
-  host.ScanDefaultDirs();
-  sim::SimSession session(o, sim::LoadSkills(host));
+  PreparePluginHost(host, config);
+  sim::SimSession session(o, sim::LoadSkills(host, config), sim::LoadSkills(host));
   link::UdpNetwork udp;
   std::vector<std::unique_ptr<link::RobotSide>> robots;
   for (int id = 1; id <= sim::kRobotsPerTeam; ++id) {

@@ -8,6 +8,7 @@
 
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
+#include "pbs/core/skill_registry.h"
 
 namespace pbs {
 namespace {
@@ -52,18 +53,6 @@ std::string Suggest(const std::string& word, const std::vector<std::string>& can
 
 const char* ToString(TreeKind kind) {
   return kind == TreeKind::kGame ? "game" : "player";
-}
-
-const std::vector<std::string>& SkillNames() {
-  static const std::vector<std::string> names = {"Stop",    "Move",  "Attack", "Kick",
-                                                 "Receive", "Cover", "Defend", "Control"};
-  return names;
-}
-
-int SkillIdOf(const std::string& name) {
-  const auto& names = SkillNames();
-  auto it = std::find(names.begin(), names.end(), name);
-  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
 }
 
 /// Builds a Tree from JSON, validating as it goes (the first problem throws).
@@ -372,18 +361,22 @@ class TreeBuilder {
     return index;
   }
 
+  /// The wire id of the loaded skill the trees call `name`; otherwise fails naming the loaded
+  /// ones, with a near miss.
   int SkillId(const std::string& name, const std::string& pointer) {
-    const int id = SkillIdOf(name);
-    if (id < 0)
-      JsonFail(t_.file_, pointer,
-               "no skill '" + name + "'" + DidYouMean(name, SkillNames()) + "; skills are " +
-                   Join(SkillNames(), ", "));
-    return id;
+    if (!skills_) skills_ = options_.skills ? options_.skills : SkillRegistry::Load(*options_.host);
+    if (const LoadedSkill* s = skills_->ByName(name)) return s->decl.id;
+    const std::vector<std::string> names = skills_->Names();
+    JsonFail(
+        t_.file_, pointer,
+        "no skill '" + name + "'" + DidYouMean(name, names) + "; skills are " +
+            (names.empty() ? std::string("none (no skill plugin loaded)") : Join(names, ", ")));
   }
 
   Tree& t_;
   const TreeOptions& options_;
   std::map<std::string, std::shared_ptr<const sdk::Condition>> plugins_;
+  std::shared_ptr<const SkillRegistry> skills_;
 };
 
 std::shared_ptr<const Tree> Tree::Load(const std::string& path, TreeKind kind,

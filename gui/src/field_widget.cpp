@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "pbs/core/map_export.h"
+#include "pbs/core/skill_registry.h"
 #include "pbs/gui/json_view.h"
 
 namespace pbs::gui {
@@ -16,12 +17,6 @@ const QColor kGrass(34, 110, 52);
 const QColor kOurs(40, 110, 230);
 const QColor kTheirs(215, 45, 45);
 const QColor kBall(255, 140, 0);
-const QColor kStop(150, 60, 200);
-const QColor kMove(240, 210, 30);
-const QColor kAttack(255, 140, 0);
-const QColor kKick(40, 170, 255);
-const QColor kDefend(140, 90, 40);
-const QColor kCover(200, 200, 200);
 const QColor kMarker[2] = {QColor(255, 105, 180), QColor(140, 90, 40)};
 
 void Arrow(QPainter& p, QPointF a, QPointF b, const QColor& c, double width) {
@@ -39,7 +34,48 @@ void Arrow(QPainter& p, QPointF a, QPointF b, const QColor& c, double width) {
   p.drawPolygon(head);
 }
 
+QColor Rgb(std::uint32_t rgb) {
+  return QColor(static_cast<int>((rgb >> 16) & 0xff), static_cast<int>((rgb >> 8) & 0xff),
+                static_cast<int>(rgb & 0xff));
+}
+
 }  // namespace
+
+void FieldWidget::DrawMark(QPainter& p, const sdk::SkillMark& m, const RobotView& r,
+                           std::optional<sdk::Vec2> ball) const {
+  const auto& a = r.args;
+  if (m.when_arg >= 0 && (a[static_cast<std::size_t>(m.when_arg)] != 0) != m.when_set) return;
+  auto at = [&](int where) -> std::optional<QPointF> {
+    if (where == sdk::kMarkAtRobot) return ToWidget(r.position);
+    if (where == sdk::kMarkAtBall) return ball ? std::optional(ToWidget(*ball)) : std::nullopt;
+    const auto x = static_cast<std::size_t>(where);
+    return ToWidget({a[x], a[x + 1]});
+  };
+  const std::optional<QPointF> from = at(m.from), to = at(m.to);
+  if (!from || !to) return;
+  const QColor colour = Rgb(m.rgb);
+  switch (m.shape) {
+    case sdk::SkillMark::Shape::kArrow:
+      Arrow(p, *from, *to, colour, m.width_px);
+      break;
+    case sdk::SkillMark::Shape::kDottedLine:
+      p.setPen(QPen(colour, m.width_px, Qt::DotLine));
+      p.drawLine(*from, *to);
+      break;
+    case sdk::SkillMark::Shape::kCross:
+      p.setPen(QPen(colour, m.width_px));
+      p.drawLine(*from + QPointF(-9, -9), *from + QPointF(9, 9));
+      p.drawLine(*from + QPointF(-9, 9), *from + QPointF(9, -9));
+      break;
+    case sdk::SkillMark::Shape::kRing: {
+      const double radius = m.radius_m * Scale();
+      p.setPen(QPen(colour, m.width_px));
+      p.setBrush(Qt::NoBrush);
+      p.drawEllipse(*from, radius, radius);
+      break;
+    }
+  }
+}
 
 QColor HeatColor(float value) {
   const auto rgb = HeatColour(value);
@@ -230,45 +266,11 @@ void FieldWidget::paintEvent(QPaintEvent*) {
     }
   }
 
-  // Skill drawings (8.2.4).
-  for (const RobotView& r : view.team()) {
-    const QPointF at = ToWidget(r.position);
-    const auto& a = r.args;
-    switch (r.skill_id) {
-      case sdk::kSkillStop:
-        p.setPen(QPen(kStop, 3));
-        p.drawLine(at + QPointF(-9, -9), at + QPointF(9, 9));
-        p.drawLine(at + QPointF(-9, 9), at + QPointF(9, -9));
-        break;
-      case sdk::kSkillMove:
-        Arrow(p, at, ToWidget({a[0], a[1]}), kMove, 2);
-        break;
-      case sdk::kSkillAttack:
-        Arrow(p, at, ToWidget({a[0], a[1]}), kAttack, 2);
-        break;
-      case sdk::kSkillKick:
-        if (a[2] != 0) {
-          Arrow(p, at, ToWidget({a[0], a[1]}), kKick, 2.5);  // a shot at its target
-        } else if (view.ball()) {
-          Arrow(p, ToWidget(*view.ball()), ToWidget({a[0], a[1]}), kKick, 2.5);  // a pass
-        }
-        break;
-      case sdk::kSkillReceive:
-        Arrow(p, at, ToWidget({a[0], a[1]}), kKick.lighter(140), 1.5);
-        break;
-      case sdk::kSkillCover:
-        p.setPen(QPen(kCover, 1.5, Qt::DotLine));
-        p.drawLine(ToWidget({a[0], a[1]}), ToWidget({a[2], a[3]}));
-        break;
-      case sdk::kSkillDefend:
-        p.setPen(QPen(kDefend, 3));
-        p.setBrush(Qt::NoBrush);
-        p.drawEllipse(at, 0.45 * s, 0.45 * s);
-        break;
-      default:
-        break;  // Control: not drawn (8.2.4)
-    }
-  }
+  // Skill drawings (8.2.4), as each skill's plugin declares them.
+  if (frame_->skills)
+    for (const RobotView& r : view.team())
+      if (const LoadedSkill* skill = frame_->skills->ById(r.skill_id))
+        for (const sdk::SkillMark& m : skill->decl.marks) DrawMark(p, m, r, view.ball());
 
   // Each robot's own ball detection at 50 % opacity.
   const double ball_r = std::max(3.0, 0.11 * s);

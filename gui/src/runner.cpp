@@ -102,6 +102,7 @@ void Runner::Publish() {
   auto f = std::make_shared<Frame>();
   const ViewRequest v = view();
   source_->Fill(*f, v);
+  if (Strategy* s = source_->strategy()) f->skills = s->skills();
   f->serial = ++serial_;
   f->finished = f->finished || finished_;
   std::lock_guard lock(mu_);

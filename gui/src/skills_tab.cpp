@@ -27,6 +27,7 @@
 #include <QSlider>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -36,7 +37,7 @@
 #include <set>
 
 #include "pbs/core/error.h"
-#include "pbs/core/trees.h"
+#include "pbs/core/skill_registry.h"
 #include "pbs/gui/control.h"
 #include "pbs/gui/field_widget.h"
 #include "pbs/gui/json_view.h"
@@ -116,10 +117,10 @@ QString Num(double v) {
   return QString::number(v, 'f', 2);
 }
 
-QString Describe(const sdk::SkillCommand& c) {
-  static const char* const names[] = {"Stop",    "Move",  "Attack", "Kick",
-                                      "Receive", "Cover", "Defend", "Control"};
-  QString s = c.skill_id >= 0 && c.skill_id < 8 ? names[c.skill_id] : "skill ?";
+/// "Kick [3.00, 2.00]": the skill's name (from the frame's skills) and its arguments.
+QString Describe(const sdk::SkillCommand& c, const Frame* f) {
+  QString s = QString::fromStdString(f && f->skills ? f->skills->NameOf(c.skill_id)
+                                                    : "skill " + std::to_string(c.skill_id));
   int n = 7;
   while (n > 0 && c.args[static_cast<std::size_t>(n - 1)] == 0) --n;
   if (n > 0) {
@@ -192,6 +193,7 @@ class SkillsTab final : public Tab {
   }
 
   void ShowFrame(const std::shared_ptr<const Frame>& f) override {
+    if (f->skills != own_skills_shown_) ShowOwnSkills(f->skills);
     field_->SetFrame(WithManualSkills(f));
     ShowManual(*f);
     ShowPid(*f);
@@ -306,6 +308,9 @@ class SkillsTab final : public Tab {
     message_->setObjectName("skills-message");
     message_->setWordWrap(true);
     grid->addWidget(message_, 5, 0, 1, 3);
+    own_skills_ = new QGridLayout;
+    own_skills_->setSpacing(3);
+    grid->addLayout(own_skills_, 6, 0, 1, 3);
     out->addWidget(box);
 
     auto* mbox = new QGroupBox(tr("Manual commands in force"), panel);
@@ -456,9 +461,7 @@ class SkillsTab final : public Tab {
       if (id < 1 || id > 5) continue;
       const auto& m = f->manual[static_cast<std::size_t>(id - 1)];
       if (!m) continue;
-      const std::vector<std::string>& names = SkillNames();
-      if (m->skill_id >= 0 && m->skill_id < static_cast<int>(names.size()))
-        r["skill"] = names[static_cast<std::size_t>(m->skill_id)];
+      if (f->skills) r["skill"] = f->skills->NameOf(m->skill_id);
       r["skill_id"] = m->skill_id;
       r["args"] = m->args;
     }
@@ -493,7 +496,73 @@ class SkillsTab final : public Tab {
   }
 
   /// The command of `skill` from the selected robot's markers, or why there is none.
+  /// A button for each loaded skill beyond Table 4's (a team's own plugins), from its
+  /// declaration; rebuilt when the source's skills change.
+  void ShowOwnSkills(const std::shared_ptr<const SkillRegistry>& skills) {
+    own_skills_shown_ = skills;
+    while (QLayoutItem* item = own_skills_->takeAt(0)) {
+      delete item->widget();
+      delete item;
+    }
+    if (!skills) return;
+    int i = 0;
+    for (const LoadedSkill& s : skills->skills()) {
+      if (s.decl.id <= sdk::kSkillControl) continue;  // the buttons above
+      const QString name = QString::fromStdString(s.decl.name);
+      auto* b = Button(own_skills_->parentWidget(), name, "skill-" + name.toLower());
+      QStringList args;
+      for (const sdk::SkillArg& a : s.decl.args) args << QString::fromStdString(a.name);
+      b->setToolTip(tr("%1 (skill %2, plugin '%3'): %4\nArguments %5: its points from marker 1 "
+                       "then marker 2, the rest 0.")
+                        .arg(name)
+                        .arg(s.decl.id)
+                        .arg(QString::fromStdString(s.plugin),
+                             QString::fromStdString(s.description), args.join(", ")));
+      const int id = s.decl.id;
+      connect(b, &QPushButton::clicked, this, [this, id] { Press(id); });
+      own_skills_->addWidget(b, i / 3, i % 3);
+      ++i;
+    }
+  }
+
+  /// The command of a team's own skill from its declaration: each point from a marker, in
+  /// order; every other argument 0, within its range.
+  std::optional<sdk::SkillCommand> BuildDeclared(const LoadedSkill& s, int id, QString& why) const {
+    const Marks& mk = marks_[static_cast<std::size_t>(id - 1)];
+    sdk::SkillCommand c;
+    c.skill_id = s.decl.id;
+    std::size_t marker = 0;
+    for (std::size_t a = 0; a < s.decl.args.size(); ++a) {
+      const sdk::SkillArg& arg = s.decl.args[a];
+      if (arg.kind == sdk::SkillArgKind::kPointX) {
+        if (marker > 1 || !mk.m[marker]) {
+          why = tr("%1 for robot %2 needs marker %3 for its point (%4, %5): nothing sent")
+                    .arg(QString::fromStdString(s.decl.name))
+                    .arg(id)
+                    .arg(marker + 1)
+                    .arg(QString::fromStdString(arg.name),
+                         QString::fromStdString(s.decl.args[a + 1].name));
+          return std::nullopt;
+        }
+        c.args[a] = mk.m[marker]->x;
+        c.args[a + 1] = mk.m[marker]->y;
+        ++marker;
+        ++a;
+      } else {
+        c.args[a] = std::clamp(0.0, arg.min, arg.max);
+      }
+    }
+    return c;
+  }
+
   std::optional<sdk::SkillCommand> Build(int skill, int id, QString& why) const {
+    if (skill > sdk::kSkillControl) {
+      const std::shared_ptr<const Frame> f = controller_.frame();
+      const LoadedSkill* s = f && f->skills ? f->skills->ById(skill) : nullptr;
+      if (s) return BuildDeclared(*s, id, why);
+      why = tr("unknown skill %1").arg(skill);
+      return std::nullopt;
+    }
     const Marks& mk = marks_[static_cast<std::size_t>(id - 1)];
     const std::optional<sdk::Vec2>&m1 = mk.m[0], &m2 = mk.m[1];
     sdk::SkillCommand c;
@@ -573,7 +642,9 @@ class SkillsTab final : public Tab {
     }
     const sdk::SkillCommand cmd = *c;
     controller_.Post([id, cmd](Source& s) { Check(s.SetManualCommand(0, id, cmd)); });
-    Say(tr("robot %1: %2 until released (g)").arg(id).arg(Describe(cmd)));
+    Say(tr("robot %1: %2 until released (g)")
+            .arg(id)
+            .arg(Describe(cmd, controller_.frame().get())));
   }
 
   static void Check(const std::string& why) {
@@ -599,7 +670,7 @@ class SkillsTab final : public Tab {
     QStringList lines;
     for (int id = 1; id <= 5; ++id)
       if (const auto& m = f.manual[static_cast<std::size_t>(id - 1)])
-        lines << tr("robot %1: %2").arg(id).arg(Describe(*m));
+        lines << tr("robot %1: %2").arg(id).arg(Describe(*m, &f));
     for (int id : driven_opponents_) lines << tr("opponent %1: driven (Control)").arg(id);
     manual_->setText(lines.isEmpty() ? tr("none: the strategy commands every robot")
                                      : lines.join("\n"));
@@ -836,6 +907,8 @@ class SkillsTab final : public Tab {
   QLabel *markers_, *message_, *manual_, *driving_, *pads_, *pid_status_;
   QComboBox *target_, *pid_skill_;
   QPushButton* drive_;
+  QGridLayout* own_skills_;
+  std::shared_ptr<const SkillRegistry> own_skills_shown_;
   std::array<QSlider*, kGains> sliders_{};
   std::array<QDoubleSpinBox*, kGains> values_{};
   std::array<Marks, 5> marks_{};

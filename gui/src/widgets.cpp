@@ -10,7 +10,7 @@
 #include <ctime>
 #include <fstream>
 
-#include "pbs/core/trees.h"
+#include "pbs/core/skill_registry.h"
 #include "pbs/gui/json_view.h"
 
 namespace pbs::gui {
@@ -140,10 +140,8 @@ std::vector<RobotBox> RobotBoxes::Update(const Frame& frame, int selected,
     }
     if (const auto& m = frame.manual[static_cast<std::size_t>(id - 1)]) {
       // The robot runs the manual command, not the strategy's: name the skill it runs.
-      const std::vector<std::string>& names = SkillNames();
-      b.skill = (m->skill_id >= 0 && m->skill_id < static_cast<int>(names.size())
-                     ? names[static_cast<std::size_t>(m->skill_id)]
-                     : "skill " + std::to_string(m->skill_id)) +
+      b.skill = (frame.skills ? frame.skills->NameOf(m->skill_id)
+                              : "skill " + std::to_string(m->skill_id)) +
                 " (manual)";
     }
     boxes_[static_cast<std::size_t>(id - 1)]->SetBox(b, id == selected);

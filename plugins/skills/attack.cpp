@@ -1,6 +1,7 @@
 // Attack (skill 2, seed 7.3): grab the ball as fast as possible with the dribbler. (B_x, B_y) is
 // the fused ball, used only when the robot does not see it; P = 1 approaches slowly so a set
-// piece's ball is not pushed away (7.11).
+// piece's ball is not pushed away (7.11). The tick hands it to the free field robot nearest the
+// ball; the first touch of our restart is the slow one.
 #include "motion.h"
 
 namespace pbs::skills {
@@ -12,11 +13,19 @@ class Attack : public sdk::Skill {
     return {sdk::Number("max_speed_m_s", 2.5, 0.1, 5, "m/s", "approach speed"),
             sdk::Number("slow_speed_m_s", 0.5, 0.05, 5, "m/s", "approach speed with P = 1")};
   }
-  int Id() const override { return sdk::kSkillAttack; }
-  void Arguments(const sdk::SkillContext& ctx, const sdk::Params&,
-                 sdk::SkillCommand& cmd) const override {
+  sdk::SkillDecl Declare() const override {
+    return {sdk::kSkillAttack,
+            "Attack",
+            sdk::SkillRole::kNearestBall,
+            {sdk::ArgX("B_x", "the fused ball, used when the robot does not see it"),
+             sdk::ArgY("B_y", "the fused ball, used when the robot does not see it"),
+             sdk::ArgFlag("P", "approach slowly (the first touch of a restart, a penalty)")},
+            {sdk::Arrow(sdk::kMarkAtRobot, 0, 0xff8c00)}};
+  }
+  void Arguments(const sdk::SkillContext& ctx, const sdk::Params&, sdk::SkillCommand& cmd,
+                 sdk::BallIntent&) const override {
     const sdk::Vec2 b = ctx.world->ball.position;
-    cmd.args = {b.x, b.y, ctx.slow_approach ? 1.0 : 0.0, 0, 0, 0, 0};
+    cmd.args = {b.x, b.y, ctx.restart_first_touch ? 1.0 : 0.0, 0, 0, 0, 0};
   }
   void Step(const sdk::RobotView& me, const sdk::SkillCommand& cmd, const sdk::Params& p,
             sdk::SkillMemory&, sdk::Actuation& out) const override {

@@ -14,9 +14,20 @@ class Control : public sdk::Skill {
         sdk::Number("max_speed_m_s", 2.0, 0.1, 5, "m/s", "speed for a full displacement"),
         sdk::Number("weak_kick", 0.35, 0.05, 1, "1", "strength of the weak kick (strong is 1)")};
   }
-  int Id() const override { return sdk::kSkillControl; }
-  void Arguments(const sdk::SkillContext& ctx, const sdk::Params&,
-                 sdk::SkillCommand& cmd) const override {
+  sdk::SkillDecl Declare() const override {
+    return {sdk::kSkillControl,
+            "Control",
+            sdk::SkillRole::kManual,
+            {sdk::ArgNumber("D_x", -sdk::kArgPointLimit_m, sdk::kArgPointLimit_m, "m",
+                            "displacement wanted, field frame"),
+             sdk::ArgNumber("D_y", -sdk::kArgPointLimit_m, sdk::kArgPointLimit_m, "m",
+                            "displacement wanted, field frame"),
+             sdk::ArgNumber("Ori", -2 * kPi, 2 * kPi, "rad", "heading wanted"),
+             sdk::ArgInteger("P/K", 0, 2, "0 no kick, 1 a weak kick, 2 a strong one")},
+            {}};
+  }
+  void Arguments(const sdk::SkillContext& ctx, const sdk::Params&, sdk::SkillCommand& cmd,
+                 sdk::BallIntent&) const override {
     cmd.args = {0, 0, ctx.self().pose.theta, 0, 0, 0, 0};
   }
   void Step(const sdk::RobotView& me, const sdk::SkillCommand& cmd, const sdk::Params& p,

@@ -1,7 +1,9 @@
 // Cover (skill 5, seed 7.3 and 7.10.2): stand on the line between two points, facing the second.
-// The base station sends (X1, Y1) = our goal, (X2, Y2) = the opponent the Hungarian algorithm
-// assigned, and A = the aggressiveness: the fraction of the way from the goal to the opponent
-// (1 presses the opponent, 0 stays on the goal). The robot keeps `gap_m` off the opponent.
+// The tick hands it out as a marker: the Hungarian algorithm assigns each covering robot an
+// opponent. The base station sends (X1, Y1) = our goal, (X2, Y2) = that opponent (the ball when
+// there is none), and A = `aggressiveness`: the fraction of the way from the goal to the
+// opponent (1 presses the opponent, 0 stays on the goal). The robot keeps `gap_m` off the
+// opponent.
 #include "motion.h"
 
 namespace pbs::skills {
@@ -11,17 +13,36 @@ class Cover : public sdk::Skill {
   enum Param { kAggressiveness, kGap, kSpeed };
   std::vector<sdk::ParamDecl> Parameters() const override {
     return {sdk::Number("aggressiveness", 0.75, 0, 1, "1",
-                        "default fraction of the way to the opponent"),
+                        "A: fraction of the way from our goal to the opponent"),
             sdk::Number("gap_m", 0.7, 0.3, 3, "m", "closest approach to the covered opponent"),
             sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "speed")};
   }
-  int Id() const override { return sdk::kSkillCover; }
-  void Arguments(const sdk::SkillContext& ctx, const sdk::Params& p,
-                 sdk::SkillCommand& cmd) const override {
-    const sdk::Vec2 a = ctx.has_cover ? ctx.cover_a : ctx.field->our_goal();
-    const sdk::Vec2 b = ctx.has_cover ? ctx.cover_b : ctx.world->ball.position;
-    const double agg = ctx.has_cover ? ctx.aggressiveness : p[kAggressiveness];
-    cmd.args = {a.x, a.y, b.x, b.y, agg, 0, 0};
+  sdk::SkillDecl Declare() const override {
+    return {sdk::kSkillCover,
+            "Cover",
+            sdk::SkillRole::kMarker,
+            {sdk::ArgX("X_1", "the line's first point (our goal)"),
+             sdk::ArgY("Y_1", "the line's first point (our goal)"),
+             sdk::ArgX("X_2", "the line's second point, faced (the covered opponent)"),
+             sdk::ArgY("Y_2", "the line's second point, faced (the covered opponent)"),
+             sdk::ArgNumber("A", 0, 1, "1", "fraction of the way from the first point")},
+            {[] {
+              sdk::SkillMark m;
+              m.shape = sdk::SkillMark::Shape::kDottedLine;
+              m.from = 0;
+              m.to = 2;
+              m.rgb = 0xc8c8c8;
+              m.width_px = 1.5;
+              return m;
+            }()}};
+  }
+  void Arguments(const sdk::SkillContext& ctx, const sdk::Params& p, sdk::SkillCommand& cmd,
+                 sdk::BallIntent&) const override {
+    const sdk::Vec2 a = ctx.field->our_goal();
+    const sdk::Vec2 b = ctx.has_opponent()
+                            ? ctx.world->opponents[static_cast<std::size_t>(ctx.opponent)].position
+                            : ctx.world->ball.position;
+    cmd.args = {a.x, a.y, b.x, b.y, p[kAggressiveness], 0, 0};
   }
   void Step(const sdk::RobotView& me, const sdk::SkillCommand& cmd, const sdk::Params& p,
             sdk::SkillMemory&, sdk::Actuation& out) const override {

@@ -19,9 +19,21 @@ class Defend : public sdk::Skill {
                         "a loose ball this near the goal's centre and near the keeper is cleared "
                         "(0: never)")};
   }
-  int Id() const override { return sdk::kSkillDefend; }
-  void Arguments(const sdk::SkillContext& ctx, const sdk::Params&,
-                 sdk::SkillCommand& cmd) const override {
+  sdk::SkillDecl Declare() const override {
+    sdk::SkillMark ring;
+    ring.shape = sdk::SkillMark::Shape::kRing;
+    ring.rgb = 0x8c5a28;
+    ring.width_px = 3;
+    ring.radius_m = 0.45;
+    return {sdk::kSkillDefend,
+            "Defend",
+            sdk::SkillRole::kGoalkeeper,
+            {sdk::ArgX("B_x", "the fused ball, used when the keeper does not see it"),
+             sdk::ArgY("B_y", "the fused ball, used when the keeper does not see it")},
+            {ring}};
+  }
+  void Arguments(const sdk::SkillContext& ctx, const sdk::Params&, sdk::SkillCommand& cmd,
+                 sdk::BallIntent&) const override {
     const sdk::Vec2 b = ctx.world->ball.position;
     cmd.args = {b.x, b.y, 0, 0, 0, 0, 0};
   }

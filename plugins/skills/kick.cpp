@@ -4,7 +4,8 @@
 // heat map's move, at most `max_move_m` (the 3-metre rule, enforced on both sides). A6 = 1 lobs
 // the ball (an arc over robots in the way; a PBS addition to Table 4, 0 by default). A shot
 // aims at the open side of the goal: the post, centre or other post with the widest berth from
-// the robots it sees.
+// the robots it sees. The tick hands it to the play's ball holder; it reports a pass to the
+// next robot, or a shot, as its intent.
 #include "motion.h"
 
 namespace pbs::skills {
@@ -33,23 +34,38 @@ class Kick : public sdk::Skill {
             sdk::Number("lob_landing", 0.8, 0.3, 1.0, "1",
                         "a lob's first bounce, as a fraction of the distance to the target")};
   }
-  int Id() const override { return sdk::kSkillKick; }
-  void Arguments(const sdk::SkillContext& ctx, const sdk::Params& p,
-                 sdk::SkillCommand& cmd) const override {
+  sdk::SkillDecl Declare() const override {
+    constexpr std::uint32_t kColour = 0x28aaff;
+    return {sdk::kSkillKick,
+            "Kick",
+            sdk::SkillRole::kBallHolder,
+            {sdk::ArgX("T_x", "where the ball goes: the receiver, or the goal"),
+             sdk::ArgY("T_y", "where the ball goes: the receiver, or the goal"),
+             sdk::ArgFlag("P/K", "0 a pass, 1 a shot at full strength"),
+             sdk::ArgNumber("D_x", -3, 3, "m", "move with the ball first, relative"),
+             sdk::ArgNumber("D_y", -3, 3, "m", "move with the ball first, relative"),
+             sdk::ArgFlag("A6", "lob the ball (a PBS addition)")},
+            {sdk::When(sdk::Arrow(sdk::kMarkAtRobot, 0, kColour, 2.5), 2),
+             sdk::When(sdk::Arrow(sdk::kMarkAtBall, 0, kColour, 2.5), 2, false)}};
+  }
+  void Arguments(const sdk::SkillContext& ctx, const sdk::Params& p, sdk::SkillCommand& cmd,
+                 sdk::BallIntent& intent) const override {
     const sdk::TeamRobot& me = ctx.self();
     sdk::Vec2 target = ctx.field->their_goal();
     double shot = 1;
+    intent.kind = sdk::BallIntent::Kind::kShot;
     if (ctx.play) {
       const int pos = ctx.play->PathPosition(ctx.robot_index);
       if (pos >= 0 && pos + 1 < static_cast<int>(ctx.play->path.size()) &&
           ctx.play->path[static_cast<std::size_t>(pos + 1)] != sdk::kGoalNode) {
-        target =
-            ctx.world
-                ->team[static_cast<std::size_t>(ctx.play->path[static_cast<std::size_t>(pos + 1)])]
-                .pose.position();
+        const int next = ctx.play->path[static_cast<std::size_t>(pos + 1)];
+        target = ctx.teammate(next).pose.position();
         shot = 0;
+        intent.kind = sdk::BallIntent::Kind::kPass;
+        intent.receiver = next;
       }
     }
+    intent.point = target;
     sdk::Vec2 d = ctx.has_target ? ctx.target - me.pose.position() : sdk::Vec2{};
     const double n = d.Norm();
     if (n > p[kMaxMove]) d = d * (p[kMaxMove] / n);

@@ -12,6 +12,7 @@ namespace pbs::skills {
 inline constexpr double kMaxSpeed_m_s = 2.5;
 inline constexpr double kMaxTurn_rad_s = 4.0;
 inline constexpr double kRobotRadius_m = 0.26;
+inline constexpr double kPi = 3.14159265358979323846;
 
 /// Turn rate that faces `angle_rad`.
 inline double TurnTo(const sdk::RobotView& me, double angle_rad) {

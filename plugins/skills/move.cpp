@@ -1,6 +1,7 @@
 // Move (skill 1, seed 7.3): go to (X, Y) avoiding obstacles. Ori 0: face the ball (the
 // front camera keeps it in sight, 7.10.3); Ori 1: face (O_x, O_y). A6 = 1 moves slowly.
-// Base station: (X, Y) is the robot's heat-map target; (O_x, O_y) the fused ball.
+// Base station: (X, Y) is the robot's heat-map target; (O_x, O_y) the fused ball. The tick
+// hands it to any free field robot, and to every robot no other skill took.
 #include "motion.h"
 
 namespace pbs::skills {
@@ -12,9 +13,19 @@ class Move : public sdk::Skill {
     return {sdk::Number("max_speed_m_s", 2.5, 0.1, 5, "m/s", "cruise speed"),
             sdk::Number("slow_speed_m_s", 0.8, 0.1, 5, "m/s", "speed with the slow flag")};
   }
-  int Id() const override { return sdk::kSkillMove; }
-  void Arguments(const sdk::SkillContext& ctx, const sdk::Params&,
-                 sdk::SkillCommand& cmd) const override {
+  sdk::SkillDecl Declare() const override {
+    return {sdk::kSkillMove,
+            "Move",
+            sdk::SkillRole::kAnyRobot,
+            {sdk::ArgX("X", "where to go"), sdk::ArgY("Y", "where to go"),
+             sdk::ArgFlag("Ori", "0 face the ball, 1 face (O_x, O_y)"),
+             sdk::ArgX("O_x", "the point faced with Ori = 1 (the fused ball)"),
+             sdk::ArgY("O_y", "the point faced with Ori = 1 (the fused ball)"),
+             sdk::ArgFlag("A6", "move slowly (a PBS addition)")},
+            {sdk::Arrow(sdk::kMarkAtRobot, 0, 0xf0d21e)}};
+  }
+  void Arguments(const sdk::SkillContext& ctx, const sdk::Params&, sdk::SkillCommand& cmd,
+                 sdk::BallIntent&) const override {
     const sdk::Vec2 t = ctx.has_target ? ctx.target : ctx.self().pose.position();
     const sdk::Vec2 b = ctx.world->ball.position;
     cmd.args = {t.x, t.y, 0, b.x, b.y, 0, 0};

@@ -1,6 +1,6 @@
 // Receive (skill 4, seed 7.3): meet the ball coming towards the robot and grab it. (B_x, B_y) is
 // the fused ball, used only when the robot does not see it. The robot steps onto the ball's line
-// of travel and faces it.
+// of travel and faces it. The tick hands it to the play's next robot (the pass's receiver).
 #include "motion.h"
 
 namespace pbs::skills {
@@ -11,9 +11,16 @@ class Receive : public sdk::Skill {
   std::vector<sdk::ParamDecl> Parameters() const override {
     return {sdk::Number("speed_m_s", 2.0, 0.1, 5, "m/s", "speed to step onto the ball's line")};
   }
-  int Id() const override { return sdk::kSkillReceive; }
-  void Arguments(const sdk::SkillContext& ctx, const sdk::Params&,
-                 sdk::SkillCommand& cmd) const override {
+  sdk::SkillDecl Declare() const override {
+    return {sdk::kSkillReceive,
+            "Receive",
+            sdk::SkillRole::kReceiver,
+            {sdk::ArgX("B_x", "the fused ball, used when the robot does not see it"),
+             sdk::ArgY("B_y", "the fused ball, used when the robot does not see it")},
+            {sdk::Arrow(sdk::kMarkAtRobot, 0, 0x8ed2ff, 1.5)}};
+  }
+  void Arguments(const sdk::SkillContext& ctx, const sdk::Params&, sdk::SkillCommand& cmd,
+                 sdk::BallIntent&) const override {
     const sdk::Vec2 b = ctx.world->ball.position;
     cmd.args = {b.x, b.y, 0, 0, 0, 0, 0};
   }

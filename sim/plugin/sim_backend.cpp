@@ -3,13 +3,17 @@
 // datagrams and decodes them with it, Advance(dt) runs the world on a simulated clock. The
 // options are the backend's section of the network config:
 //   {"codec": "native"|"lar-text", "seed": 1, "opponent": "ball-chaser"|"static",
-//    "referee": false}
-// Robots' skills come from the built-in skill plugins linked into this library.
+//    "referee": false, "config": "strategy.json"}
+// Our robots run every skill plugin found (the default plugin folders, PBS_PLUGIN_PATH and the
+// strategy config's plugin_paths; the built-ins linked into this library otherwise), with the
+// strategy config's parameter overrides (`config`: a strategy config file, default the default
+// config); the opponent's robots run them with the manifests' parameters.
 #include <algorithm>
 #include <array>
 #include <memory>
 #include <string>
 
+#include "pbs/core/config.h"
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
 #include "pbs/core/link/codec.h"
@@ -23,8 +27,10 @@ namespace {
 class SimBackendSession final : public sdk::BackendSession {
  public:
   SimBackendSession(std::unique_ptr<link::Codec> codec, const SimSessionOptions& options,
-                    SkillSet skills)
-      : codec_(std::move(codec)), session_(options, std::move(skills)) {}
+                    std::unique_ptr<PluginHost> host, const StrategyConfig& config)
+      : codec_(std::move(codec)),
+        host_(std::move(host)),
+        session_(options, LoadSkills(*host_, config), LoadSkills(*host_)) {}
 
   void Poll(std::vector<sdk::Datagram>& out) override {
     for (RobotReport& r : reports_) {
@@ -58,6 +64,7 @@ class SimBackendSession final : public sdk::BackendSession {
 
  private:
   std::unique_ptr<link::Codec> codec_;
+  std::unique_ptr<PluginHost> host_;
   SimSession session_;
   std::vector<RobotReport> reports_;
   std::array<std::uint32_t, kRobotsPerTeam> sequence_{};
@@ -75,6 +82,7 @@ class SimBackend final : public sdk::Backend {
     s.seed = static_cast<std::uint32_t>(o.Integer("seed", 1, 0, 2147483647));
     const std::string opponent = o.String("opponent", "ball-chaser");
     s.referee = o.Bool("referee", false);
+    const StrategyConfig config = LoadStrategyConfigOrDefault(o.String("config", ""));
     o.Finish();
     if (opponent == "ball-chaser")
       s.opponent = OpponentKind::kBallChaser;
@@ -83,9 +91,10 @@ class SimBackend final : public sdk::Backend {
     else
       throw Error("sim backend options: /opponent: expected ball-chaser or static, not '" +
                   opponent + "'" + DidYouMean(opponent, {"ball-chaser", "static"}));
-    PluginHost host;
-    host.AddStaticPlugins();
-    return std::make_unique<SimBackendSession>(link::MakeCodec(codec), s, LoadSkills(host));
+    auto host = std::make_unique<PluginHost>();
+    PreparePluginHost(*host, config);
+    host->AddStaticPlugins();
+    return std::make_unique<SimBackendSession>(link::MakeCodec(codec), s, std::move(host), config);
   }
 };
 

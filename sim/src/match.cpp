@@ -79,17 +79,18 @@ struct Match::Impl {
 
   Impl(const MatchOptions& o, PluginHost& ours_host, PluginHost& theirs_host)
       : options(Checked(o)),
+        strategies{std::make_unique<Strategy>(options.ours, ours_host),
+                   options.opponent == OpponentKind::kPbs
+                       ? std::make_unique<Strategy>(options.theirs, theirs_host)
+                       : nullptr},
         world(SimConfig{}, o.seed),
         eyes(MakePerception(o), world.config(), o.seed * 2654435761u + 1),
-        runner(world, eyes, LoadSkills(ours_host)),
+        runner(world, eyes, RobotSkills(ours_host)),
         referee(RefereeOptions(o), world.config()),
         net_config(MatchNetwork(o.codec)),
         link(net_config, network, clock.clock()),
         parsers{refbox::Parser(kTeamAddress[0]), refbox::Parser(kTeamAddress[1])} {
     options.referee = referee.config();
-    strategies[0] = std::make_unique<Strategy>(options.ours, ours_host);
-    if (options.opponent == OpponentKind::kPbs)
-      strategies[1] = std::make_unique<Strategy>(options.theirs, theirs_host);
     for (int id = 1; id <= kRobotsPerTeam; ++id) {
       sides.push_back(std::make_unique<link::RobotSide>(net_config, id, network));
       sides.back()->set_report_target(link.report_endpoint(id));
@@ -119,6 +120,12 @@ struct Match::Impl {
       throw Error("match: the tick rate must be in (0, 200] Hz");
     link::MakeCodec(o.codec);  // throws for an unknown codec, with a suggestion
     return o;
+  }
+  /// Each team's robots run the skills its strategy hands out (with its config's parameters); a
+  /// baseline opponent's robots run the skills of our host with their manifests' parameters.
+  TeamSkills RobotSkills(PluginHost& ours_host) const {
+    return {strategies[0]->skills(),
+            strategies[1] ? strategies[1]->skills() : LoadSkills(ours_host)};
   }
   static PerceptionConfig MakePerception(const MatchOptions& o) {
     PerceptionConfig p;
@@ -195,13 +202,10 @@ struct Match::Impl {
   void NoteReceivers(int team, const Decision& d) {
     auto& rec = receivers[static_cast<std::size_t>(team)];
     rec.fill(0);
-    for (std::size_t i = 0; i < d.robots.size(); ++i) {
-      const RobotDecision& r = d.robots[i];
-      if (r.command.skill_id != sdk::kSkillKick || r.command.args[2] != 0) continue;
-      const int pos = d.play.PathPosition(static_cast<int>(i));
-      if (pos < 0 || pos + 1 >= static_cast<int>(d.play.path.size())) continue;
-      const int next = d.play.path[static_cast<std::size_t>(pos + 1)];
-      if (next == sdk::kGoalNode || next < 0 || next >= static_cast<int>(d.world.team.size()))
+    for (const RobotDecision& r : d.robots) {
+      const int next = r.intent.receiver;
+      if (r.intent.kind != sdk::BallIntent::Kind::kPass || next < 0 ||
+          next >= static_cast<int>(d.world.team.size()))
         continue;
       if (r.id >= 1 && r.id <= kRobotsPerTeam)
         rec[static_cast<std::size_t>(r.id - 1)] = d.world.team[static_cast<std::size_t>(next)].id;
@@ -325,6 +329,7 @@ struct Match::Impl {
   }
 
   MatchOptions options;
+  std::array<std::unique_ptr<Strategy>, kTeams> strategies;
   SimWorld world;
   Perception eyes;
   SimRobotRunner runner;
@@ -334,7 +339,6 @@ struct Match::Impl {
   link::ManualClock clock;
   link::RobotLink link;
   std::vector<std::unique_ptr<link::RobotSide>> sides;
-  std::array<std::unique_ptr<Strategy>, kTeams> strategies;
   std::array<refbox::Framer, kTeams> framers;
   std::array<refbox::Parser, kTeams> parsers;
   std::array<std::vector<RefboxInput>, kTeams> refbox_in;

@@ -6,28 +6,42 @@
 #include "pbs/core/error.h"
 
 namespace pbs::sim {
+namespace {
 
-SkillSet LoadSkills(PluginHost& host) {
-  static const std::array<const char*, kSkillCount> kNames = {
-      "stop", "move", "attack", "kick", "receive", "cover", "defend", "control"};
-  SkillSet set;
-  for (int i = 0; i < kSkillCount; ++i) {
-    const std::string name = kNames[static_cast<std::size_t>(i)];
-    auto skill = host.Create<sdk::Skill>(name);
-    if (skill->Id() != i) {
-      std::ostringstream os;
-      os << "skill plugin '" << name << "' has id " << skill->Id() << ", expected " << i
-         << " (seed Table 4)";
-      throw Error(os.str());
-    }
-    set.skills[static_cast<std::size_t>(i)] = std::move(skill);
-    set.params[static_cast<std::size_t>(i)] = host.ResolveParams(name);
-  }
-  return set;
+std::shared_ptr<const SkillRegistry> Checked(std::shared_ptr<const SkillRegistry> skills) {
+  if (!skills || !skills->First(sdk::SkillRole::kHalt))
+    throw Error(
+        "no skill plugin with the role 'halt' (Stop among the built-ins): a robot starts on it");
+  return skills;
 }
 
-SimRobotRunner::SimRobotRunner(SimWorld& world, Perception& perception, SkillSet skills)
-    : world_(world), perception_(perception), skills_(std::move(skills)) {}
+}  // namespace
+
+std::shared_ptr<const SkillRegistry> LoadSkills(PluginHost& host, const StrategyConfig& config) {
+  return Checked(SkillRegistry::Load(host, config));
+}
+
+std::shared_ptr<const SkillRegistry> LoadSkills(PluginHost& host) {
+  return Checked(SkillRegistry::Load(host));
+}
+
+SimRobotRunner::SimRobotRunner(SimWorld& world, Perception& perception,
+                               std::shared_ptr<const SkillRegistry> skills)
+    : SimRobotRunner(world, perception, TeamSkills{skills, skills}) {}
+
+SimRobotRunner::SimRobotRunner(SimWorld& world, Perception& perception, TeamSkills skills)
+    : world_(world), perception_(perception), skills_(std::move(skills)) {
+  for (int team = 0; team < kTeams; ++team) {
+    const auto& set = skills_[static_cast<std::size_t>(team)];
+    Checked(set);
+    const LoadedSkill* halt = set->First(sdk::SkillRole::kHalt);
+    for (int id = 1; id <= kRobotsPerTeam; ++id) {
+      Robot& r = robots_[Index(team, id)];
+      r.command = sdk::SkillCommand{halt->decl.id, {}};
+      r.skill = halt;
+    }
+  }
+}
 
 void SimRobotRunner::SetCommand(int team, int id, const sdk::SkillCommand& command) {
   if (team < 0 || team >= kTeams || id < 1 || id > kRobotsPerTeam) {
@@ -35,11 +49,17 @@ void SimRobotRunner::SetCommand(int team, int id, const sdk::SkillCommand& comma
     os << "SimRobotRunner: no robot " << id << " in team " << team;
     throw Error(os.str());
   }
-  if (command.skill_id < 0 || command.skill_id >= kSkillCount ||
-      !skills_.skills[static_cast<std::size_t>(command.skill_id)]) {
+  const LoadedSkill* skill = skills_[static_cast<std::size_t>(team)]->ById(command.skill_id);
+  if (!skill) {
     std::ostringstream os;
     os << "SimRobotRunner: robot " << id << " of team " << team << ": no skill with id "
-       << command.skill_id;
+       << command.skill_id << " (loaded:";
+    const char* sep = " ";
+    for (const LoadedSkill& s : skills_[static_cast<std::size_t>(team)]->skills()) {
+      os << sep << s.decl.id << " " << s.decl.name;
+      sep = ", ";
+    }
+    os << ")";
     throw Error(os.str());
   }
   Robot& r = robots_[Index(team, id)];
@@ -48,6 +68,7 @@ void SimRobotRunner::SetCommand(int team, int id, const sdk::SkillCommand& comma
     r.memory.started_s = world_.State().time_s;
   }
   r.command = command;
+  r.skill = skill;
 }
 
 void SimRobotRunner::Control() {
@@ -55,13 +76,9 @@ void SimRobotRunner::Control() {
   for (int team = 0; team < kTeams; ++team)
     for (int id = 1; id <= kRobotsPerTeam; ++id) {
       Robot& r = robots_[Index(team, id)];
-      const auto& skill = skills_.skills[static_cast<std::size_t>(r.command.skill_id)];
       sdk::Actuation out;
-      if (skill) {
-        const sdk::RobotView view = perception_.View(state, team, id, r.obstacles);
-        skill->Step(view, r.command, skills_.params[static_cast<std::size_t>(r.command.skill_id)],
-                    r.memory, out);
-      }
+      const sdk::RobotView view = perception_.View(state, team, id, r.obstacles);
+      r.skill->skill->Step(view, r.command, r.skill->params, r.memory, out);
       r.actuation = out;
       sdk::Actuation world_frame = out;
       world_frame.velocity_m_s = FromTeamFrame(team, out.velocity_m_s);

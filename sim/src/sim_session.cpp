@@ -24,7 +24,7 @@ void BaselineCommands(OpponentKind kind, const SimState& s, const SimConfig& con
 }
 
 struct SimSession::Impl {
-  Impl(const SimSessionOptions& o, SkillSet skills)
+  Impl(const SimSessionOptions& o, TeamSkills skills)
       : options(o),
         world(SimConfig{}, o.seed),
         eyes(Noise(o), world.config(), o.seed * 2654435761u + 1),
@@ -48,8 +48,9 @@ struct SimSession::Impl {
   double next_opponent_s = 0;
 };
 
-SimSession::SimSession(const SimSessionOptions& options, SkillSet skills)
-    : impl_(std::make_unique<Impl>(options, std::move(skills))) {}
+SimSession::SimSession(const SimSessionOptions& options, std::shared_ptr<const SkillRegistry> ours,
+                       std::shared_ptr<const SkillRegistry> theirs)
+    : impl_(std::make_unique<Impl>(options, TeamSkills{ours, theirs ? theirs : ours})) {}
 SimSession::~SimSession() = default;
 
 void SimSession::Advance(double duration_s, std::vector<RobotReport>& reports) {

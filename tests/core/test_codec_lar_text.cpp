@@ -220,8 +220,12 @@ TEST_F(LarText, CommandsAreTheRobotsText) {
 TEST_F(LarText, CommandsItCannotCarryAreRefused) {
   std::vector<std::uint8_t> bytes;
   RobotCommand c;
-  c.command.skill_id = 8;
-  EXPECT_THROW_MSG(codec->EncodeCommand(c, bytes), Error, "skill id 8 has no lar-text number");
+  c.command.skill_id = 8;  // a team's own skill (the SDK's Wave): the seed team's robots lack it
+  EXPECT_THROW_MSG(codec->EncodeCommand(c, bytes), Error,
+                   "skill id 8 has no lar-text number: the seed team's robots know skills 0..7 "
+                   "\\(Stop .. Control\\) only; a team's own skill needs the native codec");
+  c.command.skill_id = -1;
+  EXPECT_THROW_MSG(codec->EncodeCommand(c, bytes), Error, "skill id -1 has no lar-text number");
   c.command.skill_id = 1;
   c.command.args[0] = std::nan("");
   EXPECT_THROW_MSG(codec->EncodeCommand(c, bytes), Error, "not finite");

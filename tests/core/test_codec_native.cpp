@@ -109,6 +109,26 @@ TEST_F(Native, DiagnosticsAreOptional) {
   EXPECT_EQ(out.teammates.size(), 2u);
 }
 
+TEST_F(Native, CarriesAnySkillIdWithItsSevenArguments) {
+  // A team's own skill (the SDK's Wave is id 8) goes over the wire like a built-in.
+  for (const int id : {8, 200, sdk::kMaxSkillId}) {
+    RobotCommand c;
+    c.robot_id = 2;
+    c.command.skill_id = id;
+    c.command.args = {-3.25, 4.5, 1, -0.75, 2, 1, 0.5};
+    std::vector<std::uint8_t> b;
+    codec->EncodeCommand(c, b);
+    RobotCommand back;
+    ASSERT_TRUE(codec->DecodeCommand(b, back).ok()) << id;
+    EXPECT_EQ(back.command.skill_id, id);
+    for (std::size_t i = 0; i < 7; ++i) EXPECT_NEAR(back.command.args[i], c.command.args[i], 1e-9);
+  }
+  RobotCommand too_big;
+  too_big.command.skill_id = sdk::kMaxSkillId + 1;
+  std::vector<std::uint8_t> b;
+  EXPECT_THROW_MSG(codec->EncodeCommand(too_big, b), Error, "skill id 256");
+}
+
 TEST_F(Native, CommandAndPidRoundTrips) {
   RobotCommand c;
   c.robot_id = 4;

@@ -17,7 +17,7 @@ TEST(PluginHost, LoadsRealLibraryAndAppliesManifestOverrides) {
   host.ScanDir(TestPluginDir("good"), true);
   const PluginInfo& info = host.Load("disc_map");
   EXPECT_EQ(info.implementation, "disc_map");
-  EXPECT_EQ(info.abi_major, 1u);
+  EXPECT_EQ(info.abi_major, 2u);
   ASSERT_EQ(info.decls.size(), 3u);
   EXPECT_EQ(info.decls[0].name, "radius_m");
   EXPECT_EQ(info.decls[0].unit, "m");
@@ -91,7 +91,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "'pbs_plugin_entry_v1'"},
         BadCase{"abi_mismatch", true, "abi_map",
                 "plugin 'abi_map' \\(.*libpbs_test_abi\\.so\\): ABI version 99\\.3, this pbs "
-                "expects 1\\.x"},
+                "expects 2\\.x"},
         BadCase{"out_of_range", true, "range_map",
                 "range_map\\.json: /parameters/radius_m: 50 is out of range \\[0, 10\\] m for "
                 "'radius_m' of plugin 'range_map'"},

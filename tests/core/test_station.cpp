@@ -28,6 +28,7 @@
 #include "pbs/core/refbox/server.h"
 #include "pbs/core/station.h"
 #include "test_util.h"
+#include "wave_skill_util.h"
 
 namespace pbs {
 namespace {
@@ -683,6 +684,54 @@ TEST(PbsStation, StopsOnSigtermWithAWholeLogAndPrintsJsonStatus) {
   for (LogRecord r; reader.Next(&r);) decisions += r.type == LogRecordType::kDecision;
   EXPECT_TRUE(reader.tail_problem().empty());
   EXPECT_EQ(decisions, lines.back()["ticks"].get<std::uint64_t>());
+}
+
+// A team's own skill through a base station on UDP: the tutorial's Wave (a real library) named
+// in a game-tree copy reaches its robot as skill 8 with the native codec; the lar-text codec
+// refuses it (the seed team's robots do not know it), counts the refusal and keeps commanding
+// the other robots.
+TEST(Station, ATeamsOwnSkillGoesOutNativeAndIsRefusedByLarText) {
+  const StrategyConfig config = LoadStrategyConfig(test::WriteWaveConfig());
+  for (const std::string codec : {"native", "lar-text"}) {
+    PluginHost host;
+    PreparePluginHost(host, config);
+    Strategy strategy(config, host);
+    link::UdpNetwork udp(/*loopback_only=*/true);
+    FreePortTeam robots(codec, udp, test::FreeUdpPorts(1)[0]);  // a RefBox port, unused
+    StationOptions options;
+    options.record = false;
+    options.use_refbox = false;
+    Station station(options, robots.config, strategy, udp);
+    robots.Aim(station);
+    std::set<int> waving;
+    std::map<int, int> received;
+    for (int i = 0; i < 10; ++i) {
+      const auto got = TickWithRobots(station, *robots.team);
+      std::set<int> now;  // waving in this tick
+      for (const RobotDecision& r : strategy.last().robots)
+        if (r.skill == "Wave") now.insert(r.id);
+      waving.insert(now.begin(), now.end());
+      for (const auto& [id, commands] : got)
+        for (const RobotCommand& c : commands) {
+          ++received[id];
+          if (codec == "native" && now.count(id)) {
+            EXPECT_EQ(c.command.skill_id, test::kWaveId) << "robot " << id;
+          }
+          if (codec == "lar-text") {
+            EXPECT_NE(c.command.skill_id, test::kWaveId);
+          }
+        }
+    }
+    ASSERT_FALSE(waving.empty()) << codec;
+    for (const auto& s : station.link().AllStats()) {
+      if (codec == "native" || !waving.count(s.robot_id)) {
+        EXPECT_EQ(s.commands_refused, 0u) << codec << " robot " << s.robot_id;
+        EXPECT_EQ(received[s.robot_id], 10) << codec << " robot " << s.robot_id;
+      } else {
+        EXPECT_GT(s.commands_refused, 0u) << "robot " << s.robot_id;
+      }
+    }
+  }
 }
 
 TEST(PbsStation, FlagErrors) {

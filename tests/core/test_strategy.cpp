@@ -7,9 +7,11 @@
 #include "pbs/core/config.h"
 #include "pbs/core/error.h"
 #include "pbs/core/plugin_host.h"
+#include "pbs/core/skill_registry.h"
 #include "pbs/core/strategy.h"
 #include "pbs/core/world_json.h"
 #include "test_util.h"
+#include "wave_skill_util.h"
 
 namespace pbs {
 namespace {
@@ -85,11 +87,11 @@ TEST_F(StrategyTest, DefenceNearestAttacksOthersCoverDistinctOpponents) {
   for (const auto& r : d.robots)
     if (r.skill == "Cover") {
       ++covers;
-      ASSERT_GE(r.cover_opponent, 0);
-      covered.insert(r.cover_opponent);
+      ASSERT_GE(r.marked_opponent, 0);
+      covered.insert(r.marked_opponent);
       EXPECT_DOUBLE_EQ(r.command.args[0], -11);  // (X1, Y1) our goal
       EXPECT_DOUBLE_EQ(r.command.args[2],
-                       d.world.opponents[static_cast<std::size_t>(r.cover_opponent)].position.x);
+                       d.world.opponents[static_cast<std::size_t>(r.marked_opponent)].position.x);
     }
   EXPECT_EQ(covers, 3);
   EXPECT_EQ(covered.size(), 3u);
@@ -158,7 +160,7 @@ TEST_F(StrategyTest, OurSetPieceTakerWaitsThenAttacksSlowly) {
     if (r.command.skill_id == sdk::kSkillAttack) {
       ++attackers;
       EXPECT_DOUBLE_EQ(r.command.args[2], 1.0);  // the slow-approach flag
-      EXPECT_TRUE(r.slow_approach);
+      EXPECT_TRUE(r.restart_first_touch);
     }
   EXPECT_EQ(attackers, 1);
 }
@@ -335,6 +337,65 @@ TEST_F(StrategyTest, TickFromReportsFusesAndFlagsTheOutlier) {
   for (auto& r : in.reports) r.time_s = 1.04;
   for (const auto& c : (strategy_->Tick(in), strategy_->Commands()))
     EXPECT_EQ(c.command.skill_id, 0);
+}
+
+}  // namespace
+}  // namespace pbs
+
+namespace pbs {
+namespace {
+
+// A team's own skill through the whole tick: the tutorial's Wave (a real library) named in a
+// game-tree copy where it replaces Move, handed out by its role with the config's parameters.
+TEST(StrategyWithATeamsOwnSkill, HandsItOutByItsRoleWithTheConfigsParameters) {
+  const StrategyConfig config =
+      LoadStrategyConfig(test::WriteWaveConfig({{"wave", {{"turn_rate_rad_s", 1.25}}}}));
+  PluginHost host;
+  PreparePluginHost(host, config);
+  Strategy strategy(config, host);
+  ASSERT_NE(strategy.skills()->ByName("Wave"), nullptr);
+  const Decision& d =
+      strategy.Decide(WorldFromSituation(Json::parse(kOffence), "test", config.field));
+  int waves = 0;
+  for (const RobotDecision& r : d.robots) {
+    if (r.skill != "Wave") continue;
+    ++waves;
+    EXPECT_EQ(r.command.skill_id, test::kWaveId);
+    ASSERT_TRUE(r.has_target);
+    EXPECT_EQ(r.command.args, (std::array<double, 7>{r.target.x, r.target.y, 1.25, 0, 0, 0, 0}));
+  }
+  EXPECT_GE(waves, 1) << "leaf " << d.game_leaf;
+  const Json j = DecisionToJson(d, strategy);
+  bool named = false;
+  for (const Json& r : j["robots"]) named = named || (r["skill"] == "Wave" && r["skill_id"] == 8);
+  EXPECT_TRUE(named);
+}
+
+TEST(StrategyWithATeamsOwnSkill, TheDecisionRecordCarriesAKicksIntent) {
+  PluginHost host;
+  host.AddStaticPlugins();
+  const StrategyConfig config = TestConfig();
+  Strategy strategy(config, host);
+  const Decision& d =
+      strategy.Decide(WorldFromSituation(Json::parse(kOffence), "test", config.field));
+  const Json j = DecisionToJson(d, strategy);
+  int intents = 0;
+  for (const Json& r : j["robots"]) {
+    if (!r.contains("intent")) continue;
+    ++intents;
+    EXPECT_EQ(r["skill"], "Kick");
+    const std::string kind = r["intent"]["kind"];
+    EXPECT_TRUE(kind == "pass" || kind == "shot") << kind;
+    EXPECT_EQ(r["intent"]["point"][0], r["args"][0]);
+    if (kind == "pass") {
+      const int receiver = r["intent"]["receiver"];
+      for (const Json& o : j["robots"])
+        if (o["id"] == receiver) {
+          EXPECT_EQ(o["skill"], "Receive");
+        }
+    }
+  }
+  EXPECT_EQ(intents, 1);
 }
 
 }  // namespace

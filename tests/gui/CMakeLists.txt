@@ -14,7 +14,7 @@ target_compile_definitions(pbs_gui_tests PRIVATE
   PBS_BUILD_PLUGIN_DIR="${PBS_PLUGIN_BUILD_DIR}"
   PBS_BUILD_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   PBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(pbs_gui_tests pbs_all_plugins pbs pbs-gui)
+add_dependencies(pbs_gui_tests pbs_all_plugins pbs_test_plugins pbs pbs-gui)
 gtest_discover_tests(pbs_gui_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 

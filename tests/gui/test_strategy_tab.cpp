@@ -154,7 +154,8 @@ struct ShippedTrees {
   ShippedTrees() {
     config = LoadStrategyConfig(std::string(PBS_SOURCE_DIR) + "/config/strategy.json");
     host.ScanDir(PBS_BUILD_PLUGIN_DIR, true);
-    TreeOptions options{&host, host.Names(sdk::PluginKind::kBaseMap), &config.plugin_params};
+    TreeOptions options{&host, host.Names(sdk::PluginKind::kBaseMap), &config.plugin_params,
+                        nullptr};
     game = Tree::Load(config.game_tree, TreeKind::kGame, options);
     player = Tree::Load(config.player_tree, TreeKind::kPlayer, options);
   }

@@ -400,7 +400,7 @@ TEST(ConditionPlugins, RealLibrariesMatchTheirManifestsAndRunTheTrees) {
     EXPECT_EQ(info.implementation, name);
     EXPECT_FALSE(info.manifest.description.empty()) << name;
   }
-  TreeOptions options{&host, test::BuiltinMapNames(), nullptr};
+  TreeOptions options{&host, test::BuiltinMapNames(), nullptr, nullptr};
   auto game = Tree::Load(test::SourceTree("game.json"), TreeKind::kGame, options);
   auto player = Tree::Load(test::SourceTree("player.json"), TreeKind::kPlayer, options);
   Scene s;

@@ -1,7 +1,9 @@
-// The built-in skills: base-station arguments (seed Table 4, 7.10.3) and the robot-side step.
+// The built-in skills: their declarations (ids and names of seed Table 4, roles, arguments,
+// drawings), base-station arguments and intents (7.10.3), and the robot-side step.
 #include <cmath>
 
 #include "pbs/core/plugin_host.h"
+#include "pbs/core/skill_registry.h"
 #include "pbs/sdk/skill.h"
 #include "test_util.h"
 
@@ -30,12 +32,14 @@ class Skills : public ::testing::Test {
     ctx_.field = &field_;
     ctx_.play = &play_;
   }
-  sdk::SkillCommand Args(const std::string& name, int robot) {
+  sdk::SkillCommand Args(const std::string& name, int robot,
+                         const std::vector<ParamOverride>& overrides = {}) {
     auto skill = host_.Create<sdk::Skill>(name);
     sdk::SkillCommand cmd;
-    cmd.skill_id = skill->Id();
+    cmd.skill_id = skill->Declare().id;
     ctx_.robot_index = robot;
-    skill->Arguments(ctx_, host_.ResolveParams(name), cmd);
+    intent_ = sdk::BallIntent{};
+    skill->Arguments(ctx_, host_.ResolveParams(name, overrides), cmd, intent_);
     return cmd;
   }
   sdk::Actuation Step(const std::string& name, const sdk::RobotView& me,
@@ -52,11 +56,48 @@ class Skills : public ::testing::Test {
   sdk::Field field_;
   sdk::PlaySummary play_;
   sdk::SkillContext ctx_;
+  sdk::BallIntent intent_;  ///< of the last Args()
 };
 
-TEST_F(Skills, IdsAreThoseOfTable4) {
-  const char* names[] = {"stop", "move", "attack", "kick", "receive", "cover", "defend", "control"};
-  for (int i = 0; i < 8; ++i) EXPECT_EQ(host_.Create<sdk::Skill>(names[i])->Id(), i) << names[i];
+TEST_F(Skills, IdsAndNamesAreThoseOfTable4AndEachHasItsRole) {
+  const char* plugins[] = {"stop",    "move",  "attack", "kick",
+                           "receive", "cover", "defend", "control"};
+  const char* names[] = {"Stop", "Move", "Attack", "Kick", "Receive", "Cover", "Defend", "Control"};
+  const sdk::SkillRole roles[] = {sdk::SkillRole::kHalt,        sdk::SkillRole::kAnyRobot,
+                                  sdk::SkillRole::kNearestBall, sdk::SkillRole::kBallHolder,
+                                  sdk::SkillRole::kReceiver,    sdk::SkillRole::kMarker,
+                                  sdk::SkillRole::kGoalkeeper,  sdk::SkillRole::kManual};
+  for (int i = 0; i < 8; ++i) {
+    const sdk::SkillDecl d = host_.Create<sdk::Skill>(plugins[i])->Declare();
+    EXPECT_EQ(d.id, i) << plugins[i];
+    EXPECT_EQ(d.name, names[i]);
+    EXPECT_EQ(d.role, roles[i]) << plugins[i];
+    EXPECT_NO_THROW(SkillRegistry::Check(plugins[i], d));
+  }
+  // Table 4's argument names, in wire order.
+  const sdk::SkillDecl kick = host_.Create<sdk::Skill>("kick")->Declare();
+  std::vector<std::string> args;
+  for (const auto& a : kick.args) args.push_back(a.name);
+  EXPECT_EQ(args, (std::vector<std::string>{"T_x", "T_y", "P/K", "D_x", "D_y", "A6"}));
+  EXPECT_EQ(kick.args[0].kind, sdk::SkillArgKind::kPointX);
+  EXPECT_EQ(kick.args[2].kind, sdk::SkillArgKind::kFlag);
+  EXPECT_EQ(kick.args[3].unit, "m");
+  EXPECT_DOUBLE_EQ(kick.args[3].max, 3);
+}
+
+TEST_F(Skills, KickReportsItsPassOrShotAsItsIntent) {
+  Args("kick", 1);  // robot 2 holds the ball, the play goes on to robot 3
+  EXPECT_EQ(intent_.kind, sdk::BallIntent::Kind::kPass);
+  EXPECT_EQ(intent_.receiver, 2);
+  EXPECT_EQ(intent_.point, (sdk::Vec2{3, 2}));
+  Args("kick", 2);  // robot 3 is the play's last robot: a shot
+  EXPECT_EQ(intent_.kind, sdk::BallIntent::Kind::kShot);
+  EXPECT_EQ(intent_.receiver, -1);
+  EXPECT_EQ(intent_.point, field_.their_goal());
+  for (const char* name : {"stop", "move", "attack", "receive", "cover", "defend", "control"}) {
+    Args(name, 1);
+    EXPECT_EQ(intent_.kind, sdk::BallIntent::Kind::kNone) << name;
+  }
 }
 
 TEST_F(Skills, KickPassesToTheNextNodeAndLimitsTheMoveToThreeMetres) {
@@ -85,7 +126,8 @@ TEST_F(Skills, BallSkillsCarryTheFusedBall) {
     EXPECT_DOUBLE_EQ(cmd.args[0], -1.7) << name;
     EXPECT_DOUBLE_EQ(cmd.args[1], 1.0) << name;
   }
-  ctx_.slow_approach = true;
+  EXPECT_DOUBLE_EQ(Args("attack", 1).args[2], 0);
+  ctx_.restart_first_touch = true;
   EXPECT_DOUBLE_EQ(Args("attack", 1).args[2], 1);
 }
 
@@ -96,12 +138,13 @@ TEST_F(Skills, MoveTargetsTheHeatMapAndFacesTheBall) {
   EXPECT_EQ(cmd.args, (std::array<double, 7>{0.5, -2, 0, -1.7, 1.0, 0, 0}));
 }
 
-TEST_F(Skills, CoverCarriesGoalOpponentAndAggressiveness) {
-  ctx_.has_cover = true;
-  ctx_.cover_a = field_.our_goal();
-  ctx_.cover_b = {1, -1};
-  ctx_.aggressiveness = 0.6;
-  EXPECT_EQ(Args("cover", 2).args, (std::array<double, 7>{-11, 0, 1, -1, 0.6, 0, 0}));
+TEST_F(Skills, CoverCarriesGoalTheMarkedOpponentAndItsAggressiveness) {
+  ctx_.opponent = 0;  // at (1, -1)
+  EXPECT_EQ(Args("cover", 2).args, (std::array<double, 7>{-11, 0, 1, -1, 0.75, 0, 0}));
+  const ParamOverride aggressive{"aggressiveness", 0.6, false, false, "test.json", "/cover"};
+  EXPECT_EQ(Args("cover", 2, {aggressive}).args, (std::array<double, 7>{-11, 0, 1, -1, 0.6, 0, 0}));
+  ctx_.opponent = -1;  // nobody to mark: the line to the ball
+  EXPECT_EQ(Args("cover", 2).args, (std::array<double, 7>{-11, 0, -1.7, 1.0, 0.75, 0, 0}));
   EXPECT_EQ(Args("stop", 2).args, (std::array<double, 7>{}));
 }
 

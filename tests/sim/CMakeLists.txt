@@ -11,4 +11,4 @@ target_compile_definitions(pbs_sim_tests PRIVATE
   PBS_BUILD_PLUGIN_DIR="${PBS_PLUGIN_BUILD_DIR}"
   PBS_BUILD_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   PBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(pbs_sim_tests pbs_all_plugins pbs)
+add_dependencies(pbs_sim_tests pbs_all_plugins pbs_test_plugins pbs)

@@ -298,7 +298,8 @@ TEST(SkillsFromSharedLibraries, TheRealPluginsDriveTheRobots) {
 
 TEST(SkillsFromSharedLibraries, AMissingSkillIsNamed) {
   PluginHost host;  // nothing found
-  EXPECT_THROW_MSG(LoadSkills(host), Error, "no plugin 'stop'");
+  EXPECT_THROW_MSG(LoadSkills(host), Error,
+                   "no skill plugin with the role .halt. \\(Stop among the built-ins\\)");
 }
 
 }  // namespace

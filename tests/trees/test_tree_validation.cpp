@@ -4,6 +4,8 @@
 
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
+#include "pbs/core/plugin_host.h"
+#include "pbs/core/skill_registry.h"
 #include "test_util.h"
 #include "trees/tree_test_util.h"
 
@@ -115,6 +117,33 @@ TEST(TreeValidation, MissingFileIsNamed) {
       "trees/no_such.json: cannot open");
 }
 
+TEST(TreeValidation, LeavesNameAnyLoadedSkillWithANearMissForATypo) {
+  // The tutorial's Wave, a real library: loaded, its declared name is a skill like the built-ins.
+  PluginHost host;
+  host.ScanDir(test::TestPluginDir("wave"), /*must_exist=*/true);
+  host.AddStaticPlugins();
+  const TreeOptions options{&host, test::BuiltinMapNames(), nullptr, nullptr};
+  const char* game = R"({"condition": "ball", "Ball": {"skills": ["Defend", "Kick", "Wave"]},
+                         "!Ball": {"skills": ["Wave", "Move"]}})";
+  auto tree = Tree::Parse(game, "game.json", TreeKind::kGame, options);
+  EXPECT_EQ(tree->leaves()[0].skill_ids, (std::vector<int>{6, 3, 8}));
+  const char* player = R"({"condition": "our_ball",
+      "OurBall": {"skill": "Wave", "weights": {"outside_field": 1}},
+      "!OurBall": {"skill": "Move", "weights": {"outside_field": 1}}})";
+  EXPECT_EQ(Tree::Parse(player, "player.json", TreeKind::kPlayer, options)->leaves()[0].skill_id,
+            8);
+  EXPECT_THROW_MSG(
+      Tree::Parse(
+          R"({"condition": "ball", "Ball": {"skills": ["Wvae"]}, "!Ball": {"skills": ["Move"]}})",
+          "game.json", TreeKind::kGame, options),
+      Error,
+      "game.json: /Ball/skills/0: no skill 'Wvae' \\(did you mean 'Wave'\\?\\); skills are Stop, "
+      "Move, Attack, Kick, Receive, Cover, Defend, Control, Wave");
+  // Without the plugin, Wave is unknown.
+  EXPECT_THROW_MSG(Tree::Parse(game, "game.json", TreeKind::kGame, test::Options()), Error,
+                   "game.json: /Ball/skills/2: no skill 'Wave' \\(did you mean 'Move'\\?\\)");
+}
+
 TEST(TreeValidation, ValidFileLoads) {
   auto tree = Tree::Load(test::DataPath("trees/valid_game.json"), TreeKind::kGame, test::Options());
   ASSERT_EQ(tree->leaves().size(), 2u);
@@ -135,8 +164,8 @@ TEST(TreeValidation, ShippedTreesLoad) {
 TEST(TreeSchema, IsJsonAndNamesTheSkillsTheEngineKnows) {
   const Json schema = LoadJsonFile(test::SourceTree("schema.json"));
   EXPECT_EQ(schema.at("$schema"), "https://json-schema.org/draft/2020-12/schema");
-  EXPECT_EQ(schema.at("$defs").at("skill").at("enum").get<std::vector<std::string>>(),
-            SkillNames());
+  EXPECT_EQ(schema.at("$defs").at("skill").at("examples").get<std::vector<std::string>>(),
+            SkillRegistry::Load(test::StaticHost())->Names());
   for (const char* def : {"test", "cases", "case", "game_leaf", "player_leaf"})
     EXPECT_TRUE(schema.at("$defs").contains(def)) << def;
 }

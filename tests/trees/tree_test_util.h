@@ -131,7 +131,7 @@ inline PluginHost& StaticHost() {
 }
 
 inline TreeOptions Options() {
-  return TreeOptions{&StaticHost(), BuiltinMapNames(), nullptr};
+  return TreeOptions{&StaticHost(), BuiltinMapNames(), nullptr, nullptr};
 }
 
 }  // namespace pbs::test

@@ -412,7 +412,9 @@ class LarTextCodec final : public Codec {
   void EncodeCommand(const RobotCommand& c, std::vector<std::uint8_t>& out) const override {
     const int skill = c.command.skill_id;
     if (skill < 0 || skill > 7)
-      throw Error("lar-text codec: skill id " + std::to_string(skill) + " has no lar-text number");
+      throw Error("lar-text codec: skill id " + std::to_string(skill) +
+                  " has no lar-text number: the seed team's robots know skills 0..7 (Stop .. "
+                  "Control) only; a team's own skill needs the native codec");
     if ((c.side != 0 && c.side != 1) || (c.shirt != 0 && c.shirt != 1))
       throw Error("lar-text codec: side and shirt must be 0 or 1");
     for (double a : c.command.args) {

@@ -4,19 +4,23 @@
 // timings). Deterministic for the same inputs. `pbs eval`, `pbs station`, the simulator's teams
 // and the GUI all run this one object.
 //
-// The stages, in order:
+// The stages, in order (one function each, pbs/core/tick_stages.h):
 //  1. fusion (7.4) — skipped by Decide(), which takes an already fused world (a situation);
-//  2. the game-state machine fed by the RefBox (7.11);
+//  2. the game state: the RefBox's commands into the game-state machine (7.11), possession
+//     book-keeping (grab points, our unplayed restart);
 //  3. the play generator (7.5-7.7);
 //  4. the game tree and each robot's player tree (7.8);
-//  5. zones by the Hungarian algorithm (7.9.1) and each field robot's heat map and target (7.9);
-//  6. skills handed out by role (7.10): the goalkeeper Defends; the holder Kicks along the play and
-//     the next robot of the play Receives; the field robot nearest the ball Attacks (also when
-//     the opponent has it, 7.10.2); Covers go to opponents by the Hungarian algorithm; the rest
-//     Move; then each skill plugin computes its arguments (7.10.3);
-//  7. RefBox situations: Stop for everyone when stopped; at a set piece nobody Attacks, kicks or
-//     receives before START, robots keep their distance at the opponent's restart and the
-//     taker waits behind the ball at ours, whose first Attack after START is slow.
+//  5. zones and cover: formation zones by the Hungarian algorithm (7.9.1), then the game leaf's
+//     skills handed out by their plugins' roles (7.10, sdk::SkillRole): the goalkeeper's skill
+//     (Defend) to the goalkeeper; the ball holder's (Kick) to the holder and the receiver's
+//     (Receive) to the next robot of the play; the nearest-ball skill (Attack) to the field robot
+//     nearest the ball (also when the opponent has it, 7.10.2); markers (Cover) to opponents by
+//     the Hungarian algorithm; the rest Move. The RefBox situation then: the halt skill (Stop)
+//     for everyone when stopped; at a set piece nobody is on a ball role before START;
+//  6. maps and targets: each field robot's heat map and target (7.9), then the RefBox's
+//     constraints (the distance at the opponent's restart, our taker behind the ball);
+//  7. skills and arguments: each skill plugin computes its robot's arguments and says where a
+//     kick is meant to go (7.10.3); the first touch of our restart is marked for it (slow).
 // Not for I/O: reports come in and commands go out as plain messages (robot link, simulator).
 #pragma once
 
@@ -41,6 +45,7 @@ class PlayGenerator;
 class HeatMapEngine;
 class TreeSource;
 class PluginHost;
+class SkillRegistry;
 
 /// One RefBox command as the tick consumes it.
 struct RefboxInput {
@@ -61,19 +66,21 @@ struct RobotDecision {
   int id = 0;
   std::string player_state;              ///< the player tree's leaf ("" for the goalkeeper)
   std::vector<std::string> player_path;  ///< branch labels taken
-  std::string skill;                     ///< "Kick", ...
+  std::string skill;                     ///< its tree name: "Kick", ...
   sdk::SkillCommand command;
+  sdk::BallIntent intent;  ///< where its skill means the ball to go (receiver: team index)
   bool has_target = false;
-  sdk::Vec2 target;           ///< the heat map's target
-  std::string zone;           ///< formation zone assigned ("" for none)
-  int cover_opponent = -1;    ///< index into world.opponents when covering
-  bool ball_outlier = false;  ///< its ball detection disagreed with the fusion
-  bool slow_approach = false;
+  sdk::Vec2 target;                  ///< the heat map's target
+  std::string zone;                  ///< formation zone assigned ("" for none)
+  int marked_opponent = -1;          ///< index into world.opponents a marking role assigned, or -1
+  bool ball_outlier = false;         ///< its ball detection disagreed with the fusion
+  bool restart_first_touch = false;  ///< it makes the first touch of our restart (slowly)
 };
 
-/// Microseconds per stage of the last tick.
+/// Microseconds per stage of the last tick: fusion (1, with the game state), play (3), trees
+/// (4), assignment (5: zones and roles), maps (6: maps and targets), skills (7: arguments).
 struct StageTimes {
-  double fusion = 0, play = 0, trees = 0, maps = 0, assignment = 0, total = 0;
+  double fusion = 0, play = 0, trees = 0, maps = 0, assignment = 0, skills = 0, total = 0;
 };
 
 /// The decision record of one tick.
@@ -88,6 +95,10 @@ struct Decision {
   std::vector<RobotDecision> robots;  ///< in world.team order
   std::vector<int> ball_outliers;     ///< robot ids
   StageTimes timing;
+
+  /// The robot at team index `index` (the tick's indices are ints).
+  RobotDecision& robot(int index) { return robots[static_cast<std::size_t>(index)]; }
+  const RobotDecision& robot(int index) const { return robots[static_cast<std::size_t>(index)]; }
 };
 
 /// One robot's heat map as the GUI draws it.
@@ -100,17 +111,18 @@ struct MapSnapshot {
   std::string player_state;  ///< the state whose weights made it
 };
 
-/// Tick behaviour that is not a plugin's parameter (from the strategy config's "tick" section).
+/// Tick behaviour that is not a plugin's parameter.
 struct TickParams {
-  double cover_aggressiveness = 0.75;  ///< Cover's A argument
-  double taker_distance_m = 0.5;       ///< our set piece: the taker waits this far behind the ball
-  double park_margin_m = 0.5;          ///< PARK: this far outside the side line
+  double taker_distance_m = 0.5;  ///< our set piece: the taker waits this far behind the ball
+  double park_margin_m = 0.5;     ///< PARK: this far outside the side line
 };
 
 class Strategy {
  public:
-  /// Loads everything the config names: formulae, base maps, trees, formations, skills.
-  /// Throws pbs::Error naming the file and JSON pointer of the first problem.
+  /// Loads everything the config names: formulae, base maps, skills (every skill plugin of
+  /// `host`, pbs/core/skill_registry.h), trees, formations. Throws pbs::Error naming the file and
+  /// JSON pointer of the first problem, or the skill plugin; a strategy needs a skill with the
+  /// halt role (Stop) and one with the any-robot role (Move).
   Strategy(const StrategyConfig& config, PluginHost& host);
   ~Strategy();
   Strategy(const Strategy&) = delete;
@@ -159,6 +171,8 @@ class Strategy {
   TreeSource& player_tree() { return *player_tree_; }
   const GameStateMachine& game_state() const { return game_; }
   Fusion& fusion() { return fusion_; }
+  /// The skills this strategy hands out, shared with whoever draws or runs them.
+  const std::shared_ptr<const SkillRegistry>& skills() const { return skills_; }
 
  private:
   struct Impl;
@@ -166,8 +180,12 @@ class Strategy {
   /// Composes the last tick's maps again when an override of MapOf() has replaced them.
   void RestoreTickMaps();
 
+  /// Tells the fusion where each kick of this decision is meant to go.
+  void NoteKickIntents();
+
   StrategyConfig config_;
   PluginHost& host_;
+  std::shared_ptr<const SkillRegistry> skills_;
   std::unique_ptr<PlayGenerator> play_;
   std::unique_ptr<HeatMapEngine> maps_;
   std::unique_ptr<TreeSource> game_tree_, player_tree_;

@@ -1,7 +1,7 @@
 // The decision-tree engine (seed 7.8): loads a game or player tree from JSON, validates it
 // strictly (conditions against the plugin host, weights against the base maps, skills against
-// Table 4), and walks it every tick for the game and for each robot. The format is described in
-// docs/trees.md and trees/schema.json.
+// the loaded skill plugins), and walks it every tick for the game and for each robot. The format is
+// described in docs/trees.md and trees/schema.json.
 //
 // Not for the tests themselves (those are `condition` plugins), nor for handing the skills out
 // to robots (the tick's skill assignment does that with the leaves this returns).
@@ -32,17 +32,13 @@
 
 namespace pbs {
 
+class SkillRegistry;
+
 /// A game tree's leaves are skill lists for the team; a player tree's are player states.
 enum class TreeKind : std::uint8_t { kGame, kPlayer };
 
 /// "game" or "player".
 const char* ToString(TreeKind kind);
-
-/// The skill names leaves may use, in the order of their ids (seed Table 4): Stop, Move,
-/// Attack, Kick, Receive, Cover, Defend, Control.
-const std::vector<std::string>& SkillNames();
-/// Id of a skill name (Table 4), or -1.
-int SkillIdOf(const std::string& name);
 
 /// What a tree needs from the rest of the strategy when it is loaded.
 struct TreeOptions {
@@ -53,6 +49,9 @@ struct TreeOptions {
   /// Parameter overrides of the strategy config by plugin name, applied before a node's own
   /// "params" (null: none).
   const std::map<std::string, std::vector<ParamOverride>>* plugin_params = nullptr;
+  /// The skills leaves may name (by their declared names, pbs/core/skill_registry.h); null: every
+  /// skill plugin of `host`.
+  std::shared_ptr<const SkillRegistry> skills;
 };
 
 /// One leaf: the end of exactly one path, so its path is stored with it.
@@ -64,7 +63,7 @@ struct TreeLeaf {
   std::string description;
   // Game tree leaves:
   std::vector<std::string> skills;  ///< the team's skills, a multiset in file order
-  std::vector<int> skill_ids;       ///< the same as Table 4 ids
+  std::vector<int> skill_ids;       ///< the same as wire ids
   // Player tree leaves:
   std::string skill;  ///< the player state's skill hint
   int skill_id = -1;

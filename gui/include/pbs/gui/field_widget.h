@@ -1,7 +1,8 @@
 // The field drawn to scale from the field geometry (seed 8.2.1), resizable: our robots as
 // numbered blue hexagons with an orientation arrow, opponents as red circles, every robot's own
 // ball detection at 50 % opacity and the fused ball at 100 %, the best play's pass lines and
-// the opponents' influence on them (7.2), and each robot's skill drawn as 8.2.4 says. Optional
+// the opponents' influence on them (7.2), and each robot's skill drawn as 8.2.4 says (with the
+// marks its skill plugin declares, sdk::SkillMark, from the frame's skills). Optional
 // layers: the selected robot's heat map in place of the green (eq 8.1), and the Skills tab's
 // two markers. Draws only what a Frame holds.
 #pragma once
@@ -18,6 +19,8 @@
 class QPainter;
 
 namespace pbs::gui {
+
+struct RobotView;
 
 class FieldWidget : public QWidget {
   Q_OBJECT
@@ -56,6 +59,9 @@ class FieldWidget : public QWidget {
   void RebuildHeatImage();
   void DrawLines(QPainter& painter, const QColor& colour) const;
   double Scale() const;
+  /// One mark of a robot's skill, from its arguments (nothing for a point it cannot place).
+  void DrawMark(QPainter& p, const sdk::SkillMark& mark, const RobotView& robot,
+                std::optional<sdk::Vec2> ball) const;
 
   std::shared_ptr<const Frame> frame_;
   sdk::Field field_;

@@ -109,6 +109,9 @@ struct Frame {
   std::vector<TruthRobot> truth;
   /// Set by a replay only.
   std::optional<ReplayPosition> replay;
+  /// The skills the source's strategy knows (names, roles, arguments, how to draw them); null
+  /// before a strategy is loaded.
+  std::shared_ptr<const SkillRegistry> skills;
 };
 
 /// The base station loop behind the window. Every method is called from one thread (the

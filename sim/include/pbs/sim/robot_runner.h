@@ -1,13 +1,15 @@
 // The robot side of every skill (seed 7.3): each simulated robot holds the skill command the
 // base station sent it and that skill's memory, builds its RobotView from its own perception,
-// runs the skill plugin's Step() and hands the resulting Actuation to the world. Commands and
-// views are in the robot's team frame (pbs/sim/perception.h); the world gets world-frame
-// actuations. Not for choosing skills (the strategy tick does that), nor for the wire.
+// runs the Step() of the skill plugin that declares the command's wire id and hands the
+// resulting Actuation to the world. The skills come from a SkillRegistry per team (the one its
+// strategy hands out, so a team's robots run with its config's parameters). Commands and views
+// are in the robot's team frame (pbs/sim/perception.h); the world gets world-frame actuations.
+// Not for choosing skills (the strategy tick does that), nor for the wire.
 //
 // @code
 //   pbs::PluginHost host;
 //   host.AddStaticPlugins();
-//   pbs::sim::SimRobotRunner robots(world, eyes, pbs::sim::LoadSkills(host));
+//   pbs::sim::SimRobotRunner robots(world, eyes, pbs::sim::LoadSkills(host, config));
 //   robots.SetCommand(0, 2, {pbs::sdk::kSkillMove, {3, 1, 0, 0, 0, 0, 0}});
 //   robots.Advance(1.0, &reports);  // control, physics and perception for one second
 // @endcode
@@ -17,32 +19,34 @@
 #include <memory>
 #include <vector>
 
+#include "pbs/core/config.h"
 #include "pbs/core/plugin_host.h"
+#include "pbs/core/skill_registry.h"
 #include "pbs/sdk/skill.h"
 #include "pbs/sim/perception.h"
 #include "pbs/sim/sim_world.h"
 
 namespace pbs::sim {
 
-inline constexpr int kSkillCount = 8;
+/// The skills of each team's robots.
+using TeamSkills = std::array<std::shared_ptr<const SkillRegistry>, kTeams>;
 
-/// The skill plugins by id (Table 4), with their resolved parameters.
-struct SkillSet {
-  std::array<std::shared_ptr<const sdk::Skill>, kSkillCount> skills{};
-  std::array<sdk::Params, kSkillCount> params{};
-};
-
-/// The eight built-in skills ("stop", "move", ..., "control") from `host`, each checked to
-/// carry the id of its Table 4 row; throws pbs::Error naming a missing or mismatched skill.
-SkillSet LoadSkills(PluginHost& host);
+/// Every skill plugin of `host`, with `config`'s parameter overrides (SkillRegistry::Load).
+/// Throws pbs::Error when none has the halt role (a robot starts on Stop, skill 0).
+std::shared_ptr<const SkillRegistry> LoadSkills(PluginHost& host, const StrategyConfig& config);
+/// The same with the manifests' parameters.
+std::shared_ptr<const SkillRegistry> LoadSkills(PluginHost& host);
 
 class SimRobotRunner {
  public:
-  SimRobotRunner(SimWorld& world, Perception& perception, SkillSet skills);
+  /// Both teams' robots run `skills`.
+  SimRobotRunner(SimWorld& world, Perception& perception,
+                 std::shared_ptr<const SkillRegistry> skills);
+  SimRobotRunner(SimWorld& world, Perception& perception, TeamSkills skills);
 
   /// The base station's command for one robot (team frame). A new skill id starts the skill
   /// afresh (its memory is reset); the same id with new arguments keeps the memory.
-  /// Throws pbs::Error for an unknown robot or a skill id without a plugin.
+  /// Throws pbs::Error for an unknown robot or a wire id no skill of its team declares.
   void SetCommand(int team, int id, const sdk::SkillCommand& command);
   const sdk::SkillCommand& command(int team, int id) const {
     return robots_[Index(team, id)].command;
@@ -63,6 +67,7 @@ class SimRobotRunner {
  private:
   struct Robot {
     sdk::SkillCommand command;
+    const LoadedSkill* skill = nullptr;  ///< the plugin of command.skill_id
     sdk::SkillMemory memory;
     sdk::Actuation actuation;
     std::vector<sdk::Vec2> obstacles;
@@ -73,7 +78,7 @@ class SimRobotRunner {
 
   SimWorld& world_;
   Perception& perception_;
-  SkillSet skills_;
+  TeamSkills skills_;
   std::array<Robot, kTeams * kRobotsPerTeam> robots_{};
   std::vector<SimReport> scratch_;
 };

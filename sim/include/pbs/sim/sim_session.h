@@ -33,8 +33,11 @@ struct SimSessionOptions {
 
 class SimSession {
  public:
-  /// Throws pbs::Error for opponent kPbs (a strategy cannot run inside the robots' side).
-  SimSession(const SimSessionOptions& options, SkillSet skills);
+  /// Our robots run `ours` (pbs/sim/robot_runner.h's LoadSkills, with the strategy config's
+  /// parameters), the opponent's `theirs` (null: `ours`). Throws pbs::Error for opponent kPbs (a
+  /// strategy cannot run inside the robots' side).
+  SimSession(const SimSessionOptions& options, std::shared_ptr<const SkillRegistry> ours,
+             std::shared_ptr<const SkillRegistry> theirs = nullptr);
   ~SimSession();
 
   /// Runs the world for `duration_s` (whole physics steps, the opponent re-commanded at 25 Hz);

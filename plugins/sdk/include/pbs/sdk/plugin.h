@@ -21,7 +21,8 @@
 
 #ifndef PBS_SDK_ABI_MAJOR
 /// Bumped when an interface of the SDK changes incompatibly; the host refuses other majors.
-#define PBS_SDK_ABI_MAJOR 1
+/// 2: skills declare themselves (sdk::Skill::Declare) and report a kick's intent.
+#define PBS_SDK_ABI_MAJOR 2
 #endif
 #ifndef PBS_SDK_ABI_MINOR
 /// Bumped when the SDK grows compatibly (new optional virtuals at the end, new helpers).

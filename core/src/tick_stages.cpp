@@ -1,0 +1,319 @@
+// The strategy tick's stages 2 (game state), 4 (trees) and 5 (zones and cover); the maps,
+// targets and arguments are in tick_targets.cpp.
+#include <algorithm>
+
+#include "pbs/core/tick_stages.h"
+
+namespace pbs::tick {
+namespace {
+
+using sdk::SkillRole;
+
+template <class Vector>
+decltype(auto) At(Vector& v, int i) {
+  return v[static_cast<std::size_t>(i)];
+}
+
+/// Takes the first listed skill of `role` (-1 when none is left).
+int TakeFirst(std::vector<int>& listed) {
+  if (listed.empty()) return -1;
+  const int id = listed.front();
+  listed.erase(listed.begin());
+  return id;
+}
+
+}  // namespace
+
+int Context::NearestFree(sdk::Vec2 p) const {
+  int best = -1;
+  double best_d = 0;
+  for (int i = 0; i < team_size(); ++i) {
+    if (!field_robot(i) || slot(i).skill >= 0) continue;
+    const double dist = sdk::Distance(robot(i).pose.position(), p);
+    if (best < 0 || dist < best_d) {
+      best = i;
+      best_d = dist;
+    }
+  }
+  return best;
+}
+
+// --- 2. game state ----------------------------------------------------------------------------
+
+void StartDecision(Context& c, const sdk::World& world) {
+  Decision& d = c.decision;
+  d.time_s = world.time_s;
+  d.world = world;
+  d.phase = c.game.phase();
+  const int n = c.team_size();
+  d.robots.resize(static_cast<std::size_t>(n));
+  c.work.slots.assign(static_cast<std::size_t>(n), Slot{});
+  for (int i = 0; i < n; ++i) {
+    RobotDecision& r = c.out(i);
+    r = RobotDecision{};
+    r.id = c.robot(i).id;
+    r.ball_outlier =
+        std::find(d.ball_outliers.begin(), d.ball_outliers.end(), r.id) != d.ball_outliers.end();
+  }
+  c.work.game_leaf = nullptr;
+  c.work.formation = nullptr;
+  c.work.taker = -1;
+  c.work.stopped = d.phase == GamePhase::kStopped || d.phase == GamePhase::kEnded || n == 0;
+  c.work.parked = d.phase == GamePhase::kParked;
+}
+
+sdk::BallHistory TrackPossession(Context& c, const sdk::BallHistory& fused) {
+  const sdk::World& world = c.world();
+  Memory& m = c.memory;
+  const bool ours = world.ball.owner == sdk::BallOwner::kOurs;
+  for (auto it = m.grab_points.begin(); it != m.grab_points.end();)
+    it = (ours && world.ball.owner_id == it->first) ? std::next(it) : m.grab_points.erase(it);
+  if (ours && !m.grab_points.count(world.ball.owner_id))
+    m.grab_points[world.ball.owner_id] = world.ball.position;
+  const GamePhase phase = c.decision.phase;
+  if (phase == GamePhase::kSetPiece && c.game.set_piece_team() == sdk::TeamSide::kOurs &&
+      c.game.set_piece() != sdk::RefboxCommand::kPenalty) {
+    m.restart_unplayed = true;
+    m.restart_first_owner = -1;
+  }
+  if (m.restart_unplayed && phase == GamePhase::kPlaying) {
+    if (world.ball.owner == sdk::BallOwner::kOpponent) m.restart_unplayed = false;
+    if (ours) {
+      if (m.restart_first_owner < 0) m.restart_first_owner = world.ball.owner_id;
+      if (world.ball.owner_id != m.restart_first_owner) m.restart_unplayed = false;
+    }
+  }
+  sdk::BallHistory history = fused;
+  history.restart_unplayed = m.restart_unplayed;
+  return history;
+}
+
+// --- 4. trees ---------------------------------------------------------------------------------
+
+void EvaluateTrees(Context& c, const Tree& game_tree, const Tree& player_tree,
+                   const sdk::BallHistory& history) {
+  const sdk::World& world = c.world();
+  Memory& m = c.memory;
+  m.marking.resize(static_cast<std::size_t>(c.team_size()), -1);
+  sdk::ConditionContext ctx;
+  ctx.world = &world;
+  ctx.field = &c.field;
+  ctx.play = &c.decision.play;
+  ctx.history = &history;
+  ctx.time_s = world.time_s;
+  ctx.covering = &m.marking;
+  const TreeLeaf& game_leaf = game_tree.Evaluate(ctx, m.game_tree);
+  c.work.game_leaf = &game_leaf;
+  c.decision.game_leaf = game_leaf.name;
+  c.decision.game_path = game_leaf.path;
+  c.decision.game_skills = game_leaf.skills;
+  for (int i = 0; i < c.team_size(); ++i) {
+    if (!c.field_robot(i)) continue;
+    ctx.robot_index = i;
+    const TreeLeaf& leaf = player_tree.Evaluate(ctx, m.player_trees[c.robot(i).id]);
+    c.slot(i).state = &leaf;
+    c.out(i).player_state = leaf.name;
+    c.out(i).player_path = leaf.path;
+  }
+  for (auto it = m.player_trees.begin(); it != m.player_trees.end();)
+    it = world.IndexOf(it->first) < 0 ? m.player_trees.erase(it) : std::next(it);
+}
+
+// --- 5. zones and cover -----------------------------------------------------------------------
+
+void AssignZones(Context& c, const Formations& formations) {
+  const sdk::World& world = c.world();
+  const Formation& formation =
+      world.ball.owner == sdk::BallOwner::kOurs ? formations.Offensive() : formations.Defensive();
+  c.work.formation = &formation;
+  std::vector<int>& field = c.work.free_robots;
+  field.clear();
+  for (int i = 0; i < c.team_size(); ++i)
+    if (c.field_robot(i)) field.push_back(i);
+  const int rows = static_cast<int>(field.size()), cols = static_cast<int>(formation.zones.size());
+  if (rows == 0 || cols == 0) return;
+  c.work.cost.assign(static_cast<std::size_t>(rows * cols), 0.0);
+  for (int r = 0; r < rows; ++r)
+    for (int z = 0; z < cols; ++z)
+      At(c.work.cost, r * cols + z) =
+          sdk::Distance(c.robot(At(field, r)).pose.position(), At(formation.zones, z).centre);
+  const std::vector<int>& a = c.work.hungarian.Solve(c.work.cost, rows, cols);
+  for (int r = 0; r < rows; ++r) {
+    const int zone = At(a, r);
+    if (zone < 0) continue;
+    c.slot(At(field, r)).zone = zone;
+    c.out(At(field, r)).zone = At(formation.zones, zone).name;
+  }
+}
+
+namespace {
+
+/// The game leaf's skills by role, in the leaf's order; the goalkeeper's skill to the
+/// goalkeeper (listed or not: nobody else gets it); a marker turns to the nearest-ball skill
+/// when the opponent has the ball and nobody is listed to go for it (7.10.2).
+void ListSkills(Context& c) {
+  for (auto& listed : c.work.listed) listed.clear();
+  for (const int id : c.work.game_leaf->skill_ids)
+    c.work.listed[static_cast<std::size_t>(c.RoleOf(id))].push_back(id);
+  auto listed = [&](SkillRole role) -> std::vector<int>& {
+    return c.work.listed[static_cast<std::size_t>(role)];
+  };
+  const int keeper_skill = c.FirstOf(SkillRole::kGoalkeeper);
+  for (int i = 0; i < c.team_size(); ++i)
+    if (!c.field_robot(i)) {
+      const int listed_skill = TakeFirst(listed(SkillRole::kGoalkeeper));
+      c.slot(i).skill = listed_skill >= 0 ? listed_skill : keeper_skill;
+    }
+  listed(SkillRole::kGoalkeeper).clear();
+  listed(SkillRole::kHalt).clear();
+  listed(SkillRole::kManual).clear();
+  const int chaser = c.FirstOf(SkillRole::kNearestBall);
+  if (c.world().ball.owner == sdk::BallOwner::kOpponent &&
+      listed(SkillRole::kNearestBall).empty() && !listed(SkillRole::kMarker).empty() &&
+      chaser >= 0) {
+    listed(SkillRole::kMarker).pop_back();
+    listed(SkillRole::kNearestBall).push_back(chaser);
+  }
+}
+
+/// The ball roles: the holder's skill, the receiver's (a pass along the play needs one, even when
+/// the leaf listed only a free robot's skill), then the nearest-ball skills.
+void AssignBallRoles(Context& c, const sdk::BallHistory& history) {
+  auto listed = [&](SkillRole role) -> std::vector<int>& {
+    return c.work.listed[static_cast<std::size_t>(role)];
+  };
+  const sdk::PlaySummary& play = c.decision.play;
+  const int holder = play.holder;
+  if (!listed(SkillRole::kBallHolder).empty() && holder >= 0 && c.field_robot(holder) &&
+      c.slot(holder).skill < 0)
+    c.slot(holder).skill = TakeFirst(listed(SkillRole::kBallHolder));
+  const bool pass = play.path.size() > 2 && play.path[1] != sdk::kGoalNode;
+  const int catcher = c.FirstOf(SkillRole::kReceiver);
+  if (holder >= 0 && c.RoleOf(c.slot(holder).skill) == SkillRole::kBallHolder && pass &&
+      listed(SkillRole::kReceiver).empty() && !listed(SkillRole::kAnyRobot).empty() &&
+      catcher >= 0) {
+    listed(SkillRole::kAnyRobot).pop_back();
+    listed(SkillRole::kReceiver).push_back(catcher);
+  }
+  if (!listed(SkillRole::kReceiver).empty()) {
+    int receiver = -1;
+    if (pass)
+      receiver = play.path[1];
+    else if (history.receiver >= 0 && history.receiver < c.team_size())
+      receiver = history.receiver;
+    if (receiver < 0) receiver = c.NearestFree(c.world().ball.position);
+    if (receiver >= 0 && c.field_robot(receiver) && c.slot(receiver).skill < 0)
+      c.slot(receiver).skill = TakeFirst(listed(SkillRole::kReceiver));
+  }
+  for (const int id : listed(SkillRole::kNearestBall)) {
+    const int a = c.NearestFree(c.world().ball.position);
+    if (a < 0) break;
+    c.slot(a).skill = id;
+  }
+}
+
+/// Markers: the most dangerous opponents (nearest our goal, not the one pressed for the ball)
+/// go to the free field robots by the Hungarian algorithm on distance (7.10.2), the leaf's
+/// first marker skill to the most dangerous.
+void AssignMarkers(Context& c) {
+  const sdk::World& world = c.world();
+  std::fill(c.memory.marking.begin(), c.memory.marking.end(), -1);
+  const std::vector<int>& markers = c.work.listed[static_cast<std::size_t>(SkillRole::kMarker)];
+  if (markers.empty() || world.opponents.empty()) return;
+  const int opponents = static_cast<int>(world.opponents.size());
+  const sdk::Vec2 ball = world.ball.position;
+  int pressed = -1;
+  double pressed_d = 1e9;
+  for (int o = 0; o < opponents; ++o) {
+    const double dist = sdk::Distance(At(world.opponents, o).position, ball);
+    if (world.ball.owner == sdk::BallOwner::kOpponent && dist < pressed_d) {
+      pressed_d = dist;
+      pressed = o;
+    }
+  }
+  std::vector<int>& threats = c.work.threats;
+  threats.clear();
+  for (int o = 0; o < opponents; ++o)
+    if (o != pressed) threats.push_back(o);
+  const sdk::Vec2 goal = c.field.our_goal();
+  std::stable_sort(threats.begin(), threats.end(), [&](int a, int b) {
+    return sdk::Distance(At(world.opponents, a).position, goal) <
+           sdk::Distance(At(world.opponents, b).position, goal);
+  });
+  if (threats.size() > markers.size()) threats.resize(markers.size());
+  std::vector<int>& free_robots = c.work.free_robots;
+  free_robots.clear();
+  for (int i = 0; i < c.team_size(); ++i)
+    if (c.field_robot(i) && c.slot(i).skill < 0) free_robots.push_back(i);
+  if (threats.empty() || free_robots.empty()) return;
+  const int rows = static_cast<int>(free_robots.size()), cols = static_cast<int>(threats.size());
+  c.work.cost.assign(static_cast<std::size_t>(rows * cols), 0.0);
+  for (int r = 0; r < rows; ++r)
+    for (int t = 0; t < cols; ++t)
+      At(c.work.cost, r * cols + t) = sdk::Distance(c.robot(At(free_robots, r)).pose.position(),
+                                                    At(world.opponents, At(threats, t)).position);
+  const std::vector<int>& a = c.work.hungarian.Solve(c.work.cost, rows, cols);
+  for (int r = 0; r < rows; ++r) {
+    const int t = At(a, r);
+    if (t < 0) continue;
+    const int i = At(free_robots, r);
+    c.slot(i).skill = At(markers, t);
+    c.marking(i) = At(threats, t);
+    c.out(i).marked_opponent = c.marking(i);
+  }
+}
+
+/// The any-robot skills the leaf lists go to the free field robots in team order; every robot
+/// still free gets the role's first skill (Move).
+void AssignRemaining(Context& c) {
+  const std::vector<int>& any = c.work.listed[static_cast<std::size_t>(SkillRole::kAnyRobot)];
+  const int filler = c.FirstOf(SkillRole::kAnyRobot);
+  std::size_t next = 0;
+  for (int i = 0; i < c.team_size(); ++i) {
+    if (c.slot(i).skill >= 0) continue;
+    c.slot(i).skill = c.field_robot(i) && next < any.size() ? any[next++] : filler;
+  }
+}
+
+bool OnBallRole(SkillRole role) {
+  return role == SkillRole::kBallHolder || role == SkillRole::kReceiver ||
+         role == SkillRole::kNearestBall || role == SkillRole::kMarker;
+}
+
+/// RefBox situations (7.11): at a set piece nobody is on a ball role; at ours the taker is the
+/// field robot nearest the ball and every field robot takes the filler; the halt skill for
+/// everyone when stopped, the filler when parked.
+void ApplyRefbox(Context& c) {
+  const int filler = c.FirstOf(SkillRole::kAnyRobot);
+  if (c.decision.phase == GamePhase::kSetPiece) {
+    for (int i = 0; i < c.team_size(); ++i) {
+      if (!OnBallRole(c.RoleOf(c.slot(i).skill))) continue;
+      c.slot(i).skill = filler;
+      c.out(i).marked_opponent = -1;
+      c.marking(i) = -1;
+    }
+    if (c.game.set_piece_team() == sdk::TeamSide::kOurs) {
+      for (int i = 0; i < c.team_size(); ++i)
+        if (c.field_robot(i)) c.slot(i).skill = -1;
+      c.work.taker = c.NearestFree(c.world().ball.position);
+      for (int i = 0; i < c.team_size(); ++i)
+        if (c.slot(i).skill < 0) c.slot(i).skill = filler;
+    }
+  }
+  if (c.work.stopped)
+    for (Slot& s : c.work.slots) s.skill = c.FirstOf(SkillRole::kHalt);
+  if (c.work.parked)
+    for (Slot& s : c.work.slots) s.skill = filler;
+}
+
+}  // namespace
+
+void AssignRoles(Context& c, const sdk::BallHistory& history) {
+  ListSkills(c);
+  AssignBallRoles(c, history);
+  AssignMarkers(c);
+  AssignRemaining(c);
+  ApplyRefbox(c);
+}
+
+}  // namespace pbs::tick

@@ -1,0 +1,182 @@
+// The strategy tick's stages 6 (maps and targets) and 7 (skills and arguments).
+#include <algorithm>
+#include <cmath>
+
+#include "pbs/core/tick_stages.h"
+
+namespace pbs::tick {
+namespace {
+
+/// The anchors of robot `i`'s map: its pass partner (the next robot of the play for the holder,
+/// the passer for a robot on the play, else the holder), its zone's centre, its grab point.
+sdk::RobotAnchors AnchorsOf(Context& c, int i) {
+  sdk::RobotAnchors a;
+  const sdk::PlaySummary& play = c.decision.play;
+  const int pos = play.PathPosition(i);
+  if (pos == 0 && play.path.size() > 1 && play.path[1] != sdk::kGoalNode) {
+    a.has_pass_partner = true;
+    a.pass_partner = c.robot(play.path[1]).pose.position();
+  } else if (pos > 0) {
+    a.has_pass_partner = true;
+    a.pass_partner = c.robot(play.path[static_cast<std::size_t>(pos - 1)]).pose.position();
+  } else if (play.holder >= 0 && play.holder != i) {
+    a.has_pass_partner = true;
+    a.pass_partner = c.robot(play.holder).pose.position();
+  }
+  if (c.slot(i).zone >= 0) {
+    a.has_zone = true;
+    a.zone = c.work.formation->zones[static_cast<std::size_t>(c.slot(i).zone)].centre;
+  }
+  if (auto g = c.memory.grab_points.find(c.robot(i).id); g != c.memory.grab_points.end()) {
+    a.has_grab_point = true;
+    a.grab_point = g->second;
+  }
+  return a;
+}
+
+/// The target of a field robot at a set piece: where it stands (or its map's target) kept at
+/// the distance the rules ask from the ball at their restart (or a drop ball); at a kick-off
+/// everybody stays in our half and, but for our taker, outside the centre circle.
+sdk::Vec2 SetPieceTarget(const Context& c, int i, sdk::Vec2 target) {
+  const sdk::Vec2 ball = c.world().ball.position;
+  const bool kickoff = c.game.set_piece() == sdk::RefboxCommand::kKickoff;
+  double keep =
+      c.game.set_piece_team() != sdk::TeamSide::kOurs ? c.game_params.set_piece_distance_m : 0.0;
+  if (kickoff) keep = std::max(keep, c.field.centre_circle_radius_m);
+  const double max_x = kickoff ? -0.3 : 1e9;
+  sdk::Vec2 t = target;
+  t.x = std::min(t.x, max_x);
+  sdk::Vec2 off = t - ball;
+  if (off.Norm() < keep) {
+    if (off.Norm() < 1e-6) off = c.robot(i).pose.position() - ball;
+    if (off.Norm() < 1e-6) off = {-1, 0};
+    t = ball + off * (keep / off.Norm());
+    if (t.x > max_x) {
+      // Pushed over the half-way line: slide along it to the circle's edge instead.
+      t.x = max_x;
+      const double dy = std::sqrt(std::max(0.0, keep * keep - (t.x - ball.x) * (t.x - ball.x)));
+      t.y = ball.y + (t.y >= ball.y ? dy : -dy);
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
+// --- 6. maps and targets ----------------------------------------------------------------------
+
+void ComputeTargets(Context& c, HeatMapEngine& maps, const Tree& player_tree) {
+  Work& w = c.work;
+  if (w.weights_serial != player_tree.serial()) {
+    w.leaf_weights.clear();
+    for (const auto& leaf : player_tree.leaves())
+      w.leaf_weights.emplace_back(
+          std::vector<float>(leaf.map_weights.begin(), leaf.map_weights.end()));
+    w.weights_serial = player_tree.serial();
+  }
+  w.map_inputs.clear();
+  w.map_robot.clear();
+  if (w.stopped || w.parked) return;
+  for (int i = 0; i < c.team_size(); ++i) {
+    const TreeLeaf* state = c.slot(i).state;
+    if (!state) continue;
+    c.slot(i).anchors = AnchorsOf(c, i);
+    const auto leaf = static_cast<std::size_t>(state - player_tree.leaves().data());
+    w.map_inputs.push_back({i, &w.leaf_weights[leaf], &c.slot(i).anchors});
+    w.map_robot.push_back(i);
+  }
+  maps.Compute(c.world(), w.map_inputs);
+  for (std::size_t k = 0; k < w.map_inputs.size(); ++k) {
+    const TargetResult& tr = maps.target(static_cast<int>(k));
+    RobotDecision& r = c.out(w.map_robot[k]);
+    r.has_target = tr.found;
+    r.target = tr.target;
+  }
+}
+
+void ConstrainTargets(Context& c) {
+  const bool set_piece = c.decision.phase == GamePhase::kSetPiece;
+  const sdk::Vec2 ball = c.world().ball.position;
+  for (int i = 0; i < c.team_size(); ++i) {
+    RobotDecision& r = c.out(i);
+    if (c.work.parked) {
+      // Park in id order along our half's side line, just outside it.
+      int rank = 0;
+      for (int j = 0; j < c.team_size(); ++j)
+        if (c.robot(j).id < r.id) ++rank;
+      r.has_target = true;
+      r.target = {-1.0 - 1.2 * rank, -c.field.half_width() - c.params.park_margin_m};
+      continue;
+    }
+    if (!set_piece || !c.field_robot(i)) continue;
+    if (i == c.work.taker) {
+      // Wait behind the ball on the line to the opponent goal.
+      const sdk::Vec2 back = ball - c.field.their_goal();
+      const double len = back.Norm();
+      r.has_target = true;
+      r.target = len > 1e-6 ? ball + back * (c.params.taker_distance_m / len) : ball;
+      continue;
+    }
+    if (!r.has_target) {
+      r.has_target = true;
+      r.target = c.robot(i).pose.position();
+    }
+    r.target = SetPieceTarget(c, i, r.target);
+  }
+}
+
+// --- 7. skills and arguments ------------------------------------------------------------------
+
+namespace {
+
+/// The first touch of our restart (7.11): the first robot on the nearest-ball role after START
+/// keeps the mark while it stays on that role.
+void MarkFirstTouch(Context& c) {
+  int& id = c.memory.first_touch_id;
+  if (c.game.slow_attack_pending()) {
+    for (int i = 0; i < c.team_size(); ++i)
+      if (c.RoleOf(c.slot(i).skill) == sdk::SkillRole::kNearestBall) {
+        id = c.robot(i).id;
+        c.game.ConsumeSlowAttack();
+        break;
+      }
+  }
+  if (id >= 0) {
+    const int i = c.world().IndexOf(id);
+    if (i < 0 || c.RoleOf(c.slot(i).skill) != sdk::SkillRole::kNearestBall) id = -1;
+  }
+}
+
+}  // namespace
+
+void ComputeArguments(Context& c) {
+  MarkFirstTouch(c);
+  for (int i = 0; i < c.team_size(); ++i) {
+    RobotDecision& r = c.out(i);
+    const int id = c.slot(i).skill;
+    const LoadedSkill* skill = c.skills.ById(id);
+    sdk::SkillContext sc;
+    sc.world = &c.world();
+    sc.field = &c.field;
+    sc.play = &c.decision.play;
+    sc.robot_index = i;
+    sc.has_target = r.has_target;
+    sc.target = r.target;
+    const sdk::SkillRole role = c.RoleOf(id);
+    sc.opponent = role == sdk::SkillRole::kMarker ? r.marked_opponent : -1;
+    r.restart_first_touch = role == sdk::SkillRole::kNearestBall && r.id == c.memory.first_touch_id;
+    sc.restart_first_touch = r.restart_first_touch;
+    r.command = sdk::SkillCommand{};
+    r.command.skill_id = id;
+    r.intent = sdk::BallIntent{};
+    if (skill) {
+      skill->skill->Arguments(sc, skill->params, r.command, r.intent);
+      r.skill = skill->decl.name;
+    } else {
+      r.skill = c.skills.NameOf(id);
+    }
+    r.command.skill_id = id;
+  }
+}
+
+}  // namespace pbs::tick
