@@ -40,6 +40,9 @@ add_test(NAME out_of_tree_skill
   COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_SOURCE_DIR}/scripts/test_out_of_tree_skill.sh
     ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/examples/skill_tutorial ${CMAKE_BINARY_DIR}/out_of_tree_skill)
 set_tests_properties(out_of_tree_skill PROPERTIES TIMEOUT 600)
+# Both install and compile: run alone, so the suites that time real loops (the station at 25 Hz,
+# the window's alerts) do not share the machine's two cores with a compiler.
+set_tests_properties(out_of_tree_plugin out_of_tree_skill PROPERTIES RUN_SERIAL TRUE)
 
 # The command line, end to end.
 add_test(NAME cli_unknown_command COMMAND pbs frobnicate)
