@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iostream>
 
 #include "commands.h"
@@ -6,6 +7,7 @@
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
 #include "pbs/core/plugin_host.h"
+#include "pbs/core/skill_registry.h"
 
 namespace pbs::app {
 
@@ -25,7 +27,7 @@ int RunPlugins(const Args& args) {
   const StrategyConfig config = LoadStrategyConfigOrDefault(p.Value("--config"));
   PluginHost host;
   PreparePluginHost(host, config);
-  const std::vector<std::string> refusals = host.LoadAllKeepGoing();
+  std::vector<std::string> refusals = host.LoadAllKeepGoing();
   const std::string kind = p.Value("--kind");
   if (!kind.empty() && kind != "base_map" && kind != "formula" && kind != "condition" &&
       kind != "skill" && kind != "backend")
@@ -33,6 +35,15 @@ int RunPlugins(const Args& args) {
         "pbs plugins: --kind expects base_map, formula, condition, skill or backend, got '" + kind +
         "'");
 
+  // What each skill declares in code (wire id, tree name, role, arguments); not listed when a
+  // skill plugin is refused (reported above) or the declarations are (reported here).
+  std::shared_ptr<const SkillRegistry> skills;
+  try {
+    skills = SkillRegistry::Load(host, config);
+  } catch (const Error& e) {
+    if (std::find(refusals.begin(), refusals.end(), e.what()) == refusals.end())
+      refusals.push_back(e.what());
+  }
   Json out = Json::array();
   for (const auto& info : host.plugins()) {
     if (!kind.empty() && kind != sdk::ToString(info->manifest.kind)) continue;
@@ -70,6 +81,21 @@ int RunPlugins(const Args& args) {
                    {"manifest", info->manifest.file},
                    {"description", info->manifest.description},
                    {"parameters", params}});
+    for (const LoadedSkill& s : skills ? skills->skills() : std::vector<LoadedSkill>{}) {
+      if (s.plugin != info->manifest.name) continue;
+      Json args = Json::array();
+      for (const sdk::SkillArg& a : s.decl.args)
+        args.push_back({{"name", a.name},
+                        {"kind", sdk::ToString(a.kind)},
+                        {"min", a.min},
+                        {"max", a.max},
+                        {"unit", a.unit},
+                        {"description", a.description}});
+      out.back()["skill"] = {{"id", s.decl.id},
+                             {"name", s.decl.name},
+                             {"role", sdk::ToString(s.decl.role)},
+                             {"arguments", args}};
+    }
   }
   for (const std::string& r : refusals) std::cerr << "pbs plugins: " << r << "\n";
   const int status = refusals.empty() ? 0 : 2;
@@ -86,6 +112,16 @@ int RunPlugins(const Args& args) {
     if (plugin.contains("error")) {
       std::cout << "    REFUSED: " << plugin["error"].get<std::string>() << "\n";
       continue;
+    }
+    if (plugin.contains("skill")) {
+      const Json& s = plugin["skill"];
+      std::cout << "    skill " << s["id"].get<int>() << " '" << s["name"].get<std::string>()
+                << "', handed out as " << s["role"].get<std::string>() << "; arguments:";
+      for (const auto& a : s["arguments"])
+        std::cout << " " << a["name"].get<std::string>() << " (" << a["kind"].get<std::string>()
+                  << (a["unit"] == "1" ? std::string() : ", " + a["unit"].get<std::string>())
+                  << ")";
+      std::cout << (s["arguments"].empty() ? " none\n" : "\n");
     }
     for (const auto& prm : plugin["parameters"]) {
       std::string unit = prm["unit"].get<std::string>();

@@ -9,10 +9,11 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "pbs/core/error.h"
-#include "pbs/core/trees.h"
+#include "pbs/core/skill_registry.h"
 #include "pbs/gui/json_view.h"
 #include "pbs/gui/skills_panels.h"
 
@@ -83,11 +84,9 @@ std::optional<Pose> OurPose(const Frame& f, int id) {
 
 }  // namespace
 
-QString DescribeCommand(const sdk::SkillCommand& c) {
-  const std::vector<std::string>& names = SkillNames();
-  QString s = c.skill_id >= 0 && c.skill_id < static_cast<int>(names.size())
-                  ? QString::fromStdString(names[static_cast<std::size_t>(c.skill_id)])
-                  : QString("skill ?");
+QString DescribeCommand(const sdk::SkillCommand& c, const Frame* f) {
+  QString s = QString::fromStdString(f && f->skills ? f->skills->NameOf(c.skill_id)
+                                                    : "skill " + std::to_string(c.skill_id));
   int n = 7;
   while (n > 0 && c.args[static_cast<std::size_t>(n - 1)] == 0) --n;
   if (n > 0) {
@@ -111,9 +110,7 @@ std::shared_ptr<const Frame> WithManualSkills(const std::shared_ptr<const Frame>
     if (id < 1 || id > 5) continue;
     const auto& m = f->manual[static_cast<std::size_t>(id - 1)];
     if (!m) continue;
-    const std::vector<std::string>& names = SkillNames();
-    if (m->skill_id >= 0 && m->skill_id < static_cast<int>(names.size()))
-      r["skill"] = names[static_cast<std::size_t>(m->skill_id)];
+    if (f->skills) r["skill"] = f->skills->NameOf(m->skill_id);
     r["skill_id"] = m->skill_id;
     r["args"] = m->args;
   }
@@ -179,6 +176,9 @@ ManualSkillsPanel::ManualSkillsPanel(Controller& c, QWidget* parent)
   message_->setObjectName("skills-message");
   message_->setWordWrap(true);
   grid->addWidget(message_, 5, 0, 1, 3);
+  own_skills_ = new QGridLayout;
+  own_skills_->setSpacing(3);
+  grid->addLayout(own_skills_, 6, 0, 1, 3);
   out->addWidget(box);
 
   auto* mbox = new QGroupBox(tr("Manual commands in force"), this);
@@ -232,7 +232,70 @@ void ManualSkillsPanel::Say(const QString& text) {
   controller_.Say(text);
 }
 
+void ManualSkillsPanel::ShowOwnSkills(const std::shared_ptr<const SkillRegistry>& skills) {
+  own_skills_shown_ = skills;
+  while (QLayoutItem* item = own_skills_->takeAt(0)) {
+    delete item->widget();
+    delete item;
+  }
+  if (!skills) return;
+  int i = 0;
+  for (const LoadedSkill& s : skills->skills()) {
+    if (s.decl.id <= sdk::kSkillControl) continue;  // the buttons above
+    const QString name = QString::fromStdString(s.decl.name);
+    auto* b = Button(own_skills_->parentWidget(), name, "skill-" + name.toLower());
+    QStringList args;
+    for (const sdk::SkillArg& a : s.decl.args) args << QString::fromStdString(a.name);
+    b->setToolTip(tr("%1 (skill %2, plugin '%3'): %4\nArguments %5: its points from marker 1 "
+                     "then marker 2, the rest 0.")
+                      .arg(name)
+                      .arg(s.decl.id)
+                      .arg(QString::fromStdString(s.plugin), QString::fromStdString(s.description),
+                           args.join(", ")));
+    const int id = s.decl.id;
+    connect(b, &QPushButton::clicked, this, [this, id] { Press(id); });
+    own_skills_->addWidget(b, i / 3, i % 3);
+    ++i;
+  }
+}
+
+std::optional<sdk::SkillCommand> ManualSkillsPanel::BuildDeclared(const LoadedSkill& s, int id,
+                                                                  QString& why) const {
+  const Marks& mk = marks_[static_cast<std::size_t>(id - 1)];
+  sdk::SkillCommand c;
+  c.skill_id = s.decl.id;
+  std::size_t marker = 0;
+  for (std::size_t a = 0; a < s.decl.args.size(); ++a) {
+    const sdk::SkillArg& arg = s.decl.args[a];
+    if (arg.kind == sdk::SkillArgKind::kPointX) {
+      if (marker > 1 || !mk.m[marker]) {
+        why = tr("%1 for robot %2 needs marker %3 for its point (%4, %5): nothing sent")
+                  .arg(QString::fromStdString(s.decl.name))
+                  .arg(id)
+                  .arg(marker + 1)
+                  .arg(QString::fromStdString(arg.name),
+                       QString::fromStdString(s.decl.args[a + 1].name));
+        return std::nullopt;
+      }
+      c.args[a] = mk.m[marker]->x;
+      c.args[a + 1] = mk.m[marker]->y;
+      ++marker;
+      ++a;
+    } else {
+      c.args[a] = std::clamp(0.0, arg.min, arg.max);
+    }
+  }
+  return c;
+}
+
 std::optional<sdk::SkillCommand> ManualSkillsPanel::Build(int skill, int id, QString& why) const {
+  if (skill > sdk::kSkillControl) {
+    const std::shared_ptr<const Frame> f = controller_.frame();
+    const LoadedSkill* s = f && f->skills ? f->skills->ById(skill) : nullptr;
+    if (s) return BuildDeclared(*s, id, why);
+    why = tr("unknown skill %1").arg(skill);
+    return std::nullopt;
+  }
   const Marks& mk = marks_[static_cast<std::size_t>(id - 1)];
   const std::optional<sdk::Vec2>&m1 = mk.m[0], &m2 = mk.m[1];
   const std::shared_ptr<const Frame> frame = controller_.frame();
@@ -310,7 +373,9 @@ void ManualSkillsPanel::Press(int skill) {
   }
   const sdk::SkillCommand cmd = *c;
   controller_.Post([id, cmd](Source& s) { Check(s.SetManualCommand(0, id, cmd)); });
-  Say(tr("robot %1: %2 until released (g)").arg(id).arg(DescribeCommand(cmd)));
+  Say(tr("robot %1: %2 until released (g)")
+          .arg(id)
+          .arg(DescribeCommand(cmd, controller_.frame().get())));
 }
 
 void ManualSkillsPanel::ShowMarkers() {
@@ -333,10 +398,11 @@ void ManualSkillsPanel::ShowManual() {
 }
 
 void ManualSkillsPanel::ShowFrame(const Frame& f) {
+  if (f.skills != own_skills_shown_) ShowOwnSkills(f.skills);
   QStringList lines;
   for (int id = 1; id <= 5; ++id)
     if (const auto& m = f.manual[static_cast<std::size_t>(id - 1)])
-      lines << tr("robot %1: %2").arg(id).arg(DescribeCommand(*m));
+      lines << tr("robot %1: %2").arg(id).arg(DescribeCommand(*m, &f));
   for (int id : driven_opponents_) lines << tr("opponent %1: driven (Control)").arg(id);
   manual_->setText(lines.isEmpty() ? tr("none: the strategy commands every robot")
                                    : lines.join("\n"));

@@ -14,9 +14,20 @@ class Control : public sdk::Skill {
   static constexpr sdk::ParamKey kSpeed = kParams.Key("max_speed_m_s");
   static constexpr sdk::ParamKey kWeakKick = kParams.Key("weak_kick");
   std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
-  int Id() const override { return sdk::kSkillControl; }
-  void Arguments(const sdk::SkillContext& ctx, const sdk::Params&,
-                 sdk::SkillCommand& cmd) const override {
+  sdk::SkillDecl Declare() const override {
+    return {sdk::kSkillControl,
+            "Control",
+            sdk::SkillRole::kManual,
+            {sdk::ArgNumber("D_x", -sdk::kArgPointLimit_m, sdk::kArgPointLimit_m, "m",
+                            "displacement wanted, field frame"),
+             sdk::ArgNumber("D_y", -sdk::kArgPointLimit_m, sdk::kArgPointLimit_m, "m",
+                            "displacement wanted, field frame"),
+             sdk::ArgNumber("Ori", -2 * kPi, 2 * kPi, "rad", "heading wanted"),
+             sdk::ArgInteger("P/K", 0, 2, "0 no kick, 1 a weak kick, 2 a strong one")},
+            {}};
+  }
+  void Arguments(const sdk::SkillContext& ctx, const sdk::Params&, sdk::SkillCommand& cmd,
+                 sdk::BallIntent&) const override {
     cmd.args = {0, 0, ctx.self().pose.theta, 0, 0, 0, 0};
   }
   void Step(const sdk::RobotView& me, const sdk::SkillCommand& cmd, const sdk::Params& p,

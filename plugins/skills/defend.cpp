@@ -21,9 +21,21 @@ class Defend : public sdk::Skill {
   static constexpr sdk::ParamKey kSpeed = kParams.Key("speed_m_s");
   static constexpr sdk::ParamKey kClearRadius = kParams.Key("clear_radius_m");
   std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
-  int Id() const override { return sdk::kSkillDefend; }
-  void Arguments(const sdk::SkillContext& ctx, const sdk::Params&,
-                 sdk::SkillCommand& cmd) const override {
+  sdk::SkillDecl Declare() const override {
+    sdk::SkillMark ring;
+    ring.shape = sdk::SkillMark::Shape::kRing;
+    ring.rgb = 0x8c5a28;
+    ring.width_px = 3;
+    ring.radius_m = 0.45;
+    return {sdk::kSkillDefend,
+            "Defend",
+            sdk::SkillRole::kGoalkeeper,
+            {sdk::ArgX("B_x", "the fused ball, used when the keeper does not see it"),
+             sdk::ArgY("B_y", "the fused ball, used when the keeper does not see it")},
+            {ring}};
+  }
+  void Arguments(const sdk::SkillContext& ctx, const sdk::Params&, sdk::SkillCommand& cmd,
+                 sdk::BallIntent&) const override {
     const sdk::Vec2 b = ctx.world->ball.position;
     cmd.args = {b.x, b.y, 0, 0, 0, 0, 0};
   }

@@ -4,6 +4,7 @@
 // falls back and completes. `pbs station` with the same plugins over UDP: test_station_faults.cpp.
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 #include "faulty_config.h"
@@ -82,6 +83,12 @@ class FaultyStrategy {
   }
   const Decision& Decide(const char* situation) {
     return strategy_->Decide(WorldFromSituation(Json::parse(situation), "test", config_.field));
+  }
+  /// The same at time `time_s`.
+  const Decision& Decide(const char* situation, double time_s) {
+    sdk::World w = WorldFromSituation(Json::parse(situation), "test", config_.field);
+    w.time_s = time_s;
+    return strategy_->Decide(w);
   }
   Strategy& strategy() { return *strategy_; }
 
@@ -173,8 +180,9 @@ TEST(PluginFaults, AFaultingConditionDoesNotHoldAndKeepsItsMemory) {
   // The memory the condition wrote before it threw is put back.
   PluginHost host;
   host.ScanDir(test::TestPluginDir("faulty"), true);
+  host.AddStaticPlugins();  // the skills the leaves name
   PluginFaults faults;
-  TreeOptions options{&host, {}, nullptr, &faults};
+  TreeOptions options{&host, {}, nullptr, nullptr, &faults};
   const auto tree = Tree::Parse(
       R"({"condition": "faulty_condition", "A": {"skills": ["Move"]}, "!A": {"skills": ["Stop"]}})",
       "t.json", TreeKind::kGame, options);
@@ -244,36 +252,25 @@ TEST(PluginFaults, AMapWhosePrecomputeFailedStaysOutUntilItsParametersChange) {
   EXPECT_LT(sdk::Distance(snap.target, {1.5, 3.5}), 0.1);  // the warm disc on robot 3 is back
 }
 
-TEST(PluginFaults, AFaultingSkillKeepsTheRobotsLastGoodCommandForAMomentThenStops) {
-  // The faulty Move (tests/plugins/faulty_skill/) under the name "move", in place of the
-  // built-in one: it works until 1 s, then throws.
-  PluginHost host;
-  host.ScanDir(test::TestPluginDir("faulty_skill"), true);
-  host.AddStaticPlugins();
-  StrategyConfig config = LoadStrategyConfig(std::string(PBS_SOURCE_DIR) + "/config/strategy.json");
-  ParamOverride from;
-  from.name = "from_s";
-  from.value = 1.0;
-  config.plugin_params["move"] = {from};
-  Strategy strategy(config, host);
-  auto at = [&](double t) -> const Decision& {
-    sdk::World w = WorldFromSituation(Json::parse(kSituation), "test", config.field);
-    w.time_s = t;
-    return strategy.Decide(w);
-  };
+TEST(PluginFaults, AFaultingSkillKeepsTheRobotsLastGoodCommandForAMomentThenHalts) {
+  // FaultyMove (tests/plugins/faulty/faulty_skill.cpp) on the game leaf's any-robot listings: it
+  // works until 1 s, then throws.
+  FaultyStrategy s({.skill = 1, .skill_from_s = 1.0}, "skill_hold");
+  Strategy& strategy = s.strategy();
+  auto at = [&](double t) -> const Decision& { return s.Decide(kSituation, t); };
   auto movers = [](const Decision& d) {
     std::map<int, sdk::SkillCommand> out;
     for (const RobotDecision& r : d.robots)
-      if (r.skill == "Move") out[r.id] = r.command;
+      if (r.skill == "FaultyMove") out[r.id] = r.command;
     return out;
   };
   movers(at(0.5));
   const std::map<int, sdk::SkillCommand> good = movers(at(0.9));
   ASSERT_FALSE(good.empty());
   EXPECT_TRUE(strategy.last().faults.empty());
-  // 0.3 s after its last good command a robot whose Move faults keeps that command ...
+  // 0.3 s after its last good command a robot whose skill faults keeps that command ...
   const Decision& held = at(1.2);
-  const PluginFault* f = FaultOf(held, "move");
+  const PluginFault* f = FaultOf(held, "faulty_skill");
   ASSERT_NE(f, nullptr);
   EXPECT_EQ(f->call, "Arguments");
   EXPECT_EQ(f->what, "threw std::runtime_error: the skill forgot the way");
@@ -281,23 +278,64 @@ TEST(PluginFaults, AFaultingSkillKeepsTheRobotsLastGoodCommandForAMomentThenStop
   for (const RobotDecision& r : held.robots) {
     if (!good.count(r.id)) continue;
     EXPECT_TRUE(r.skill_fault) << r.id;
-    EXPECT_EQ(r.skill, "Move") << r.id;
+    EXPECT_EQ(r.skill, "FaultyMove") << r.id;
     EXPECT_EQ(r.command, good.at(r.id)) << r.id;
+    EXPECT_EQ(r.intent.kind, sdk::BallIntent::Kind::kNone) << r.id;
   }
   int flagged = 0;
   const Json record = DecisionToJson(held, strategy);
   for (const Json& r : record["robots"])
     flagged += r.contains("skill_fault") && r["skill_fault"] == true;
   EXPECT_EQ(flagged, static_cast<int>(good.size()));
-  // ... and 0.6 s after it (more than TickParams::skill_fault_hold_s) it is told to stop.
+  ASSERT_TRUE(record.contains("faults"));
+  EXPECT_EQ(record["faults"][0]["plugin"], "faulty_skill");
+  // ... and 0.6 s after it (more than TickParams::skill_fault_hold_s) it gets the halt skill.
   for (const RobotDecision& r : at(1.5).robots) {
     if (!good.count(r.id)) continue;
     EXPECT_TRUE(r.skill_fault) << r.id;
     EXPECT_EQ(r.skill, "Stop") << r.id;
-    EXPECT_EQ(r.command, sdk::SkillCommand{}) << r.id;
+    EXPECT_EQ(r.command.skill_id, sdk::kSkillStop) << r.id;
+    EXPECT_EQ(r.command.args, sdk::SkillCommand{}.args) << r.id;
   }
-  EXPECT_EQ(strategy.faults().by_plugin().at("move"), 2 * good.size());
+  EXPECT_EQ(strategy.faults().by_plugin().at("faulty_skill"), 2 * good.size());
 }
+
+struct SkillFaultCase {
+  int mode;
+  const char* what;  // regex
+};
+class SkillFaults : public ::testing::TestWithParam<SkillFaultCase> {};
+
+TEST_P(SkillFaults, AreNamedAndTheRobotHalts) {
+  FaultyStrategy s({.skill = GetParam().mode}, "skill_" + std::to_string(GetParam().mode));
+  const Decision& d = s.Decide(kSituation);
+  ExpectEveryRobotCommanded(d);
+  const PluginFault* f = FaultOf(d, "faulty_skill");
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->call, "Arguments");
+  EXPECT_THAT(f->what, ::testing::MatchesRegex(GetParam().what));
+  int halted = 0;
+  for (const RobotDecision& r : d.robots) {
+    if (!r.skill_fault) continue;
+    ++halted;
+    EXPECT_EQ(r.skill, "Stop") << r.id;  // no good command before: the halt skill at once
+    EXPECT_EQ(r.intent.kind, sdk::BallIntent::Kind::kNone) << r.id;
+  }
+  EXPECT_EQ(static_cast<std::uint64_t>(halted), f->count);
+  EXPECT_GE(halted, 3);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Modes, SkillFaults,
+    ::testing::Values(
+        SkillFaultCase{2, "threw a non-standard exception \\(pbs::test_plugins::Tantrum\\)"},
+        SkillFaultCase{3, "returned argument 2 = nan, not a finite number"},
+        SkillFaultCase{4, "returned argument 3 = 5 \\('Ori'\\), outside its declared \\[0, 1\\]"},
+        SkillFaultCase{5,
+                       "returned a pass intent to \\(.*\\), receiver -1 of 5, which is not a "
+                       "kick the tick can follow"},
+        SkillFaultCase{6, "returned argument 5 = inf, not a finite number"}),
+    [](const auto& info) { return "mode" + std::to_string(info.param.mode); });
 
 }  // namespace
 }  // namespace pbs

@@ -40,17 +40,19 @@ foreach(b IN LISTS breaks)
 endforeach()
 
 # faulty/: plugins that load fine and fail in the tick as their `mode` parameter says.
-foreach(kind formula condition map)
+foreach(kind formula condition map skill)
   pbs_add_plugin(pbs_test_faulty_${kind} SOURCES faulty/faulty_${kind}.cpp
     MANIFEST faulty/faulty_${kind}.json NO_INSTALL OUTPUT_DIRECTORY ${out}/faulty)
   list(APPEND test_plugins pbs_test_faulty_${kind})
 endforeach()
 
-# faulty_skill/: a Move that fails in Arguments(), under the name "move" (unit tests only: it would
-# clash with the built-in move in a folder pbs scans).
-pbs_add_plugin(pbs_test_faulty_skill SOURCES faulty_skill/faulty_skill.cpp
-  MANIFEST faulty_skill/move.json NO_INSTALL OUTPUT_DIRECTORY ${out}/faulty_skill)
-list(APPEND test_plugins pbs_test_faulty_skill)
+# The tutorial skill of examples/ (built against the installed SDK by `out_of_tree_skill`), built
+# here too so the GUI, simulator and station suites load it as a real library.
+pbs_add_plugin(wave SOURCES ${CMAKE_SOURCE_DIR}/examples/skill_tutorial/wave.cpp
+  MANIFEST ${CMAKE_SOURCE_DIR}/examples/skill_tutorial/wave.json NO_INSTALL OUTPUT_DIRECTORY ${out}/wave)
+pbs_add_plugin(pbs_test_wave_again SOURCES ${CMAKE_SOURCE_DIR}/examples/skill_tutorial/wave.cpp
+  MANIFEST dup_skill/wave_again.json NO_INSTALL OUTPUT_DIRECTORY ${out}/dup_skill)
+list(APPEND test_plugins wave pbs_test_wave_again)
 
 foreach(t IN LISTS test_plugins)
   add_dependencies(pbs_test_plugins ${t})

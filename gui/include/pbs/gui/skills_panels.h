@@ -27,6 +27,7 @@
 #include "pbs/gui/source.h"
 
 class QCheckBox;
+class QGridLayout;
 class QComboBox;
 class QDoubleSpinBox;
 class QElapsedTimer;
@@ -35,6 +36,10 @@ class QPushButton;
 class QSlider;
 class QTimer;
 class QAbstractSpinBox;
+
+namespace pbs {
+struct LoadedSkill;
+}
 
 namespace pbs::gui {
 
@@ -46,8 +51,8 @@ inline constexpr int kStrategySkill = -1;
 /// some robot is commanded by hand.
 std::shared_ptr<const Frame> WithManualSkills(const std::shared_ptr<const Frame>& frame);
 
-/// "Move [2.00, 1.00, 1.00]": a command for people.
-QString DescribeCommand(const sdk::SkillCommand& command);
+/// "Move [2.00, 1.00, 1.00]": a command for people, its skill named by the frame's skills.
+QString DescribeCommand(const sdk::SkillCommand& command, const Frame* frame);
 
 class ManualSkillsPanel : public QWidget {
  public:
@@ -85,12 +90,21 @@ class ManualSkillsPanel : public QWidget {
     std::optional<sdk::Vec2> m[2];
   };
   std::optional<sdk::SkillCommand> Build(int skill, int id, QString& why) const;
+  /// The command of a team's own skill from its declaration: each point from a marker, in
+  /// order; every other argument 0, within its range.
+  std::optional<sdk::SkillCommand> BuildDeclared(const LoadedSkill& skill, int id,
+                                                 QString& why) const;
+  /// A button for each loaded skill beyond Table 4's (a team's own plugins), from its
+  /// declaration; rebuilt when the source's skills change.
+  void ShowOwnSkills(const std::shared_ptr<const SkillRegistry>& skills);
   void ShowManual();
 
   Controller& controller_;
   QCheckBox *slow_, *shoot_, *lob_;
   QDoubleSpinBox* cover_a_;
   QLabel *markers_, *message_, *manual_;
+  QGridLayout* own_skills_;
+  std::shared_ptr<const SkillRegistry> own_skills_shown_;
   std::array<Marks, 5> marks_{};
   std::set<int> driven_opponents_;
   std::set<const QObject*> spin_boxes_;

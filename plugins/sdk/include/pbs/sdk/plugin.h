@@ -41,8 +41,11 @@
 #error "PBS_SDK_ABI_MAJOR / PBS_SDK_ABI_MINOR are set by the PBS SDK; do not define them"
 #endif
 /// Bumped when an interface of the SDK changes incompatibly; the host refuses other majors.
+/// 2: skills declare themselves (sdk::Skill::Declare) and report a kick's intent; the entry
+/// records the toolchain; parameters are read by key.
 #define PBS_SDK_ABI_MAJOR 2
-/// Bumped when the SDK grows compatibly; reset to 0 with each major.
+/// Bumped when the SDK grows compatibly (new optional virtuals at the end, new helpers); reset to
+/// 0 with each major.
 #define PBS_SDK_ABI_MINOR 0
 
 #define PBS_SDK_API __attribute__((visibility("default")))
@@ -58,7 +61,8 @@ inline constexpr std::uint32_t kAbiMinor = PBS_SDK_ABI_MINOR;
 /// slot for it, so the host uses the documented default instead.
 ///
 /// Versions (minor: what it added):
-///   2.0  the entry point with the toolchain, parameter tables and keys (ParamTable, ParamKey).
+///   2.0  skill declarations (Skill::Declare, roles, argument declarations, ball intent), the
+///        entry point with the toolchain, parameter tables and keys (ParamTable, ParamKey).
 constexpr bool HasMinor(std::uint32_t plugin_minor, std::uint32_t since) {
   return plugin_minor >= since;
 }
