@@ -65,7 +65,7 @@ RobotBox MakeRobotBox(int robot_id, const RobotReport* report, const link::Robot
       add(key, icon, Fixed(pct, 0, " %"), pct <= 0 ? Level::kDisconnected : Low(pct, 30, 15));
     };
     battery("battery", "\u26a1", d.battery_pct);
-    battery("battery24", "\u26a124", d.battery24_pct);
+    battery("battery12", "\u26a112", d.battery12_pct);
     add("qc1", "QC", Fixed(d.qc1_pct, 0, " %"), Low(d.qc1_pct, 80, 50));
     add("qcomni", "QO", Fixed(d.qcomni_pct, 0, " %"), Low(d.qcomni_pct, 80, 50));
     add("capacitor", "\u21af", Fixed(d.capacitor_pct, 0, " %"), Low(d.capacitor_pct, 30, 10));

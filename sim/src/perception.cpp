@@ -169,7 +169,7 @@ Diagnostics Perception::MakeDiagnostics(const SimState& state, const SimRobotSta
   const double t = state.time_s;
   const std::size_t i = Index(r.team, r.id);
   g.battery_pct = std::clamp(battery_start_[i] - cfg_.battery_drain_pct_per_s * t, 0.0, 100.0);
-  g.battery24_pct =
+  g.battery12_pct =
       std::clamp(battery_start_[i] - 0.8 * cfg_.battery_drain_pct_per_s * t, 0.0, 100.0);
   g.pc_battery_pct = std::clamp(100 - 0.5 * cfg_.battery_drain_pct_per_s * t, 0.0, 100.0);
   g.pc_discharging = true;

@@ -62,7 +62,7 @@ inline RobotReport SampleReport(int robot_id = 2, std::uint32_t sequence = 17) {
   r.opponents = {{{4.0, 1.0}, 1.0}};
   Diagnostics& d = r.diagnostics;
   d.battery_pct = 24;
-  d.battery24_pct = 23.5;
+  d.battery12_pct = 23.5;
   d.qc1_pct = 90;
   d.qcomni_pct = 88;
   d.capacitor_pct = 97;

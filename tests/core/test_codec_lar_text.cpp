@@ -46,8 +46,9 @@ TEST_F(LarText, ExampleDatagramDecodesToTheRightNumbers) {
   EXPECT_NEAR(r.teammates[0].confidence, 0.60, 1e-12);
   EXPECT_TRUE(r.opponents.empty());
   const Diagnostics& d = r.diagnostics;
-  EXPECT_EQ(d.battery_pct, 24);
-  EXPECT_EQ(d.battery24_pct, 23);
+  // The first ESP32 value is the 12 V pack, the second the 24 V one: the robot's battery.
+  EXPECT_EQ(d.battery12_pct, 24);
+  EXPECT_EQ(d.battery_pct, 23);
   EXPECT_EQ(d.qc1_pct, 90);
   EXPECT_EQ(d.qcomni_pct, 88);
   EXPECT_EQ(d.capacitor_pct, 97);
@@ -118,7 +119,7 @@ TEST_F(LarText, EmptyGroupsAndHeldBallAndChargingPc) {
   EXPECT_NEAR(r.pose.theta, -kPi / 2, 1e-12);
   EXPECT_FALSE(r.diagnostics.pc_discharging);
   EXPECT_EQ(r.diagnostics.pc_battery_pct, 55);
-  EXPECT_EQ(r.diagnostics.commit, "fffffff");
+  EXPECT_EQ(r.diagnostics.commit, "FFFFFFF");  // text, as sent
   EXPECT_EQ(r.diagnostics.buttons, 7);
   EXPECT_EQ(r.sequence, 0u);
 }
@@ -132,7 +133,7 @@ TEST_F(LarText, ReportRoundTrip) {
   EXPECT_EQ(out.sequence, in.sequence);
   EXPECT_NEAR(out.pose.x, in.pose.x, 1e-9);
   EXPECT_NEAR(out.pose.y, in.pose.y, 1e-9);
-  EXPECT_NEAR(out.pose.theta, in.pose.theta, 1e-4);
+  EXPECT_NEAR(out.pose.theta, in.pose.theta, 0.5 * kPi / 180);  // whole degrees, as theirs
   EXPECT_NEAR(out.ball.relative.x, in.ball.relative.x, 1e-9);
   EXPECT_NEAR(out.ball.relative.y, in.ball.relative.y, 1e-9);
   EXPECT_NEAR(out.ball.confidence, in.ball.confidence, 1e-9);
@@ -145,8 +146,11 @@ TEST_F(LarText, ReportRoundTrip) {
   ASSERT_EQ(out.opponents.size(), 1u);
   EXPECT_NEAR(out.opponents[0].relative.x, 4.0, 1e-9);
   EXPECT_EQ(out.diagnostics.commit, "a1b2c3d");
-  EXPECT_EQ(out.diagnostics.compass_deg, 182.25);
-  EXPECT_EQ(out.diagnostics.loop_ms, 33.25);
+  // The Go robot's diagnostics are ints, and their base station int()s the loop time.
+  EXPECT_EQ(out.diagnostics.compass_deg, 182);
+  EXPECT_EQ(out.diagnostics.loop_ms, 33);
+  EXPECT_EQ(out.diagnostics.battery_pct, 24);
+  EXPECT_EQ(out.diagnostics.battery12_pct, 24);  // 23.5 rounds to 24
   EXPECT_TRUE(out.diagnostics.pc_discharging);
   EXPECT_EQ(out.diagnostics.pc_battery_pct, 63);
   EXPECT_EQ(out.diagnostics.buttons, 5);
@@ -169,7 +173,7 @@ TEST_F(LarText, EncodedReportIsTheirText) {
   std::vector<std::uint8_t> bytes;
   codec->EncodeReport(r, bytes);
   EXPECT_EQ(Text(bytes),
-            "[152.5,-30,87,-11.13,155.42,3];[[-420.3,110,0,90,0,0],[230,-85,60,0,-20.28,245.2],];[]"
+            "[152.5,-30,87,-11,155,3];[[-420.3,110,0,90,0,0],[230,-85,60,0,-20,245],];[]"
             ";[100,100,100,100,0,0,0,0,0,0,0,0,0,0,0];[0,0,0,0,100,0,a1b2c3d,42,0]");
 }
 
@@ -191,11 +195,13 @@ TEST_F(LarText, CommandsAreTheRobotsText) {
   };
   const Case cases[] = {
       {0, {}, 0, 0, "[0, 0, 0, 0, 0, 0, 0, 0]"},
-      {1, {0.29, -0.999, 0, 1.0, -2.0, 1, 0}, 0, 1, "[1, 29, -99, 0, 100, -200, 1, 1]"},
+      // int(0.29 * 100) is 28 in their base station (28.999999999999996): so here.
+      {1, {0.29, -0.999, 0, 1.0, -2.0, 1, 0}, 0, 1, "[1, 28, -99, 0, 100, -200, 1, 1]"},
       {2, {1.5, 2.25, 1, 0, 0, 0, 0}, 1, 1, "[2, 150, 225, 0, 0, 0, 1, 3]"},
       {3, {11, 0, 1, 0.2, 0.1, 0, 0}, 0, 0, "[3, 1100, 0, 1, 20, 10, 0, 0]"},
       {4, {-3, 4, 0, 0, 0, 0, 0}, 0, 0, "[4, -300, 400, 0, 0, 0, 0, 0]"},
-      {5, {1, 2, 3, 4, 0.5, 0, 0}, 0, 0, "[5, 100, 200, 300, 400, 50, 0, 0]"},
+      // Cover's fraction along A->B goes out in both the 5th and the 6th place, in %.
+      {5, {1, 2, 3, 4, 0.5, 0, 0}, 0, 0, "[5, 100, 200, 300, 400, 50, 50, 0]"},
       {6, {-10, 0.5, 1, 0, 0, 0, 0}, 0, 0, "[6, -1000, 50, 0, 0, 0, 1, 0]"},
       {7, {0.1, -0.2, kPi / 2, 2, 0, 0, 0}, 0, 0, "[7, 10, -20, 90, 2, 0, 0, 0]"},
   };
@@ -293,14 +299,20 @@ TEST_F(LarText, EveryRejectionHasItsReason) {
   EXPECT_EQ(Reason(report(ball, team, "[]", low, pc) + ";[]"), DropReason::kMalformed);
   EXPECT_EQ(Reason(report("[0,0,0,0,0]", team, "[]", low, pc)), DropReason::kMalformed);
   EXPECT_EQ(Reason(report("[0,0,,0,0,3]", team, "[]", low, pc)), DropReason::kMalformed);
-  EXPECT_EQ(Reason(report(ball, "[]", "[]", low, pc)), DropReason::kMalformed);
   EXPECT_EQ(Reason(report(ball, "[[0,0,0,0,0],]", "[]", low, pc)), DropReason::kMalformed);
   EXPECT_EQ(Reason(report(ball, team, "[[[[1]]]]", low, pc)), DropReason::kMalformed);
   EXPECT_EQ(Reason(report(ball, team, "[]", "[0,0]", pc)), DropReason::kMalformed);
-  EXPECT_EQ(Reason(report(ball, team, "[]", low, "[0,0,0,0,0,0,a1b2c3,1,0]")),
+  EXPECT_EQ(Reason(report(ball, team, "[]", low, "[0,0,0,0,0,0,[1],1,0]")), DropReason::kMalformed);
+  EXPECT_EQ(Reason(report(ball, team, "[]", low, "[0,0,0,0,0,0," + std::string(41, 'a') + ",1,0]")),
             DropReason::kMalformed);
-  EXPECT_EQ(Reason(report(ball, team, "[]", low, "[0,0,0,0,0,0,zzzzzzz,1,0]")),
+  EXPECT_EQ(Reason(report(ball, team, "[]", low,
+                          "[0,0,0,0,0,0,a\x01"
+                          "b,1,0]")),
             DropReason::kMalformed);
+  EXPECT_EQ(Reason(report(ball, "[[0,0,0,0,0,0,0],]", "[]", low, pc)),
+            DropReason::kMalformed);  // the robot itself is 6 numbers, a seen robot 6 or 7
+  EXPECT_EQ(Reason(report(ball, team, "[[0,0,0,0,0,0,0,0],]", low, pc)), DropReason::kMalformed);
+  EXPECT_EQ(Reason(report("[0,0,0,0,0,3,0,0]", team, "[]", low, pc)), DropReason::kMalformed);
   EXPECT_EQ(Reason(report("[0,0,0,0,0,3]x", team, "[]", low, pc)), DropReason::kMalformed);
   EXPECT_EQ(Reason(report("[abc,0,0,0,0,3]", team, "[]", low, pc)), DropReason::kNotANumber);
   EXPECT_EQ(Reason(report("[0,0,0,0,0,2.5]", team, "[]", low, pc)), DropReason::kNotANumber);
@@ -328,6 +340,8 @@ TEST_F(LarText, EveryRejectionHasItsReason) {
 
   RobotCommand c;
   EXPECT_EQ(codec->DecodeCommand(Bytes("[1, 2, 3]"), c).reason, DropReason::kMalformed);
+  EXPECT_EQ(codec->DecodeCommand(Bytes("[-2, 0, 0, 0, 0, 0, 0, 0]"), c).reason,
+            DropReason::kOutOfRange);
   EXPECT_EQ(codec->DecodeCommand(Bytes("[9, 0, 0, 0, 0, 0, 0, 0]"), c).reason,
             DropReason::kOutOfRange);
   EXPECT_EQ(codec->DecodeCommand(Bytes("[1, 0, 0, 0, 0, 0, 0, 4]"), c).reason,
@@ -345,6 +359,181 @@ TEST_F(LarText, EveryRejectionHasItsReason) {
   EXPECT_EQ(
       codec->DecodePid(Bytes("1[1,2,3,4,5,6,7,8,9,10,nan]"), PidDirection::kToRobot, m).reason,
       DropReason::kNotFinite);
+}
+
+// Datagrams as the seed's programs write them (LARobotics/LAR-MSL), byte for byte.
+
+// Player_YOLO/communication/communication.go encodeBstationMsg: Go %v of float64 positions and
+// ints; the first report's period is the time since Go's zero time, saturated.
+const std::string kGoFirst =
+    "[152.53333333333333,-30.25,87,-11,155,3];[[-420.3,110,0,90,0,0],[230,-85.5,60,0,-20,245],];"
+    "[[400,120.75,55,0,17,417],];[24,23,90,88,97,182,40,-5,270,120,118,3,4,35,0];"
+    "[23,51,17,48,-63,33,a1b2c3d,1,9.223372036854e+12]";
+// The same robot before its vision runs: no team entry at all, not even itself.
+const std::string kGoStartUp =
+    "[0,0,0,0,0,3];[];[];[24,23,90,88,97,182,0,0,0,0,0,0,0,35,0];[23,51,17,48,-63,33,a1b2c3d,5,40]";
+// RobotControllerV5/Robot.py getInfo: Python lists, a 7-element ball and seen robots, the
+// commit '2f2fLG', the message id counting simulation steps.
+const std::string kWebots =
+    "[-58.26815743185394, 151.5, 40, -1, -1, 0, 0];[[-201.25326374418753, 149.7, 0, -60, 0, "
+    "0],[-166.3, 345.2814, 0, 0, 0, 0, 0],];[[12.5, -300.125, 0, 0, 0, 0, 0],[-5.75, 47.0, 0, 0, "
+    "0, 0, 0],];[14, -100, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14];[20, 30, 40, 50, 60, 93, "
+    "'2f2fLG', 93, 93]";
+
+TEST_F(LarText, TheGoRobotsFirstReportDecodes) {
+  RobotReport r;
+  ASSERT_TRUE(codec->DecodeReport(Bytes(kGoFirst), r).ok());
+  EXPECT_NEAR(r.ball.relative.y, 1.5253333333333333, 1e-12);
+  EXPECT_TRUE(r.has_pose);
+  EXPECT_EQ(r.teammates.size(), 1u);
+  EXPECT_EQ(r.opponents.size(), 1u);
+  EXPECT_EQ(r.sequence, 1u);
+  EXPECT_EQ(r.diagnostics.since_command_ms, 9.223372036854e12);
+}
+
+TEST_F(LarText, AStartUpReportHasNoPoseButEverythingElse) {
+  RobotReport r;
+  ASSERT_TRUE(codec->DecodeReport(Bytes(kGoStartUp), r).ok());
+  EXPECT_FALSE(r.has_pose);
+  EXPECT_TRUE(r.teammates.empty());
+  EXPECT_EQ(r.ball.dribbler_status, 3);
+  EXPECT_FALSE(r.ball.seen);
+  EXPECT_EQ(r.diagnostics.battery_pct, 23);
+  EXPECT_EQ(r.diagnostics.motor_temperature_c, 35);
+  EXPECT_EQ(r.sequence, 5u);
+  // And the robot side writes one the same way.
+  RobotReport none = r;
+  std::vector<std::uint8_t> bytes;
+  codec->EncodeReport(none, bytes);
+  EXPECT_NE(Text(bytes).find(";[];[];"), std::string::npos) << Text(bytes);
+  RobotReport back;
+  ASSERT_TRUE(codec->DecodeReport(bytes, back).ok());
+  EXPECT_FALSE(back.has_pose);
+}
+
+TEST_F(LarText, WebotsSevenElementEntriesAndTheirCommitDecode) {
+  RobotReport r;
+  ASSERT_TRUE(codec->DecodeReport(Bytes(kWebots), r).ok());
+  EXPECT_NEAR(r.pose.x, -2.0125326374418753, 1e-12);
+  EXPECT_NEAR(r.pose.theta, -kPi / 3, 1e-12);
+  ASSERT_EQ(r.teammates.size(), 1u);
+  EXPECT_NEAR(r.teammates[0].relative.x, 3.452814, 1e-12);
+  ASSERT_EQ(r.opponents.size(), 2u);
+  EXPECT_NEAR(r.opponents[0].relative.x, -3.00125, 1e-12);
+  EXPECT_NEAR(r.ball.confidence, 0.4, 1e-12);
+  EXPECT_FALSE(r.ball.held);
+  EXPECT_EQ(r.diagnostics.commit, "2f2fLG");
+  EXPECT_EQ(r.diagnostics.battery12_pct, 14);
+  EXPECT_EQ(r.diagnostics.battery_pct, -100);  // "Not Con." on their screen
+  EXPECT_EQ(r.sequence, 93u);
+}
+
+TEST_F(LarText, AnyShortPrintableCommitIsText) {
+  auto with = [](const std::string& commit) {
+    return "[0,0,0,0,0,3];[[0,0,0,0,0,0],];[];[0,0,0,0,0,0,0,0,0,0,0,0,0,0,0];[0,0,0,0,0,0," +
+           commit + ",1,0]";
+  };
+  for (const auto& [sent, kept] : std::vector<std::pair<std::string, std::string>>{
+           {"", ""},
+           {"2f2fLG", "2f2fLG"},
+           {"'2f2fLG'", "2f2fLG"},
+           {"\"\"", ""},
+           {"v1.2-rc", "v1.2-rc"},
+           {std::string(40, 'f'), std::string(40, 'f')}}) {
+    RobotReport r;
+    ASSERT_TRUE(codec->DecodeReport(Bytes(with(sent)), r).ok()) << sent;
+    EXPECT_EQ(r.diagnostics.commit, kept);
+    std::vector<std::uint8_t> bytes;
+    codec->EncodeReport(r, bytes);  // and back out, bare as the Go robot prints it
+    RobotReport back;
+    ASSERT_TRUE(codec->DecodeReport(bytes, back).ok()) << Text(bytes);
+    EXPECT_EQ(back.diagnostics.commit, kept);
+  }
+  RobotReport r;
+  std::vector<std::uint8_t> bytes;
+  r.diagnostics.commit = "a,b";
+  EXPECT_THROW_MSG(codec->EncodeReport(r, bytes), Error, "commit 'a,b' is not short printable");
+}
+
+TEST_F(LarText, ReportsCarryTheTypesTheirRobotsWrite) {
+  // Their base station calls int() on the loop time, the id and the period; the Go robot
+  // prints every diagnostics value and every confidence, angle and distance as an int.
+  RobotReport r = test::SampleReport();
+  r.diagnostics.loop_ms = 33.7;
+  r.diagnostics.since_command_ms = 40.4;
+  r.diagnostics.cpu_temperature_c = 51.5;
+  std::vector<std::uint8_t> bytes;
+  codec->EncodeReport(r, bytes);
+  const std::string text = Text(bytes);
+  const std::size_t pc = text.rfind(";[");
+  EXPECT_EQ(text.substr(pc), ";[23,52,17,48,-63,34,a1b2c3d,17,40]") << text;
+  const std::size_t esp = text.rfind(";[", pc - 1);
+  EXPECT_EQ(text.substr(esp, pc - esp), ";[24,24,90,88,97,182,40,-5,270,120,118,4,4,35,5]");
+  EXPECT_EQ(text.substr(0, text.find(']') + 1), "[-30,152.5,60,101,155,3]");
+}
+
+TEST_F(LarText, TheStartCommandIsTheirsAndCarriesNoSkill) {
+  std::vector<std::uint8_t> bytes;
+  ASSERT_TRUE(codec->EncodeStart(bytes));
+  EXPECT_EQ(Text(bytes), "[-1, -1, -1, -1, -1, -1, -1, -1]");
+  RobotCommand c;
+  EXPECT_EQ(codec->DecodeCommand(bytes, c).reason, DropReason::kNoCommand);
+  EXPECT_FALSE(MakeCodec("native")->EncodeStart(bytes));
+}
+
+TEST_F(LarText, TheirSevenElementDefendIsRead) {
+  // strategy.py positionRobotsRefBox, their corner: [DEFEND, x, y, 0, 0, 0, 0], int()ed.
+  RobotCommand c;
+  ASSERT_TRUE(codec->DecodeCommand(Bytes("[6, 125, -50, 0, 0, 0, 0]"), c).ok());
+  EXPECT_EQ(c.command.skill_id, sdk::kSkillDefend);
+  EXPECT_NEAR(c.command.args[0], 1.25, 1e-12);
+  EXPECT_NEAR(c.command.args[1], -0.5, 1e-12);
+  EXPECT_EQ(c.side, 0);
+  EXPECT_EQ(c.shirt, 0);
+}
+
+TEST_F(LarText, CoverReadsTheFractionWhereTheSeedPutsIt) {
+  // strategy.py: [COVER, oppX, oppY, -11, 0, 0.5, 0.2, 0]; sendInfo multiplies both by 100.
+  RobotCommand c;
+  ASSERT_TRUE(codec->DecodeCommand(Bytes("[5, 300, 150, -1100, 0, 50, 20, 0]"), c).ok());
+  EXPECT_EQ(c.command.skill_id, sdk::kSkillCover);
+  EXPECT_NEAR(c.command.args[0], 3.0, 1e-12);
+  EXPECT_NEAR(c.command.args[3], 0.0, 1e-12);
+  EXPECT_NEAR(c.command.args[4], 0.2, 1e-12);  // the Webots controller uses the 6th: 20 %
+}
+
+TEST_F(LarText, TheGoRobotsPaddedEchoAcknowledgesAndItsGainsRead) {
+  PidMessage set;
+  set.type = PidMessage::Type::kSet;
+  set.skill = 2;
+  set.gains = {0.045, 0.035, 0.015, 0.8, 1, 2, 0.5, 0, 0, 0, 0};
+  std::vector<std::uint8_t> bytes;
+  codec->EncodePid(set, bytes);
+  // skills.go recieveCalibration: conn.Write(buffer), the whole 1024-byte receive buffer.
+  std::vector<std::uint8_t> echo = bytes;
+  echo.resize(1024, 0);
+  PidMessage ack;
+  ASSERT_TRUE(codec->DecodePid(echo, PidDirection::kFromRobot, ack).ok());
+  EXPECT_EQ(ack.type, PidMessage::Type::kAck);
+  EXPECT_EQ(ack.skill, 2);
+  EXPECT_EQ(ack.gains, set.gains);
+  // SendPIDvalues: "[%v,...]", 77 values, no spaces.
+  std::string gains = "[";
+  for (int i = 0; i < 77; ++i) {
+    if (i) gains += ',';
+    gains += i % 2 ? "0.045" : "80";
+  }
+  gains += "]";
+  PidMessage all;
+  ASSERT_TRUE(codec->DecodePid(Bytes(gains), PidDirection::kFromRobot, all).ok());
+  EXPECT_EQ(all.type, PidMessage::Type::kGains);
+  EXPECT_EQ(all.all_gains[6][10], 80);
+  // NULs inside the text are not padding.
+  std::vector<std::uint8_t> inner = Bytes("2[1, 2");
+  inner.push_back(0);
+  const std::string rest = ", 3, 4, 5, 6, 7, 8, 9, 10, 11]";
+  inner.insert(inner.end(), rest.begin(), rest.end());
+  EXPECT_FALSE(codec->DecodePid(inner, PidDirection::kFromRobot, all).ok());
 }
 
 TEST(Codec, UnknownNameSuggestsTheNearest) {

@@ -73,7 +73,7 @@ TEST_F(Native, ReportRoundTripAndHeaderBytes) {
   const Diagnostics& e = in.diagnostics;
   EXPECT_TRUE(out.has_diagnostics);
   EXPECT_EQ(d.battery_pct, e.battery_pct);
-  EXPECT_EQ(d.battery24_pct, e.battery24_pct);
+  EXPECT_EQ(d.battery12_pct, e.battery12_pct);
   EXPECT_EQ(d.qc1_pct, e.qc1_pct);
   EXPECT_EQ(d.qcomni_pct, e.qcomni_pct);
   EXPECT_EQ(d.capacitor_pct, e.capacitor_pct);

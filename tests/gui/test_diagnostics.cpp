@@ -11,7 +11,7 @@ RobotReport Healthy(int id) {
   RobotReport r;
   r.robot_id = id;
   r.diagnostics.battery_pct = 90;
-  r.diagnostics.battery24_pct = 90;
+  r.diagnostics.battery12_pct = 90;
   r.diagnostics.qc1_pct = 100;
   r.diagnostics.qcomni_pct = 100;
   r.diagnostics.capacitor_pct = 95;
@@ -70,9 +70,9 @@ TEST(RobotBox, WarningsAlertsAndWhatIsNotConnected) {
   b = MakeRobotBox(3, &r, &s, "abc1234");
   EXPECT_EQ(Item(b, "commit").level, Level::kAlert);
   r = Healthy(3);
-  r.diagnostics.battery24_pct = 0;  // the pack is not connected: pink, the box only warns
+  r.diagnostics.battery12_pct = 0;  // the pack is not connected: pink, the box only warns
   b = MakeRobotBox(3, &r, &s, "abc1234");
-  EXPECT_EQ(Item(b, "battery24").level, Level::kDisconnected);
+  EXPECT_EQ(Item(b, "battery12").level, Level::kDisconnected);
   EXPECT_EQ(b.level, Level::kWarning);
 }
 

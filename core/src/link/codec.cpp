@@ -40,6 +40,10 @@ const char* DropReasonName(DropReason reason) {
       return "duplicate";
     case DropReason::kStale:
       return "stale";
+    case DropReason::kJump:
+      return "jump";
+    case DropReason::kNoCommand:
+      return "no_command";
     case DropReason::kCount:
       break;
   }

@@ -1,6 +1,10 @@
 // The seed team's text datagrams (protocol in docs/protocol-lar-text.md). Their relative frame has
 // x to the robot's left and y forward (at heading 0, world dx = yr and world dy = xr), ours has x
 // forward and y left, so relative vectors swap components; lengths are cm, angles degrees.
+// What their programs write and read was checked against their code: the Go robot
+// (Player_YOLO/communication/communication.go, skills/skills.go), the Webots controller
+// (RobotControllerV5/Robot.py, comms.py, RobotControllerV5.py) and the base station
+// (BaseStation/v15/Code/robot.py, strategy.py); docs/protocol-lar-text.md says field by field.
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -21,6 +25,7 @@ constexpr double kDegPerRad = 180.0 / kPi;
 constexpr double kMaxAbsCm = kMaxAbsPositionM * 100.0;
 constexpr double kMaxAbsDeg = 3600.0;
 constexpr int kMaxDepth = 3;
+constexpr double kMaxAbsCommsPeriodMs = 1e13;
 
 /// One parsed element: a token (number or commit) or a list.
 struct Node {
@@ -29,7 +34,9 @@ struct Node {
   std::vector<Node> items;
 };
 
-/// Recursive-descent reader of `[a,b,[c,d],]` (spaces already stripped; a comma may trail).
+/// Recursive-descent reader of `[a,b,[c,d],]` (spaces already stripped; a comma may trail). An
+/// element may be empty (`[1,,2]`: a Go robot outside a git checkout prints an empty commit);
+/// only the commit's place accepts one, every number refuses it.
 class Parser {
  public:
   explicit Parser(std::string_view text) : text_(text) {}
@@ -53,7 +60,6 @@ class Parser {
         while (pos_ < text_.size() && text_[pos_] != ',' && text_[pos_] != ']' &&
                text_[pos_] != '[' && text_[pos_] != ';')
           ++pos_;
-        if (pos_ == start) return {DropReason::kMalformed, "empty element"};
         item.token = text_.substr(start, pos_ - start);
       }
       out.items.push_back(std::move(item));
@@ -85,16 +91,21 @@ class Parser {
   std::size_t pos_ = 0;
 };
 
+/// The text without whitespace (Python prints lists with spaces) and without the NUL bytes that
+/// pad a datagram's end (the Go robot echoes its whole 1024-byte receive buffer).
 std::string StripSpaces(std::span<const std::uint8_t> bytes) {
+  std::size_t n = bytes.size();
+  while (n > 0 && bytes[n - 1] == 0) --n;
   std::string s;
-  s.reserve(bytes.size());
-  for (std::uint8_t b : bytes)
+  s.reserve(n);
+  for (std::uint8_t b : bytes.first(n))
     if (b != ' ' && b != '\t' && b != '\r' && b != '\n') s.push_back(static_cast<char>(b));
   return s;
 }
 
 DecodeResult Number(const Node& n, double& out) {
   if (n.is_list) return {DropReason::kNotANumber, "a list where a number belongs"};
+  if (n.token.empty()) return {DropReason::kMalformed, "empty element"};
   const char* first = n.token.data();
   const char* last = first + n.token.size();
   const auto [ptr, ec] = std::from_chars(first, last, out);
@@ -131,10 +142,14 @@ sdk::Vec2 FromTheirFrame(double xr_cm, double yr_cm) {
   return {yr_cm / 100.0, xr_cm / 100.0};
 }
 
+/// A teammate or opponent: 6 numbers from the Go robot, 7 from the Webots controller (its
+/// convertAbsoluteToRelative returns a list of 7; the 7th is 0 and not used).
 DecodeResult SeenEntry(const Node& e, SeenRobot& out) {
-  if (!e.is_list || e.items.size() != 6)
-    return {DropReason::kMalformed, "a robot entry is not a list of 6"};
-  double x, y, conf, orientation, angle, dist;
+  if (!e.is_list || (e.items.size() != 6 && e.items.size() != 7))
+    return {DropReason::kMalformed, "a robot entry is not a list of 6 or 7"};
+  double x, y, conf, orientation, angle, dist, extra;
+  if (e.items.size() == 7)
+    if (DecodeResult r = Bounded(e.items[6], kMaxAbsCm, extra); !r.ok()) return r;
   if (DecodeResult r = Bounded(e.items[0], kMaxAbsCm, x); !r.ok()) return r;
   if (DecodeResult r = Bounded(e.items[1], kMaxAbsCm, y); !r.ok()) return r;
   if (DecodeResult r = Confidence(e.items[2], conf); !r.ok()) return r;
@@ -162,10 +177,23 @@ DecodeResult Flat(const Node& group, std::size_t count, double* out) {
   return {};
 }
 
-bool IsHex(std::string_view s) {
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
-  });
+constexpr std::size_t kMaxCommit = 40;  // a whole SHA-1 in hex
+
+/// A commit the text format can carry: short, printable, none of its separators or quotes.
+bool IsCommitText(std::string_view s) {
+  return s.size() <= kMaxCommit && std::all_of(s.begin(), s.end(), [](char c) {
+           return c > ' ' && c < 0x7F && c != ',' && c != ';' && c != '[' && c != ']' &&
+                  c != '\'' && c != '"';
+         });
+}
+
+/// A number written as an integer, the way their robots print ints (Go %v of an int, Python
+/// str of an int): rounded to the nearest, no "-0".
+void PutInt(std::string& s, double v) {
+  if (!(std::abs(v) <= kMaxAbsCommsPeriodMs))
+    throw Error("lar-text codec: " + std::to_string(v) + " cannot be written as an integer");
+  const long n = std::lround(v);
+  s += std::to_string(n);
 }
 
 /// Shortest text of a value rounded to 1e-2 (their robots print shortest floats: 152.5, -30).
@@ -188,7 +216,9 @@ void RequireFinite(double v, const char* what) {
   if (!std::isfinite(v)) throw Error(std::string("lar-text codec: ") + what + " is not finite");
 }
 
-void PutEntry(std::string& s, sdk::Vec2 ours, double conf, double orientation_deg) {
+/// A seen robot as the Go robot prints its Robot_st: X, Y floats; Conf, Orientation, Angle and
+/// Distance ints (communication.go).
+void PutEntry(std::string& s, sdk::Vec2 ours, double conf) {
   RequireFinite(ours.x, "a seen robot");
   RequireFinite(ours.y, "a seen robot");
   RequireFinite(conf, "a confidence");
@@ -198,24 +228,25 @@ void PutEntry(std::string& s, sdk::Vec2 ours, double conf, double orientation_de
   s += ',';
   Put(s, yr);
   s += ',';
-  Put(s, conf * 100);
+  PutInt(s, conf * 100);
+  s += ",0,";
+  PutInt(s, std::atan2(yr, xr) * kDegPerRad);
   s += ',';
-  Put(s, orientation_deg);
-  s += ',';
-  Put(s, std::atan2(yr, xr) * kDegPerRad);
-  s += ',';
-  Put(s, std::hypot(xr, yr));
+  PutInt(s, std::hypot(xr, yr));
   s += "],";
 }
 
-void PutList(std::string& s, std::initializer_list<double> values) {
+/// The ESP32 group: 15 ints, as the Go robot's EspToMsi / MsiToEsp fields are.
+void PutInts(std::string& s, std::initializer_list<double> values) {
   s += '[';
   bool first = true;
   for (double v : values) {
     RequireFinite(v, "a diagnostics value");
+    if (std::abs(v) > kMaxAbsDiagnostic)
+      throw Error("lar-text codec: a diagnostics value is absurd");
     if (!first) s += ',';
     first = false;
-    Put(s, v);
+    PutInt(s, v);
   }
   s += ']';
 }
@@ -224,10 +255,11 @@ std::vector<std::uint8_t> Bytes(const std::string& s) {
   return {s.begin(), s.end()};
 }
 
-/// cm (or degrees, or a percentage) truncated toward zero, as their base station does with
-/// int(); noise below 1e-6 is absorbed first so 0.29 m is 29 cm, not 28.
+/// cm (or degrees, or a percentage) truncated toward zero exactly as their base station's int()
+/// does on the product it computed (robot.py sendInfo: `packetTemp[i] *= 100`, then `int(x)`):
+/// 0.29 m is 0.29 * 100 = 28.999999999999996, so 28 cm.
 int Truncate(double v) {
-  return static_cast<int>(std::trunc(v + std::copysign(1e-6, v)));
+  return static_cast<int>(std::trunc(v));
 }
 
 class LarTextCodec final : public Codec {
@@ -238,6 +270,10 @@ class LarTextCodec final : public Codec {
   std::uint64_t sequence_modulus() const override { return 128; }
 
   void EncodeReport(const RobotReport& r, std::vector<std::uint8_t>& out) const override {
+    // Every field in the type the Go robot prints it (communication.go encodeBstationMsg):
+    // positions float64, everything else int. Their base station calls int() on the loop time,
+    // the message id and the time since the last command (robot.py getInfo), so those must be
+    // integers; the rest it reads with float().
     std::string s;
     s.reserve(256);
     const BallDetection& b = r.ball;
@@ -250,56 +286,67 @@ class LarTextCodec final : public Codec {
     s += ',';
     Put(s, by);
     s += ',';
-    Put(s, b.seen ? b.confidence * 100 : 0);
+    PutInt(s, b.seen ? b.confidence * 100 : 0);
     s += ',';
-    Put(s, std::atan2(by, bx) * kDegPerRad);
+    PutInt(s, std::atan2(by, bx) * kDegPerRad);
     s += ',';
-    Put(s, std::hypot(bx, by));
+    PutInt(s, std::hypot(bx, by));
     s += ',';
     s += std::to_string(b.dribbler_status);
     s += "];[";
-    RequireFinite(r.pose.x, "pose x");
-    RequireFinite(r.pose.y, "pose y");
-    RequireFinite(r.pose.theta, "pose theta");
-    // Entry 0 is the robot itself: absolute cm and heading, confidence and polar fields 0.
-    s += '[';
-    Put(s, r.pose.x * 100);
-    s += ',';
-    Put(s, r.pose.y * 100);
-    s += ",0,";
-    Put(s, sdk::WrapAngle(r.pose.theta) * kDegPerRad);
-    s += ",0,0],";
-    for (const SeenRobot& t : r.teammates) PutEntry(s, t.relative, t.confidence, 0);
+    if (r.has_pose) {
+      RequireFinite(r.pose.x, "pose x");
+      RequireFinite(r.pose.y, "pose y");
+      RequireFinite(r.pose.theta, "pose theta");
+      // Entry 0 is the robot itself: absolute cm and heading (an int, in (-180, 180]).
+      s += '[';
+      Put(s, r.pose.x * 100);
+      s += ',';
+      Put(s, r.pose.y * 100);
+      s += ",0,";
+      long heading = std::lround(sdk::WrapAngle(r.pose.theta) * kDegPerRad);
+      if (heading <= -180) heading += 360;
+      s += std::to_string(heading);
+      s += ",0,0],";
+      for (const SeenRobot& t : r.teammates) PutEntry(s, t.relative, t.confidence);
+    }
     s += "];[";
-    for (const SeenRobot& o : r.opponents) PutEntry(s, o.relative, o.confidence, 0);
+    for (const SeenRobot& o : r.opponents) PutEntry(s, o.relative, o.confidence);
     s += "];";
     const Diagnostics& d = r.diagnostics;
-    PutList(
-        s, {d.battery_pct, d.battery24_pct, d.qc1_pct, d.qcomni_pct, d.capacitor_pct, d.compass_deg,
+    // The Go robot's EspToMsi order: Battery_12v, Battery_24v, QC1, QComni, Cap, ...
+    PutInts(
+        s, {d.battery12_pct, d.battery_pct, d.qc1_pct, d.qcomni_pct, d.capacitor_pct, d.compass_deg,
             d.linear_velocity, d.angular_velocity, d.direction_deg, d.dribbler_velocity_right,
             d.dribbler_velocity_left, d.dribbler_distance_right_mm, d.dribbler_distance_left_mm,
             d.motor_temperature_c, static_cast<double>(d.buttons)});
     s += ";[";
-    for (double v : {d.cpu_pct, d.cpu_temperature_c, d.gpu_pct, d.gpu_temperature_c}) {
+    for (double v : {d.cpu_pct, d.cpu_temperature_c, d.gpu_pct, d.gpu_temperature_c,
+                     d.pc_battery_pct, d.loop_ms}) {
       RequireFinite(v, "a diagnostics value");
-      Put(s, v);
+      if (std::abs(v) > kMaxAbsDiagnostic)
+        throw Error("lar-text codec: a diagnostics value is absurd");
+    }
+    for (double v : {d.cpu_pct, d.cpu_temperature_c, d.gpu_pct, d.gpu_temperature_c}) {
+      PutInt(s, v);
       s += ',';
     }
     RequireFinite(d.pc_battery_pct, "PC battery");
     if (d.pc_discharging) s += '-';
-    Put(s, std::abs(d.pc_battery_pct));
+    PutInt(s, std::abs(d.pc_battery_pct));
     s += ',';
     RequireFinite(d.loop_ms, "loop time");
-    Put(s, d.loop_ms);
+    PutInt(s, d.loop_ms);
     s += ',';
-    if (d.commit.size() != 7 || !IsHex(d.commit))
-      throw Error("lar-text codec: commit '" + d.commit + "' is not 7 hex digits");
+    if (!IsCommitText(d.commit))
+      throw Error("lar-text codec: commit '" + d.commit +
+                  "' is not short printable text without , ; [ ] or quotes");
     s += d.commit;
     s += ',';
     s += std::to_string(r.sequence % 128);
     s += ',';
     RequireFinite(d.since_command_ms, "time since command");
-    Put(s, d.since_command_ms);
+    PutInt(s, d.since_command_ms);
     s += ']';
     if (s.size() > kMaxDatagram) throw Error("lar-text codec: report longer than 1024 bytes");
     out = Bytes(s);
@@ -322,10 +369,11 @@ class LarTextCodec final : public Codec {
     if (!p.AtEnd()) return {DropReason::kMalformed, "text after the fifth group"};
 
     RobotReport rep;
-    // Group 1: ball X, Y, Conf, Angle, Dist, Status (+ extras from Webots, ignored).
+    // Group 1: ball X, Y, Conf, Angle, Dist, Status; the Webots controller adds a 7th (0).
     const Node& ball = g[0];
-    if (ball.items.size() < 6) return {DropReason::kMalformed, "ball group has fewer than 6"};
-    double bx, by, conf, angle, dist;
+    if (ball.items.size() != 6 && ball.items.size() != 7)
+      return {DropReason::kMalformed, "ball group is not 6 or 7 values"};
+    double bx, by, conf, angle, dist, extra;
     if (DecodeResult r = Bounded(ball.items[0], kMaxAbsCm, bx); !r.ok()) return r;
     if (DecodeResult r = Bounded(ball.items[1], kMaxAbsCm, by); !r.ok()) return r;
     if (DecodeResult r = Confidence(ball.items[2], conf); !r.ok()) return r;
@@ -333,35 +381,43 @@ class LarTextCodec final : public Codec {
     if (DecodeResult r = Bounded(ball.items[4], kMaxAbsCm, dist); !r.ok()) return r;
     if (DecodeResult r = Integer(ball.items[5], 0, 255, rep.ball.dribbler_status); !r.ok())
       return r;
+    if (ball.items.size() == 7)
+      if (DecodeResult r = Bounded(ball.items[6], kMaxAbsCm, extra); !r.ok()) return r;
     rep.ball.relative = FromTheirFrame(bx, by);
     rep.ball.confidence = conf;
     rep.ball.seen = conf > 0;
     rep.ball.held = rep.ball.dribbler_status == 1 || rep.ball.dribbler_status == 2;
 
-    // Group 2: entry 0 the robot itself (absolute cm, heading deg), then seen teammates.
+    // Group 2: entry 0 the robot itself (absolute cm, heading deg), then seen teammates. Empty
+    // before the robot's vision runs: the seed base station keeps the position it had and reads
+    // the rest (robot.py getInfo), so the pose is unknown here and the link fills in the last.
     const Node& team = g[1];
-    if (team.items.empty()) return {DropReason::kMalformed, "team group has no self entry"};
-    const Node& self = team.items[0];
-    if (!self.is_list || self.items.size() != 6)
-      return {DropReason::kMalformed, "a robot entry is not a list of 6"};
-    double sx, sy, heading, unused;
-    if (DecodeResult r = Bounded(self.items[0], kMaxAbsCm, sx); !r.ok()) return r;
-    if (DecodeResult r = Bounded(self.items[1], kMaxAbsCm, sy); !r.ok()) return r;
-    if (DecodeResult r = Confidence(self.items[2], unused); !r.ok()) return r;
-    if (DecodeResult r = Bounded(self.items[3], kMaxAbsDeg, heading); !r.ok()) return r;
-    if (DecodeResult r = Bounded(self.items[4], kMaxAbsDeg, unused); !r.ok()) return r;
-    if (DecodeResult r = Bounded(self.items[5], kMaxAbsCm, unused); !r.ok()) return r;
-    rep.pose = {sx / 100.0, sy / 100.0, sdk::WrapAngle(heading / kDegPerRad)};
-    if (DecodeResult r = SeenList(team, 1, rep.teammates); !r.ok()) return r;
+    if (team.items.empty()) {
+      rep.has_pose = false;
+    } else {
+      const Node& self = team.items[0];
+      if (!self.is_list || self.items.size() != 6)
+        return {DropReason::kMalformed, "the robot's own entry is not a list of 6"};
+      double sx, sy, heading, unused;
+      if (DecodeResult r = Bounded(self.items[0], kMaxAbsCm, sx); !r.ok()) return r;
+      if (DecodeResult r = Bounded(self.items[1], kMaxAbsCm, sy); !r.ok()) return r;
+      if (DecodeResult r = Confidence(self.items[2], unused); !r.ok()) return r;
+      if (DecodeResult r = Bounded(self.items[3], kMaxAbsDeg, heading); !r.ok()) return r;
+      if (DecodeResult r = Bounded(self.items[4], kMaxAbsDeg, unused); !r.ok()) return r;
+      if (DecodeResult r = Bounded(self.items[5], kMaxAbsCm, unused); !r.ok()) return r;
+      rep.pose = {sx / 100.0, sy / 100.0, sdk::WrapAngle(heading / kDegPerRad)};
+      if (DecodeResult r = SeenList(team, 1, rep.teammates); !r.ok()) return r;
+    }
     // Group 3: opponents, all relative.
     if (DecodeResult r = SeenList(g[2], 0, rep.opponents); !r.ok()) return r;
 
-    // Group 4: the ESP32's 15 values.
+    // Group 4: the ESP32's 15 values. The first is the 12 V pack, the second the 24 V one, which
+    // their base station shows as the robot's battery (robot.py: battery12 = [0], battery = [1]).
     std::array<double, 15> low;
     if (DecodeResult r = Flat(g[3], low.size(), low.data()); !r.ok()) return r;
     Diagnostics& d = rep.diagnostics;
-    d.battery_pct = low[0];
-    d.battery24_pct = low[1];
+    d.battery12_pct = low[0];
+    d.battery_pct = low[1];
     d.qc1_pct = low[2];
     d.qcomni_pct = low[3];
     d.capacitor_pct = low[4];
@@ -376,7 +432,7 @@ class LarTextCodec final : public Codec {
     d.motor_temperature_c = low[13];
     if (DecodeResult r = Integer(g[3].items[14], 0, 255, d.buttons); !r.ok()) return r;
 
-    // Group 5: the computer's 9 values; the commit is 7 hex digits, the id 0..127.
+    // Group 5: the computer's 9 values; the commit is text, the id 0..127.
     const Node& pc = g[4];
     if (pc.items.size() != 9) return {DropReason::kMalformed, "computer group is not 9 values"};
     std::array<double, 6> v;
@@ -391,22 +447,31 @@ class LarTextCodec final : public Codec {
     d.pc_battery_pct = std::abs(v[4]);
     d.loop_ms = v[5];
     const Node& commit = pc.items[6];
-    std::string_view hex = commit.token;
-    // Python prints a string in a list with quotes ('a1b2c3d'); the Go robots print it bare.
-    if (hex.size() == 9 && (hex.front() == '\'' || hex.front() == '"') && hex.back() == hex.front())
-      hex = hex.substr(1, 7);
-    if (commit.is_list || hex.size() != 7 || !IsHex(hex))
-      return {DropReason::kMalformed, "commit is not 7 hex digits"};
-    d.commit.assign(hex);
-    std::transform(d.commit.begin(), d.commit.end(), d.commit.begin(),
-                   [](char c) { return static_cast<char>(std::tolower(c)); });
+    std::string_view version = commit.token;
+    // Python prints a string in a list with quotes ('2f2fLG'); the Go robots print it bare, and
+    // empty outside a git checkout.
+    if (version.size() >= 2 && (version.front() == '\'' || version.front() == '"') &&
+        version.back() == version.front())
+      version = version.substr(1, version.size() - 2);
+    if (commit.is_list || !IsCommitText(version))
+      return {DropReason::kMalformed, "commit is not short printable text"};
+    d.commit.assign(version);
     int id;
     if (DecodeResult r = Integer(pc.items[7], 0, 127, id); !r.ok()) return r;
     rep.sequence = static_cast<std::uint32_t>(id);
-    if (DecodeResult r = Bounded(pc.items[8], kMaxAbsDiagnostic, d.since_command_ms); !r.ok())
+    // The Go robot's comms period; its first report says 9.223372036854e+12 (the time since Go's
+    // zero time, which time.Sub saturates).
+    if (DecodeResult r = Bounded(pc.items[8], kMaxAbsCommsPeriodMs, d.since_command_ms); !r.ok())
       return r;
     out = std::move(rep);
     return {};
+  }
+
+  bool EncodeStart(std::vector<std::uint8_t>& out) const override {
+    // robot.py: every Robot starts with packet = [-1] * 8 and sendInfo(force=True) sends it to
+    // robots it has not heard from; the Webots controller answers a command with its status.
+    out = Bytes("[-1, -1, -1, -1, -1, -1, -1, -1]");
+    return true;
   }
 
   void EncodeCommand(const RobotCommand& c, std::vector<std::uint8_t>& out) const override {
@@ -439,9 +504,15 @@ class LarTextCodec final : public Codec {
       case sdk::kSkillReceive:
         w = {cm(0), cm(1), 0, 0, 0, 0};
         break;
-      case sdk::kSkillCover:
-        w = {cm(0), cm(1), cm(2), cm(3), Truncate(a[4] * 100), 0};
+      case sdk::kSkillCover: {
+        // strategy.py sends [COVER, X1, Y1, X2, Y2, E, A, 0] with the fraction along A->B in
+        // both E and A (0.5, 0.5 most often), sendInfo scales both by 100; the Webots controller
+        // goes to A + (B - A) * a6 / 100 (Robot.py COVER), the Go robot's Cover.go names them
+        // "E" and "A". PBS's A (args[4]) is that fraction: it goes out in both.
+        const int pct = Truncate(a[4] * 100);
+        w = {cm(0), cm(1), cm(2), cm(3), pct, pct};
         break;
+      }
       case sdk::kSkillDefend:
         w = {cm(0), cm(1), 0, 0, 0, flag(2)};
         break;
@@ -472,10 +543,17 @@ class LarTextCodec final : public Codec {
     Node list;
     if (DecodeResult r = p.List(list, 1); !r.ok()) return r;
     if (!p.AtEnd()) return {DropReason::kMalformed, "text after the command"};
-    if (list.items.size() != 8) return {DropReason::kMalformed, "a command is 8 integers"};
-    std::array<int, 8> v;
-    for (std::size_t i = 0; i < 8; ++i)
+    // 8 integers; the seed base station's corner branch (strategy.py positionRobotsRefBox,
+    // their corner: [DEFEND, x, y, 0, 0, 0, 0]) sends 7, which the Webots controller reads
+    // like any other: the side/shirt element is then 0.
+    if (list.items.size() != 8 && list.items.size() != 7)
+      return {DropReason::kMalformed, "a command is 8 integers"};
+    std::array<int, 8> v{};
+    for (std::size_t i = 0; i < list.items.size(); ++i)
       if (DecodeResult r = Integer(list.items[i], -1000000, 1000000, v[i]); !r.ok()) return r;
+    // The start command: the Webots controller treats a skill of -1 as no new command
+    // (RobotControllerV5.py keeps the previous packet), the Go robot prints and ignores it.
+    if (v[0] == -1) return {DropReason::kNoCommand, "the start command carries no skill"};
     if (v[0] < 0 || v[0] > 7) return {DropReason::kOutOfRange, "skill outside 0..7"};
     if (v[7] < 0 || v[7] > 3) return {DropReason::kOutOfRange, "side/shirt outside 0..3"};
     RobotCommand c;
@@ -501,7 +579,8 @@ class LarTextCodec final : public Codec {
         a = {m(1), m(2), 0, 0, 0, 0, 0};
         break;
       case sdk::kSkillCover:
-        a = {m(1), m(2), m(3), m(4), m(5), 0, 0};
+        // The fraction along A->B is the 6th argument, in % (Robot.py COVER: args[5] / 100).
+        a = {m(1), m(2), m(3), m(4), m(6), 0, 0};
         break;
       case sdk::kSkillDefend:
         a = {m(1), m(2), f(6), 0, 0, 0, 0};

@@ -33,7 +33,8 @@ enum ReportFlags : std::uint8_t {
   kBallHeld = 2,
   kHasDiagnostics = 4,
   kPcDischarging = 8,
-  kKnownReportFlags = 15,
+  kNoPose = 16,
+  kKnownReportFlags = 31,
 };
 
 constexpr std::size_t kReportFixed = 15;
@@ -189,6 +190,7 @@ class NativeCodec final : public Codec {
     if (r.ball.held) flags |= kBallHeld;
     if (r.has_diagnostics) flags |= kHasDiagnostics;
     if (r.has_diagnostics && d.pc_discharging) flags |= kPcDischarging;
+    if (!r.has_pose) flags |= kNoPose;
     w.U8(flags);
     Mm(w, r.pose.x, "pose x");
     Mm(w, r.pose.y, "pose y");
@@ -217,7 +219,7 @@ class NativeCodec final : public Codec {
     }
     if (r.has_diagnostics) {
       HalfPct(w, d.battery_pct, "battery");
-      HalfPct(w, d.battery24_pct, "battery 24 V");
+      HalfPct(w, d.battery12_pct, "battery 12 V");
       HalfPct(w, d.qc1_pct, "QC1");
       HalfPct(w, d.qcomni_pct, "QComni");
       HalfPct(w, d.capacitor_pct, "capacitor");
@@ -274,6 +276,7 @@ class NativeCodec final : public Codec {
     if (n_team > kMaxSeenRobots || n_opp > kMaxSeenRobots)
       return {DropReason::kOutOfRange, "more than 32 seen robots"};
     rep.has_diagnostics = flags & kHasDiagnostics;
+    rep.has_pose = !(flags & kNoPose);
     const std::size_t want = kReportFixed + (n_team + n_opp) * kSeenRobotBytes +
                              (rep.has_diagnostics ? kDiagnosticsBytes : 0);
     if (DecodeResult res = Size(payload.size(), want); !res.ok()) return res;
@@ -292,7 +295,7 @@ class NativeCodec final : public Codec {
     if (rep.has_diagnostics) {
       Diagnostics& d = rep.diagnostics;
       d.battery_pct = r.U8() * 0.5;
-      d.battery24_pct = r.U8() * 0.5;
+      d.battery12_pct = r.U8() * 0.5;
       d.qc1_pct = r.U8() * 0.5;
       d.qcomni_pct = r.U8() * 0.5;
       d.capacitor_pct = r.U8() * 0.5;

@@ -36,8 +36,8 @@ struct SeenRobot {
 
 /// Seed Table 3, plus what the lar-text datagram carries beyond it.
 struct Diagnostics {
-  double battery_pct = 100;     ///< robot battery (12 V pack)
-  double battery24_pct = 100;   ///< 24 V pack
+  double battery_pct = 100;     ///< main battery: the 24 V pack that drives the robot
+  double battery12_pct = 100;   ///< 12 V pack (the seed's robots: the cameras')
   double qc1_pct = 100;         ///< comms quality ESP32 <-> PC
   double qcomni_pct = 100;      ///< comms quality omni camera
   double capacitor_pct = 0;     ///< kick capacitors charge
@@ -57,9 +57,14 @@ struct Diagnostics {
   double gpu_temperature_c = 0;
   double pc_battery_pct = 100;
   bool pc_discharging = false;
-  double loop_ms = 0;              ///< main code loop time
-  std::string commit = "0000000";  ///< 7 hex digits of the robot's code version
-  double since_command_ms = 0;     ///< time since the robot last received a command (dtComms)
+  double loop_ms = 0;  ///< main code loop time
+  /// The robot's code version as it names it: 7 hex digits from a git checkout; lar-text robots
+  /// may send any short text ("2f2fLG" from the seed's Webots controller, "" from a robot started
+  /// outside a checkout). Compared as text.
+  std::string commit = "0000000";
+  /// The seed's dtComms: on their Go robot the time between its last two reports to the base
+  /// station (the first report says 9.2e12, Go's saturated time since its zero time).
+  double since_command_ms = 0;
 };
 
 /// One robot's report (robot -> base station, 25 Hz).
@@ -68,6 +73,9 @@ struct RobotReport {
   std::uint32_t sequence = 0;  ///< message id (lar-text: 1..127 then 0)
   double time_s = 0;           ///< when the base station received it (set by the link)
   sdk::Pose pose;              ///< self localisation, absolute
+  /// False when the robot does not know where it is (lar-text: an empty team group, sent before
+  /// its vision runs); the link then fills in the last pose it had from this robot, if any.
+  bool has_pose = true;
   BallDetection ball;
   std::vector<SeenRobot> teammates;
   std::vector<SeenRobot> opponents;

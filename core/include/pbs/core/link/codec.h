@@ -35,6 +35,12 @@ enum class DropReason : std::uint8_t {
   kWrongSender,  ///< came from an address / port not configured for that robot
   kDuplicate,    ///< a sequence number already received
   kStale,        ///< older than the newest already accepted (reordered)
+  /// A sequence number too far from the newest to be believed on one datagram (a forgery, or a
+  /// robot that restarted): dropped until the next datagram continues from it.
+  kJump,
+  /// Robot side: the seed base station's start command (all -1), which carries no skill; a
+  /// robot keeps doing what it did.
+  kNoCommand,
   kCount
 };
 
@@ -82,6 +88,13 @@ class Codec {
   virtual DecodeResult DecodeCommand(std::span<const std::uint8_t> bytes,
                                      RobotCommand& out) const = 0;
   virtual void EncodePid(const PidMessage& message, std::vector<std::uint8_t>& out) const = 0;
+  /// The datagram a base station sends a robot it has not heard from, when the format has one
+  /// (lar-text: the seed base station's all -1 command, which the seed's Webots controller waits
+  /// for before it reports). Returns false when the format needs none (native).
+  virtual bool EncodeStart(std::vector<std::uint8_t>& out) const {
+    out.clear();
+    return false;
+  }
   virtual DecodeResult DecodePid(std::span<const std::uint8_t> bytes, PidDirection direction,
                                  PidMessage& out) const = 0;
 };
