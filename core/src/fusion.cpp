@@ -30,6 +30,7 @@ void Fusion::NoteKickCommand(int robot_id, sdk::Vec2 target, bool shot, int rece
 
 const FusedWorld& Fusion::Update(const std::vector<RobotReport>& reports, double time_s) {
   for (const auto& r : reports) {
+    if (!r.has_pose) continue;  // a robot that does not know where it is cannot be placed
     auto it = latest_.find(r.robot_id);
     // Newest wins; the link already drops reordered packets, this keeps fusion safe on its own.
     if (it == latest_.end() || r.time_s >= it->second.time_s) latest_[r.robot_id] = r;

@@ -157,7 +157,7 @@ TEST_P(Link, DiagnosticsLeftOutAreCarriedOver) {
   if (std::string(GetParam()) == "native") {  // it may leave them out: the last ones stay
     EXPECT_FALSE(reports[0].has_diagnostics);
     EXPECT_EQ(reports[0].diagnostics.commit, "a1b2c3d");
-    EXPECT_EQ(reports[0].diagnostics.battery24_pct, 23.5);
+    EXPECT_EQ(reports[0].diagnostics.battery12_pct, 23.5);
   } else {  // lar-text always carries them: these are the new ones
     EXPECT_TRUE(reports[0].has_diagnostics);
     EXPECT_EQ(reports[0].diagnostics.commit, "0000000");
@@ -432,26 +432,62 @@ TEST_P(Link, ResetForgetsState) {
 TEST_P(Link, PacketTapSeesEveryDatagram) {
   Build();
   std::vector<PacketEvent> events;
-  link().SetPacketTap([&](const PacketEvent& e) { events.push_back(e); });
+  std::vector<std::string> bytes;  // the event's bytes live only as long as the call
+  link().SetPacketTap([&](const PacketEvent& e) {
+    events.push_back(e);
+    bytes.emplace_back(e.bytes.begin(), e.bytes.end());
+  });
   rig->robot(1).SendReport(test::SampleReport());
   SendRaw(1, 5, kStray);
   Poll();
   link().Send(RobotCommand{1, 0, {}, 0, 0});
-  ASSERT_EQ(events.size(), 3u);
+  // lar-text: robot 2, never heard from, was sent the start command in the poll.
+  const bool lar = std::string(GetParam()) == "lar-text";
+  ASSERT_EQ(events.size(), lar ? 4u : 3u);
   EXPECT_EQ(events[0].drop, DropReason::kNone);
   EXPECT_EQ(events[1].drop, DropReason::kWrongSender);
-  EXPECT_TRUE(events[2].outgoing);
-  EXPECT_EQ(events[2].channel, PacketEvent::Channel::kCommand);
+  if (lar) {
+    EXPECT_TRUE(events[2].outgoing);
+    EXPECT_EQ(events[2].robot_id, 2);
+    EXPECT_EQ(bytes[2], "[-1, -1, -1, -1, -1, -1, -1, -1]");
+  }
+  EXPECT_TRUE(events.back().outgoing);
+  EXPECT_EQ(events.back().robot_id, 1);
+  EXPECT_EQ(events.back().channel, PacketEvent::Channel::kCommand);
 }
 
 TEST(SequenceTracker, HalfTheRangeDecidesNewerOrOlder) {
-  SequenceTracker t(128);
+  SequenceTracker t(SequenceTracker::LimitsFor(128));
   EXPECT_EQ(t.Observe(10, false), SequenceTracker::Verdict::kNewer);
   EXPECT_EQ(t.Observe(73, false), SequenceTracker::Verdict::kNewer);  // 63 ahead
   EXPECT_EQ(t.lost(), 62u);
-  EXPECT_EQ(t.Observe(9, false), SequenceTracker::Verdict::kStale);  // 64 behind
+  EXPECT_EQ(t.Observe(65, false), SequenceTracker::Verdict::kStale);  // 8 behind: reordered
+  EXPECT_EQ(t.lost(), 61u);
+  // 64 behind is no reordering (16 is the deepest one): a jump, believed when the next one
+  // continues from it.
+  EXPECT_EQ(t.Observe(9, false), SequenceTracker::Verdict::kJump);
+  EXPECT_EQ(t.Observe(11, false), SequenceTracker::Verdict::kNewer);
+  EXPECT_EQ(t.lost(), 61u);
+  EXPECT_EQ(t.jumps(), 1u);
+  EXPECT_EQ(t.resyncs(), 1u);
   EXPECT_EQ(t.Observe(73, true), SequenceTracker::Verdict::kNewer);  // resync
-  EXPECT_EQ(t.lost(), 62u);
+  EXPECT_EQ(t.lost(), 61u);
+}
+
+TEST(SequenceTracker, AJumpIsForgottenWhenTheOldNumberingGoesOn) {
+  SequenceTracker t(SequenceTracker::LimitsFor(std::uint64_t{1} << 32));
+  EXPECT_EQ(t.Observe(100, false), SequenceTracker::Verdict::kNewer);
+  EXPECT_EQ(t.Observe(100 + 0x7FFFFFFFu, false), SequenceTracker::Verdict::kJump);
+  EXPECT_EQ(t.Observe(101, false), SequenceTracker::Verdict::kNewer);  // the robot goes on
+  // A second forged datagram after the first does not confirm it: the candidate is gone.
+  EXPECT_EQ(t.Observe(101 + 0x7FFFFFFFu, false), SequenceTracker::Verdict::kJump);
+  EXPECT_EQ(t.Observe(102, false), SequenceTracker::Verdict::kNewer);
+  EXPECT_EQ(t.lost(), 0u);
+  EXPECT_EQ(t.jumps(), 2u);
+  EXPECT_EQ(t.resyncs(), 0u);
+  EXPECT_EQ(t.Observe(102 + 4096, false), SequenceTracker::Verdict::kNewer);  // at most 4096
+  EXPECT_EQ(t.lost(), 4095u);
+  EXPECT_EQ(t.Observe(102 + 4096 + 4097, false), SequenceTracker::Verdict::kJump);
 }
 
 TEST(FaultLayer, SeededFaultsAreRepeatable) {

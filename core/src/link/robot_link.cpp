@@ -21,6 +21,15 @@ bool SameGains(const SkillGains& a, const SkillGains& b) {
   return true;
 }
 
+/// How long a robot may stay silent before its next report is taken whatever its number: the
+/// time its sequence numbers need to cover most of the half of their range at 25 Hz, so that
+/// "newer" and "older" are still told apart (lar-text: 64 ids, 2.05 s), or the lost timeout
+/// when that comes first.
+double ResyncAfterS(std::uint64_t modulus, double timeout_s) {
+  constexpr double kNominalRateHz = 25;
+  return std::min(timeout_s, 0.8 * static_cast<double>(modulus / 2) / kNominalRateHz);
+}
+
 }  // namespace
 
 const char* LinkStateName(LinkState s) {
@@ -54,7 +63,8 @@ std::uint64_t RobotLinkStats::drops_total() const {
 }
 
 struct RobotLink::Robot {
-  explicit Robot(const RobotAddress& a, std::uint64_t modulus) : address(a), sequence(modulus) {}
+  explicit Robot(const RobotAddress& a, std::uint64_t modulus)
+      : address(a), sequence(SequenceTracker::LimitsFor(modulus)) {}
 
   RobotAddress address;
   std::unique_ptr<DatagramSocket> report_socket;
@@ -66,6 +76,8 @@ struct RobotLink::Robot {
   std::deque<double> received_times;   // within the rate window
   std::optional<RobotReport> pending;  // newest accepted in this poll
   Diagnostics last_diagnostics;
+  std::optional<sdk::Pose> last_pose;  // the last pose the robot reported
+  double next_start_s = 0;             // when the next start datagram is due
   std::uint32_t command_sequence = 0;
   RobotLinkStats counts;
   PidStatus pid;
@@ -78,7 +90,11 @@ struct RobotLink::Robot {
 };
 
 RobotLink::RobotLink(NetworkConfig config, Network& network, Clock clock)
-    : config_(std::move(config)), clock_(std::move(clock)), codec_(MakeCodec(config_.codec)) {
+    : config_(std::move(config)),
+      network_(&network),
+      clock_(std::move(clock)),
+      codec_(MakeCodec(config_.codec)) {
+  if (!config_.resolved()) ResolveHosts(config_);
   for (const RobotAddress& a : config_.robots) {
     auto r = std::make_unique<Robot>(a, codec_->sequence_modulus());
     r->counts.robot_id = a.id;
@@ -104,6 +120,41 @@ void RobotLink::Drop(Robot& r, PacketEvent::Channel channel, const Datagram& d, 
   if (tap_) tap_(PacketEvent{now, r.address.id, channel, false, d.bytes, d.from, reason});
 }
 
+void RobotLink::Drain() {
+  const double now = clock_();
+  for (auto& rp : robots_) {
+    DrainReports(*rp, now);
+    DrainDebug(*rp, now);
+  }
+}
+
+void RobotLink::WaitAndDrain(double timeout_s) {
+  network_->Wait(timeout_s);
+  Drain();
+}
+
+void RobotLink::SendStart(Robot& r, double now) {
+  const double period = config_.timing.start_period_s;
+  if (period <= 0 || now < r.next_start_s || r.connected(now, config_.timing.timeout_s)) return;
+  if (!codec_->EncodeStart(scratch_)) return;
+  r.next_start_s = now + period;
+  const Endpoint to{r.address.address, r.address.command_port};
+  bool sent = false;
+  try {
+    sent = r.command_socket->SendTo(scratch_, to);
+  } catch (const Error&) {
+    sent = false;  // a loopback-only network refuses a real robot's address: counted below
+  }
+  if (!sent) {
+    ++r.counts.commands_refused;
+    return;
+  }
+  ++r.counts.starts_sent;
+  if (tap_)
+    tap_(PacketEvent{now, r.address.id, PacketEvent::Channel::kCommand, true, scratch_, to,
+                     DropReason::kNone});
+}
+
 std::size_t RobotLink::Poll(std::vector<RobotReport>& out) {
   const double now = clock_();
   std::size_t appended = 0;
@@ -112,6 +163,7 @@ std::size_t RobotLink::Poll(std::vector<RobotReport>& out) {
     DrainReports(r, now);
     DrainDebug(r, now);
     ServicePid(r, now);
+    SendStart(r, now);
     while (!r.received_times.empty() &&
            r.received_times.front() < now - config_.timing.rate_window_s)
       r.received_times.pop_front();
@@ -128,7 +180,14 @@ void RobotLink::DrainReports(Robot& r, double now) {
   Datagram d;
   RobotReport report;
   const RobotAddress& a = r.address;
-  while (r.report_socket->Receive(d)) {
+  std::size_t burst = 0;
+  while (true) {
+    if (burst == kDrainBudget) {
+      ++r.counts.budget_hits;
+      break;
+    }
+    if (!r.report_socket->Receive(d)) break;
+    ++burst;
     ++r.counts.received;
     if (d.from.address != a.address ||
         (a.report_source_port != 0 && d.from.port != a.report_source_port)) {
@@ -145,17 +204,26 @@ void RobotLink::DrainReports(Robot& r, double now) {
       continue;
     }
     report.robot_id = a.id;
-    r.quality.Mark(report.sequence);
-    const bool resync = !r.connected(now, config_.timing.timeout_s);
+    const double timeout = config_.timing.timeout_s;
+    const bool resync = !r.connected(now, timeout) ||
+                        now - r.last_accepted_s > ResyncAfterS(codec_->sequence_modulus(), timeout);
     const std::uint64_t late_before = r.sequence.late();
     const SequenceTracker::Verdict v = r.sequence.Observe(report.sequence, resync);
     if (v == SequenceTracker::Verdict::kStale && r.sequence.late() != late_before)
       r.received_times.push_back(now);  // a late report is a report received all the same
     if (v != SequenceTracker::Verdict::kNewer) {
-      Drop(r, PacketEvent::Channel::kReport, d,
-           v == SequenceTracker::Verdict::kDuplicate ? DropReason::kDuplicate : DropReason::kStale,
-           now);
+      const DropReason why = v == SequenceTracker::Verdict::kDuplicate ? DropReason::kDuplicate
+                             : v == SequenceTracker::Verdict::kJump    ? DropReason::kJump
+                                                                       : DropReason::kStale;
+      if (why != DropReason::kJump) r.quality.Mark(report.sequence);
+      Drop(r, PacketEvent::Channel::kReport, d, why, now);
       continue;
+    }
+    r.quality.Mark(report.sequence);
+    if (r.last_accepted_s >= 0 && now - r.last_accepted_s > timeout) {
+      // It was out of the world from its timeout until now.
+      r.counts.lost_s += now - (r.last_accepted_s + timeout);
+      ++r.counts.times_lost;
     }
     r.quality.Advance(report.sequence);
     if (tap_)
@@ -166,12 +234,20 @@ void RobotLink::DrainReports(Robot& r, double now) {
       r.last_diagnostics = report.diagnostics;
     else
       report.diagnostics = r.last_diagnostics;
+    if (report.has_pose) {
+      r.last_pose = report.pose;
+    } else if (r.last_pose) {
+      // As the seed base station does: a robot that lost its localisation is where it last was.
+      report.pose = *r.last_pose;
+      report.has_pose = true;
+    }
     ++r.counts.accepted;
     if (r.pending) ++r.counts.superseded;
     r.pending = std::move(report);
     r.last_accepted_s = now;
     r.received_times.push_back(now);
   }
+  r.counts.max_burst = std::max<std::uint64_t>(r.counts.max_burst, burst);
 }
 
 bool RobotLink::Send(const RobotCommand& command) {
@@ -259,7 +335,7 @@ void RobotLink::DrainDebug(Robot& r, double now) {
   Datagram d;
   PidMessage m;
   const RobotAddress& a = r.address;
-  while (r.debug_socket->Receive(d)) {
+  for (std::size_t n = 0; n < kDrainBudget && r.debug_socket->Receive(d); ++n) {
     if (d.from.address != a.address ||
         (a.debug_robot_port != 0 && d.from.port != a.debug_robot_port)) {
       Drop(r, PacketEvent::Channel::kDebug, d, DropReason::kWrongSender, now);
@@ -347,6 +423,12 @@ RobotLinkStats RobotLink::stats(int robot_id) const {
               window;
   s.lost = r.sequence.lost();
   s.late = r.sequence.late();
+  s.jumps = r.sequence.jumps();
+  s.resyncs = r.sequence.resyncs();
+  if (s.state == LinkState::kLost) {
+    s.lost_s += now - (r.last_accepted_s + config_.timing.timeout_s);
+    ++s.times_lost;
+  }
   s.loss_pct = r.sequence.loss_ratio() * 100.0;
   s.comms_quality_pct = r.quality.percent();
   return s;
@@ -373,6 +455,13 @@ std::string RobotLink::FormatStats() const {
             : (std::to_string(static_cast<int>(std::lround(st.comms_quality_pct))) + " %").c_str(),
         static_cast<unsigned long long>(st.commands_sent));
     s += line;
+    if (st.starts_sent > 0) s += ", " + std::to_string(st.starts_sent) + " starts";
+    if (st.times_lost > 0) {
+      std::snprintf(line, sizeof line, ", lost %llu times (%.1f s)",
+                    static_cast<unsigned long long>(st.times_lost), st.lost_s);
+      s += line;
+    }
+    if (st.resyncs > 0) s += ", " + std::to_string(st.resyncs) + " restarts";
     std::string drops;
     for (std::size_t i = 1; i < st.drops.size(); ++i) {
       if (st.drops[i] == 0) continue;

@@ -4,8 +4,10 @@
 
 namespace pbs::link {
 
-RobotSide::RobotSide(const NetworkConfig& config, int robot_id, Network& network)
-    : id_(robot_id), codec_(MakeCodec(config.codec)) {
+RobotSide::RobotSide(const NetworkConfig& network_config, int robot_id, Network& network)
+    : id_(robot_id), codec_(MakeCodec(network_config.codec)) {
+  NetworkConfig config = network_config;
+  if (!config.resolved()) ResolveHosts(config);
   const RobotAddress* a = config.Find(robot_id);
   if (!a) throw Error("no robot " + std::to_string(robot_id) + " in the network config");
   report_socket_ = network.Open(Endpoint{a->address, a->report_source_port});
@@ -32,6 +34,10 @@ std::size_t RobotSide::PollCommands(std::vector<RobotCommand>& out) {
   std::size_t n = 0;
   while (command_socket_->Receive(d)) {
     const DecodeResult res = codec_->DecodeCommand(d.bytes, c);
+    if (res.reason == DropReason::kNoCommand) {
+      ++start_commands_;  // nothing to do: keep doing what it did
+      continue;
+    }
     if (!res.ok()) {
       ++drops_[static_cast<std::size_t>(res.reason)];
       continue;
@@ -63,6 +69,9 @@ std::size_t RobotSide::ServicePid() {
         break;
       case PidMessage::Type::kSet:
         gains_[static_cast<std::size_t>(m.skill - 1)] = m.gains;
+        // The seed's Go robot saves its gains when it gets Cover's (skills.go DecodePids, case
+        // 5 calls SaveSkillsCalibratedValues); a lar-text robot here does the same.
+        if (m.skill == sdk::kSkillCover && !codec_->carries_robot_id()) ++saves_;
         answer.type = PidMessage::Type::kAck;
         answer.skill = m.skill;
         answer.gains = m.gains;

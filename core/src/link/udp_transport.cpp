@@ -18,6 +18,8 @@ using asio::ip::udp;
 struct UdpNetwork::Impl {
   asio::io_context io;
   bool loopback_only = false;
+  int receive_buffer_bytes = 0;
+  int granted_receive_buffer_bytes = 0;
   std::vector<int> handles;  // of every open socket, for Wait()
 };
 
@@ -29,12 +31,24 @@ udp::endpoint ToAsio(const Endpoint& e) {
 
 class UdpSocket final : public DatagramSocket {
  public:
-  UdpSocket(UdpNetwork::Impl& net, const Endpoint& local) : net_(net), socket_(net.io) {
+  UdpSocket(std::shared_ptr<UdpNetwork::Impl> net, const Endpoint& local)
+      : keep_(std::move(net)), net_(*keep_), socket_(net_.io) {
     boost::system::error_code ec;
     socket_.open(udp::v4(), ec);
     if (!ec) socket_.bind(ToAsio(local), ec);
     if (!ec) socket_.non_blocking(true, ec);
     if (ec) throw Error("cannot bind UDP " + local.ToString() + ": " + ec.message());
+    if (net_.receive_buffer_bytes > 0) {
+      // Best effort: the kernel caps it at rmem_max; a smaller buffer still works, it only
+      // overflows sooner under a flood.
+      boost::system::error_code ignored;
+      socket_.set_option(asio::socket_base::receive_buffer_size(net_.receive_buffer_bytes),
+                         ignored);
+    }
+    asio::socket_base::receive_buffer_size granted;
+    boost::system::error_code ignored;
+    socket_.get_option(granted, ignored);
+    net_.granted_receive_buffer_bytes = granted.value();
     const udp::endpoint bound = socket_.local_endpoint(ec);
     local_ = Endpoint{bound.address().to_v4().to_uint(), bound.port()};
     net_.handles.push_back(socket_.native_handle());
@@ -62,6 +76,7 @@ class UdpSocket final : public DatagramSocket {
   }
 
  private:
+  std::shared_ptr<UdpNetwork::Impl> keep_;  // the io_context and handle list outlive the socket
   UdpNetwork::Impl& net_;
   udp::socket socket_;
   Endpoint local_;
@@ -70,14 +85,20 @@ class UdpSocket final : public DatagramSocket {
 
 }  // namespace
 
-UdpNetwork::UdpNetwork(bool loopback_only) : impl_(std::make_unique<Impl>()) {
+UdpNetwork::UdpNetwork(bool loopback_only, int receive_buffer_bytes)
+    : impl_(std::make_shared<Impl>()) {
   impl_->loopback_only = loopback_only;
+  impl_->receive_buffer_bytes = receive_buffer_bytes;
+}
+
+int UdpNetwork::granted_receive_buffer_bytes() const {
+  return impl_->granted_receive_buffer_bytes;
 }
 
 UdpNetwork::~UdpNetwork() = default;
 
 std::unique_ptr<DatagramSocket> UdpNetwork::Open(const Endpoint& local) {
-  return std::make_unique<UdpSocket>(*impl_, local);
+  return std::make_unique<UdpSocket>(impl_, local);
 }
 
 bool UdpNetwork::Wait(double timeout_s) {

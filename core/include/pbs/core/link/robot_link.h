@@ -5,12 +5,17 @@
 // Not for fusing reports into a world model (the strategy tick) nor for the robots' own end
 // (RobotSide). Not thread-safe: one thread polls and sends (the station loop).
 //
+// Under a flood (thousands of datagrams a second on a robot's port) the sockets must be read
+// more often than the strategy ticks, or the kernel's receive buffer overflows and the genuine
+// reports are lost with the garbage: WaitAndDrain() reads everything that has arrived while the
+// loop waits for its next tick (docs/network.md has the figures).
+//
 // @code
 //   pbs::link::UdpNetwork udp;
 //   pbs::link::RobotLink link(pbs::link::LoadNetworkConfigOrDefault(""), udp);
 //   std::vector<pbs::RobotReport> reports;
 //   while (running) {
-//     udp.Wait(next_tick_s - now_s);
+//     while (now_s < next_tick_s) link.WaitAndDrain(next_tick_s - now_s);  // keeps up with floods
 //     reports.clear();
 //     link.Poll(reports);                     // the newest report of each robot, if any came
 //     for (const pbs::RobotCommand& c : Tick(reports)) link.Send(c);
@@ -64,6 +69,13 @@ struct RobotLinkStats {
   std::uint64_t pid_retries = 0;
   std::uint64_t pid_failures = 0;  ///< requests that exhausted their retries
   std::uint64_t pid_answers = 0;   ///< gains lists and acknowledgements taken
+  std::uint64_t starts_sent = 0;   ///< start datagrams sent while the robot was not connected
+  std::uint64_t jumps = 0;         ///< reports whose sequence jumped, held until confirmed (kJump)
+  std::uint64_t resyncs = 0;       ///< confirmed jumps (the robot restarted while connected)
+  std::uint64_t times_lost = 0;    ///< how often it went from connected to lost (ongoing included)
+  double lost_s = 0;  ///< time spent lost since it was first seen (out of the world), ongoing too
+  std::uint64_t max_burst = 0;    ///< most report datagrams read from its socket in one drain
+  std::uint64_t budget_hits = 0;  ///< drains that stopped at the per-drain budget (a flood)
 
   std::uint64_t drop(DropReason r) const { return drops[static_cast<std::size_t>(r)]; }
   std::uint64_t drops_total() const;
@@ -105,16 +117,27 @@ class RobotLink {
  public:
   /// Opens every robot's sockets on `network` (which must outlive the link). Throws pbs::Error
   /// when a socket cannot be bound.
+  /// Host names in the config are resolved here (ResolveHosts).
   RobotLink(NetworkConfig config, Network& network, Clock clock = SteadyClock());
   ~RobotLink();
   RobotLink(const RobotLink&) = delete;
   RobotLink& operator=(const RobotLink&) = delete;
 
   /// Reads everything that has arrived, updates the link state, retries PID requests that are
-  /// due, and appends to `out` the newest accepted report of each robot that sent one (in the
-  /// config's robot order). Reports that left their diagnostics out get the last ones received.
-  /// Returns how many it appended.
+  /// due, sends the codec's start datagram to robots that are not connected (at most every
+  /// LinkTiming::start_period_s), and appends to `out` the newest accepted report of each robot
+  /// that sent one (in the config's robot order). Reports that left their diagnostics or their
+  /// pose out get the last ones received. Returns how many it appended.
   std::size_t Poll(std::vector<RobotReport>& out);
+
+  /// Reads what has arrived on every socket (at most kDrainBudget datagrams a socket) and keeps
+  /// the newest report of each robot for the next Poll(); sends nothing.
+  void Drain();
+  /// Waits up to `timeout_s` for a datagram on any socket of the link's network, then Drain()s.
+  void WaitAndDrain(double timeout_s);
+  /// Datagrams read from one socket in one drain, at most: enough for a whole tick of a flood at
+  /// 25,000 datagrams/s, small enough that a drain never holds the loop up for long.
+  static constexpr std::size_t kDrainBudget = 1024;
 
   /// Sends a command to command.robot_id (its sequence is set by the link). Returns false, and
   /// counts it, when the codec cannot carry it. Throws pbs::Error for a robot not configured.
@@ -151,12 +174,14 @@ class RobotLink {
   Robot& At(int robot_id) const;
   void DrainReports(Robot& r, double now);
   void DrainDebug(Robot& r, double now);
+  void SendStart(Robot& r, double now);
   void ServicePid(Robot& r, double now);
   void SendPid(Robot& r, const PidMessage& m, double now);
   void Drop(Robot& r, PacketEvent::Channel channel, const Datagram& d, DropReason reason,
             double now);
 
   NetworkConfig config_;
+  Network* network_;
   Clock clock_;
   std::unique_ptr<Codec> codec_;
   std::vector<std::unique_ptr<Robot>> robots_;

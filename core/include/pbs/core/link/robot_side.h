@@ -1,6 +1,7 @@
 // The robots' end of the link: what a robot (the simulator's robots, fake robots in tests and
 // benchmarks) does with its three sockets: sends reports, takes commands, answers the debug
-// channel like the seed's robots (echo a set, answer a get with all 77 gains, count saves).
+// channel like the seed's robots (echo a set, answer a get with all 77 gains, count saves; with
+// lar-text a set of Cover's gains is a save too, as on the seed's Go robots).
 // Same codec and config as the base station's RobotLink. Not for robot behaviour.
 #pragma once
 
@@ -29,7 +30,8 @@ class RobotSide {
   /// Sends the diagnostics with every `n`th report only (n >= 1; the native codec can leave
   /// them out, lar-text always carries them). The base station keeps the last ones.
   void set_diagnostics_every(int n) { diagnostics_every_ = n < 1 ? 1 : n; }
-  /// Appends the commands that arrived and decoded; returns how many.
+  /// Appends the commands that arrived and decoded; returns how many. Start datagrams (the seed
+  /// base station's all -1 command) carry none: counted in start_commands(), not appended.
   std::size_t PollCommands(std::vector<RobotCommand>& out);
   /// Answers every debug request that arrived; returns how many it handled.
   std::size_t ServicePid();
@@ -43,6 +45,7 @@ class RobotSide {
 
   std::array<SkillGains, 7>& gains() { return gains_; }
   int saves() const { return saves_; }
+  std::uint64_t start_commands() const { return start_commands_; }
   /// Undecodable datagrams this robot received, by reason.
   const DropCounts& drops() const { return drops_; }
   const Codec& codec() const { return *codec_; }
@@ -60,6 +63,7 @@ class RobotSide {
   int diagnostics_every_ = 1;
   std::array<SkillGains, 7> gains_{};
   int saves_ = 0;
+  std::uint64_t start_commands_ = 0;
   DropCounts drops_{};
   std::vector<std::uint8_t> scratch_;
 };

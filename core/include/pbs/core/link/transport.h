@@ -67,9 +67,18 @@ class Network {
 /// Real UDP over the operating system (Boost.Asio in udp_transport.cpp).
 class UdpNetwork final : public Network {
  public:
+  /// The receive buffer every socket asks for: 80 ms of a 10,000 datagrams/s flood at the
+  /// kernel's ~1 KB accounting per small datagram, twice over (docs/network.md). Linux grants
+  /// at most net.core.rmem_max (212,992 bytes unless raised; see docs/network.md).
+  static constexpr int kReceiveBufferBytes = 2 * 1024 * 1024;
+
   /// With `loopback_only`, sending to anything outside 127.0.0.0/8 throws: what tests and
-  /// benchmarks use, so that no packet ever leaves the machine.
-  explicit UdpNetwork(bool loopback_only = false);
+  /// benchmarks use, so that no packet ever leaves the machine. `receive_buffer_bytes` 0 keeps
+  /// the system's default (for measurements).
+  explicit UdpNetwork(bool loopback_only = false, int receive_buffer_bytes = kReceiveBufferBytes);
+  /// The receive buffer the kernel gave the last socket opened, in the unit it is asked in
+  /// (Boost.Asio halves the doubled figure Linux reports): at most net.core.rmem_max.
+  int granted_receive_buffer_bytes() const;
   ~UdpNetwork() override;
   std::unique_ptr<DatagramSocket> Open(const Endpoint& local) override;
   bool Wait(double timeout_s) override;
@@ -77,7 +86,7 @@ class UdpNetwork final : public Network {
   struct Impl;
 
  private:
-  std::unique_ptr<Impl> impl_;
+  std::shared_ptr<Impl> impl_;  // shared with its sockets, which may outlive the network
 };
 
 /// Datagrams between sockets in one process: an endpoint map, queues, no kernel. Any address is
