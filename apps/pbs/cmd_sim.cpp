@@ -33,7 +33,8 @@ int RunSim(const Args& args) {
               "config's refbox port) to the base stations that connect")
       .Switch("--json", "print the closing figures as JSON");
   if (!p.Parse(args)) return 0;
-  const link::NetworkConfig net = link::LoadNetworkConfigOrDefault(p.Value("--network"));
+  link::NetworkConfig net = link::LoadNetworkConfigOrDefault(p.Value("--network"));
+  link::ResolveHosts(net);
   sim::SimSessionOptions o;
   const long seed = p.Integer("--seed", 1);
   if (seed < 0 || seed > 0xFFFFFFFFL) throw UsageError("--seed: expected 0 .. 4294967295");

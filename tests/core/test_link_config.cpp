@@ -33,9 +33,13 @@ TEST(NetworkConfig, LarRealPresetHasTheSeedTeamsAddressesAndPorts) {
   EXPECT_EQ(FormatIpv4(c.refbox), "172.16.1.2");
   EXPECT_EQ(c.refbox_port, 28097);
   ASSERT_EQ(c.robots.size(), 5u);
+  NetworkConfig resolved = c;
+  ResolveHosts(resolved);  // "robotN" where it resolves, its fixed address where not
   for (int n = 1; n <= 5; ++n) {
     const RobotAddress& r = *c.Find(n);
-    EXPECT_EQ(FormatIpv4(r.address), "172.16.49.1" + std::to_string(n));
+    EXPECT_EQ(r.hosts, (std::vector<std::string>{"robot" + std::to_string(n),
+                                                 "172.16.49.1" + std::to_string(n)}));
+    EXPECT_NE(resolved.Find(n)->address, 0u);
     EXPECT_EQ(r.report_port, 21000 + n * 10);
     EXPECT_EQ(r.report_source_port, 21001 + n * 10);
     EXPECT_EQ(r.command_port, 20100 + n * 10);
@@ -63,8 +67,11 @@ TEST(NetworkConfig, StrictErrorsNameFilePointerAndWhatWasExpected) {
                    "typo.json: /robots/0/comand_port: unknown key 'comand_port' \\(did you mean "
                    "'command_port'\\?\\)");
   EXPECT_THROW_MSG(LoadNetworkConfig(Bad("bad_address.json")), Error,
-                   "bad_address.json: /robots/0/address: 'robot1.local' is not a dotted IPv4 "
-                   "address");
+                   "bad_address.json: /robots/0/address: '172.16.49.311' is not a dotted IPv4 "
+                   "address \\(four numbers 0..255");
+  EXPECT_THROW_MSG(LoadNetworkConfig(Bad("bad_host.json")), Error,
+                   "bad_host.json: /robots/0/address/0: 'robot one' is neither a dotted IPv4 "
+                   "address \\(like 172.16.49.11\\) nor a host name \\(like robot1\\)");
   EXPECT_THROW_MSG(LoadNetworkConfig(Bad("port_clash.json")), Error,
                    "port_clash.json: /robots/1/report_port: 127.0.0.1:23010 is already used by "
                    "/robots/0/report_port");
@@ -75,8 +82,12 @@ TEST(NetworkConfig, StrictErrorsNameFilePointerAndWhatWasExpected) {
                    "bad_port.json: /robots/0/report_port: expected a port 1..65535, got 70000");
   EXPECT_THROW_MSG(LoadNetworkConfig(Bad("duplicate_id.json")), Error,
                    "duplicate_id.json: /robots/1/id: robot id 1 is already used by /robots/0/id");
-  EXPECT_THROW_MSG(LoadNetworkConfig(Bad("lar_long_timeout.json")), Error,
-                   "lar_long_timeout.json: /link/timeout_s: 5 is too long for lar-text");
+  {
+    NetworkConfig unresolvable = LoadNetworkConfig(Bad("unresolvable.json"));
+    EXPECT_THROW_MSG(ResolveHosts(unresolvable), Error,
+                     "unresolvable.json: /robots/0/address: none of 'no-such-robot.invalid', "
+                     "'also-missing.invalid' resolves to an IPv4 address");
+  }
   EXPECT_THROW_MSG(LoadNetworkConfig(Bad("no_robots.json")), Error,
                    "no_robots.json: /: missing required key 'robots'");
   EXPECT_THROW_MSG(LoadNetworkConfig(Bad("missing.json")), Error, "missing.json: cannot open");
