@@ -93,10 +93,10 @@ Station::Station(StationOptions options, link::NetworkConfig network_config, Str
   }
   if (options_.use_refbox) {
     refbox::ClientOptions co;
-    co.host = options_.refbox_host.empty() ? link::FormatIpv4(network_config_.refbox)
-                                           : options_.refbox_host;
+    co.host = options_.refbox_host.empty() ? network_config_.refbox_host : options_.refbox_host;
     co.port = options_.refbox_port != 0 ? options_.refbox_port : network_config_.refbox_port;
-    co.team_address = TeamAddressFor(network_config_.base_station);
+    co.team_addresses = network_config_.TeamAddresses();
+    co.team_address = co.team_addresses.front();
     if (recorder_) {
       Recorder* rec = recorder_.get();
       co.on_traffic = [rec, this](bool incoming, std::string_view text) {
@@ -141,10 +141,23 @@ const Decision& Station::Step() {
     input.refbox = ToRefboxInputs(taken);
   }
   const Decision& d = strategy_.Tick(input);
+  std::vector<int> commanded;
   for (RobotCommand c : strategy_.Commands()) {
     if (!network_config_.Find(c.robot_id)) continue;
     if (auto m = manual_.find(c.robot_id); m != manual_.end()) c.command = m->second;
     link_->Send(c);
+    commanded.push_back(c.robot_id);
+  }
+  // A robot that reports but is not in the world (it does not know where it is yet) is told to
+  // stand still rather than nothing: the seed's Webots controller reports only when commanded.
+  for (const link::RobotAddress& a : network_config_.robots) {
+    if (std::find(commanded.begin(), commanded.end(), a.id) != commanded.end()) continue;
+    if (link_->stats(a.id).state != link::LinkState::kConnected) continue;
+    RobotCommand stop;
+    stop.robot_id = a.id;
+    stop.command.skill_id = sdk::kSkillStop;
+    if (auto m = manual_.find(a.id); m != manual_.end()) stop.command = m->second;
+    link_->Send(stop);
   }
   if (client_) client_->SetWorldState(WorldStateFrom(d, battery_pct_));
   if (recorder_) {
@@ -176,8 +189,9 @@ void Station::Run(const std::function<bool()>& keep_running, double duration_s,
     const double now = Now();
     if (now < next_tick_s) {
       // Sleep in short slices so that a stop request is seen within a few milliseconds.
+      // Read the sockets while waiting, so a flood cannot overflow their buffers between ticks.
       const double wait_s = std::min(next_tick_s - now, 0.01);
-      std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
+      link_->WaitAndDrain(wait_s);
       continue;
     }
     if (now - next_tick_s >= period_s) {
@@ -217,6 +231,10 @@ StationStatus Station::TakeStatus() {
     s.refbox = refbox::ToString(client_->connection());
     const refbox::RefboxState st = client_->state();
     if (st.last_command) s.refbox_last_command = ToString(*st.last_command);
+    const refbox::ClientStats cs = client_->stats();
+    s.refbox_messages = cs.messages_received;
+    s.refbox_rejected = cs.rejected + cs.dropped_oversize;
+    s.refbox_last_error = cs.last_error;
   } else {
     s.refbox = "off";
   }
@@ -252,6 +270,7 @@ Json StatusToJson(const StationStatus& s) {
                       {"commands_sent", r.commands_sent},
                       {"commands_refused", r.commands_refused}});
   }
+  const Json refbox_error = s.refbox_last_error.empty() ? Json(nullptr) : Json(s.refbox_last_error);
   Json j{{"time_s", s.time_s},
          {"ticks", s.ticks},
          {"period_ticks", s.period_ticks},
@@ -263,7 +282,10 @@ Json StatusToJson(const StationStatus& s) {
           {{"connection", s.refbox},
            {"last_command",
             s.refbox_last_command.empty() ? Json(nullptr) : Json(s.refbox_last_command)},
-           {"events", s.refbox_events}}},
+           {"events", s.refbox_events},
+           {"messages", s.refbox_messages},
+           {"rejected", s.refbox_rejected},
+           {"last_error", refbox_error}}},
          {"log",
           {{"path", s.log_path.empty() ? Json(nullptr) : Json(s.log_path)},
            {"records", s.log_records}}},
@@ -279,6 +301,7 @@ std::string FormatStatus(const StationStatus& s) {
     << s.tick_mean_us << " us mean / " << s.tick_max_us << " max  loop " << s.loop_mean_us << " / "
     << s.loop_max_us << " us  late " << s.late_ticks << "  refbox " << s.refbox;
   if (!s.refbox_last_command.empty()) o << " (" << s.refbox_last_command << ")";
+  if (s.refbox_rejected > 0) o << " " << s.refbox_rejected << " rejected";
   o << "  leaf " << (s.game_leaf.empty() ? "-" : s.game_leaf);
   o << "  log " << (s.log_path.empty() ? "off" : s.log_path) << "\n";
   for (const link::RobotLinkStats& r : s.robots) {
@@ -390,6 +413,12 @@ Json DiffToJson(const DecisionDiff& diff) {
 // Re-run.
 
 struct StationRerun::Impl {
+  // Host names get stand-in addresses: the re-run's network is in memory, any address will do.
+  static link::NetworkConfig Offline(link::NetworkConfig c) {
+    link::ResolveHosts(c, /*offline=*/true);
+    return c;
+  }
+
   Strategy& strategy;
   link::NetworkConfig config;
   link::MemoryNetwork network;
@@ -401,7 +430,7 @@ struct StationRerun::Impl {
   std::vector<RobotReport> reports;
 
   Impl(Strategy& s, link::NetworkConfig c)
-      : strategy(s), config(std::move(c)), parser(TeamAddressFor(config.base_station)) {
+      : strategy(s), config(Offline(std::move(c))), parser(config.TeamAddresses()) {
     link = std::make_unique<link::RobotLink>(config, network, clock.clock());
     // Each robot's reports come from where the config says it sends them, so the link's sender
     // check passes as it did for the robot at the match.

@@ -110,7 +110,7 @@ void ReplaySource::Index(LogReader& reader) {
       header_.network_config_path.empty() ? path_ + " (header)" : header_.network_config_path;
   const link::NetworkConfig net =
       link::ParseNetworkConfig(ParseJson(header_.network_config_text, name), name);
-  refbox::Parser parser(TeamAddressFor(net.base_station));
+  refbox::Parser parser(net.TeamAddresses());
   std::map<int, double> heard;     // robot id -> log time of its last report packet
   std::map<int, bool> lost;        // robot id -> said lost (until it is heard again)
   std::array<int, 2> score{0, 0};  // the last score the records said

@@ -76,6 +76,8 @@ class StationSource final : public Source {
         f.pid[static_cast<std::size_t>(s.robot_id - 1)] = station_->link().pid(s.robot_id);
     const StationStatus st = station_->TakeStatus();
     f.refbox_state = st.refbox;
+    if (st.refbox_rejected > 0)
+      f.refbox_state += " (" + std::to_string(st.refbox_rejected) + " rejected)";
     f.refbox_last_command = st.refbox_last_command;
     f.score = {d.world.game.score_ours, d.world.game.score_theirs};
     f.game_time_s = st.time_s;

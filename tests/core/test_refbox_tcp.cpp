@@ -1,4 +1,9 @@
 // The RefBox client against the emulator over real TCP on loopback (an ephemeral port).
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <mutex>
 #include <thread>
@@ -269,6 +274,79 @@ TEST(RefboxClient, TrafficHookSeesBothDirections) {
     if (!incoming) {
       EXPECT_THAT(text, ::testing::HasSubstr(R"("robots":[],"balls":[],"obstacles":[])"));
     }
+}
+
+// A TCP server on loopback that accepts and never says a word: something listening on the RefBox
+// port that is not a RefBox talking to us.
+class MuteServer {
+ public:
+  MuteServer() {
+    listener_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ::bind(listener_, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    ::listen(listener_, 4);
+    socklen_t n = sizeof a;
+    ::getsockname(listener_, reinterpret_cast<sockaddr*>(&a), &n);
+    port_ = ntohs(a.sin_port);
+    accepter_ = std::thread([this] { peer_ = ::accept(listener_, nullptr, nullptr); });
+  }
+  ~MuteServer() {
+    ::shutdown(listener_, SHUT_RDWR);
+    accepter_.join();
+    if (peer_ >= 0) ::close(peer_);
+    ::close(listener_);
+  }
+  std::uint16_t port() const { return port_; }
+  void Say(const std::string& bytes) {
+    accepter_.join();
+    accepter_ = std::thread([] {});
+    ASSERT_EQ(::send(peer_, bytes.data(), bytes.size(), 0), static_cast<ssize_t>(bytes.size()));
+  }
+
+ private:
+  int listener_ = -1;
+  int peer_ = -1;
+  std::uint16_t port_ = 0;
+  std::thread accepter_;
+};
+
+TEST(RefboxClient, AServerThatNeverSpeaksIsShownSilentNotConnected) {
+  MuteServer mute;
+  ClientOptions o = FastClient(mute.port());
+  o.silent_after_s = 0.2;
+  Client client(o);
+  client.Start();
+  ASSERT_TRUE(Eventually([&] { return client.stats().connections == 1; }));
+  ASSERT_TRUE(Eventually([&] { return client.connection() == ConnectionState::kSilent; }));
+  EXPECT_STREQ(ToString(client.connection()), "silent");
+  // It speaks at last (WELCOME): connected.
+  mute.Say(CommandMessage(RefboxCommand::kWelcome, "224.16.32.127") + std::string(1, '\0'));
+  ASSERT_TRUE(Eventually([&] { return client.connection() == ConnectionState::kConnected; }));
+  EXPECT_EQ(Collect(client, 1).size(), 1u);
+  EXPECT_GT(client.stats().bytes_received, 0u);
+  client.Stop();
+}
+
+TEST(RefboxClient, EveryTeamAddressOfOursIsOurs) {
+  Server server(Ephemeral());
+  ClientOptions o = FastClient(server.Start());
+  o.team_addresses = {"224.16.32.49", "172.16.49.0", "224.16.32.127"};
+  Client client(o);
+  client.Start();
+  ASSERT_TRUE(server.WaitForConnections(1, kTimeoutS));
+  server.Send(RefboxCommand::kKickoff, "172.16.49.0");
+  server.Send(RefboxCommand::kCorner, "224.16.32.49:1");
+  server.Send(RefboxCommand::kGoal, "224.16.32.30");
+  const auto got = Collect(client, 4);  // WELCOME first
+  ASSERT_EQ(got.size(), 4u);
+  EXPECT_EQ(got[0].team, TeamSide::kOurs);  // WELCOME to 224.16.32.127
+  EXPECT_EQ(got[1].team, TeamSide::kOurs);
+  EXPECT_EQ(got[2].team, TeamSide::kOurs);
+  EXPECT_EQ(got[3].team, TeamSide::kTheirs);
+  client.Stop();
+  server.Stop();
 }
 
 TEST(RefboxServer, PortInUseIsAClearError) {

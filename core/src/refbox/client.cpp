@@ -34,6 +34,8 @@ const char* ToString(ConnectionState state) {
       return "connecting";
     case ConnectionState::kConnected:
       return "connected";
+    case ConnectionState::kSilent:
+      return "silent";
   }
   return "disconnected";
 }
@@ -61,7 +63,8 @@ void ParseRefboxAddress(const std::string& host_port, ClientOptions* options) {
 struct Client::Impl {
   explicit Impl(ClientOptions o)
       : options(std::move(o)),
-        parser(options.team_address),
+        parser(options.team_addresses.empty() ? std::vector<std::string>{options.team_address}
+                                              : options.team_addresses),
         schedule(options.world_state_period_s) {
     world_state.world.ball.known = false;  // until the strategy sets a world state: no ball seen
   }
@@ -97,6 +100,8 @@ struct Client::Impl {
   RefboxState state;
   ClientStats stats;
   ConnectionState connection = ConnectionState::kDisconnected;
+  double connected_at_s = 0;  // when the current connection opened
+  bool heard = false;         // a byte arrived on the current connection
   WorldStateInput world_state;
   double world_state_age_ms = 0;
   double world_state_set_s = 0;
@@ -139,6 +144,8 @@ void Client::Impl::OnConnected(std::uint64_t gen) {
   {
     std::lock_guard lock(mu);
     connection = ConnectionState::kConnected;
+    connected_at_s = Now();
+    heard = false;
     ++stats.connections;
     stats.reconnect_wait_s = backoff_s;
   }
@@ -155,6 +162,11 @@ void Client::Impl::Read(std::uint64_t gen) {
                                             ? "the RefBox closed the connection"
                                             : "connection lost: " + error.message());
                               return;
+                            }
+                            {
+                              std::lock_guard lock(mu);
+                              heard = heard || n > 0;
+                              stats.bytes_received += n;
                             }
                             std::vector<std::string> messages;
                             framer.Feed(std::string_view(read_buffer.data(), n), &messages);
@@ -280,7 +292,11 @@ void Client::Stop() {
 
 ConnectionState Client::connection() const {
   std::lock_guard lock(impl_->mu);
-  return impl_->connection;
+  const Impl& m = *impl_;
+  if (m.connection == ConnectionState::kConnected && !m.heard &&
+      m.Now() - m.connected_at_s >= m.options.silent_after_s)
+    return ConnectionState::kSilent;
+  return m.connection;
 }
 
 std::vector<RefboxEvent> Client::TakeEvents() {

@@ -130,7 +130,10 @@ std::optional<RefboxEvent> Parser::Parse(const std::string& text) {
   if (!IsTeamCommand(*command) || event.target_team.empty())
     event.team = TeamSide::kBoth;
   else
-    event.team = SameTeam(event.target_team, our_address_) ? TeamSide::kOurs : TeamSide::kTheirs;
+    event.team = std::any_of(our_addresses_.begin(), our_addresses_.end(),
+                             [&](const std::string& a) { return SameTeam(event.target_team, a); })
+                     ? TeamSide::kOurs
+                     : TeamSide::kTheirs;
   ++accepted_;
   return event;
 }

@@ -64,10 +64,13 @@ struct StationStatus {
   double loop_max_us = 0;
   std::uint64_t late_ticks = 0;  ///< since the start: steps that started a whole period late
   std::vector<link::RobotLinkStats> robots;
-  std::string refbox;               ///< "off", "disconnected", "connecting", "connected"
+  std::string refbox;               ///< "off", "disconnected", "connecting", "connected", "silent"
   std::string refbox_last_command;  ///< "" before the first
   std::uint64_t refbox_events = 0;  ///< since the start
-  std::string log_path;             ///< "" when not recording
+  std::uint64_t refbox_messages = 0;  ///< RefBox messages received since the start
+  std::uint64_t refbox_rejected = 0;  ///< of them refused (not JSON, unknown command, oversize)
+  std::string refbox_last_error;      ///< why the last one was refused ("" when none)
+  std::string log_path;               ///< "" when not recording
   std::uint64_t log_records = 0;
   std::string game_leaf;          ///< of the last tick
   std::string tree_reload_error;  ///< the last refusal of a changed tree file ("" when none)

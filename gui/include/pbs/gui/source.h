@@ -71,7 +71,9 @@ struct Frame {
   std::vector<link::RobotLinkStats> link;  ///< per configured robot
   std::array<link::PidStatus, 5> pid{};    ///< by robot id - 1 (empty without a debug channel)
   // The RefBox.
-  std::string refbox_state;  ///< "embedded", "connected", "disconnected", "off", "replay"
+  /// "embedded", "connected", "silent", "disconnected", "off", "replay"; a station adds how
+  /// many RefBox messages it refused (" (3 rejected)")
+  std::string refbox_state;
   std::string refbox_last_command;
   std::array<int, 2> score{};  ///< ours, theirs
   int half = 0;

@@ -20,16 +20,23 @@
 
 namespace pbs::refbox {
 
-enum class ConnectionState { kDisconnected, kConnecting, kConnected };
-/// "disconnected", "connecting" or "connected".
+/// kSilent: the TCP connection is up but the RefBox has not sent a byte on it for
+/// ClientOptions::silent_after_s since it opened (a RefBox greets a base station with WELCOME at
+/// once): something is listening on the port, but not a RefBox that talks to us.
+enum class ConnectionState { kDisconnected, kConnecting, kConnected, kSilent };
+/// "disconnected", "connecting", "connected" or "silent".
 const char* ToString(ConnectionState state);
 
 struct ClientOptions {
   std::string host = "127.0.0.1";  ///< an address or a host name
   std::uint16_t port = kDefaultPort;
   std::string team_address = kLoopbackTeam;  ///< our multicast address, e.g. "224.16.32.49"
-  double reconnect_initial_s = 0.1;          ///< first wait after a failed or lost connection
-  double reconnect_max_s = 2.0;              ///< the wait doubles up to this
+  /// Every targetTeam that means us (NetworkConfig::TeamAddresses); empty: {team_address}.
+  std::vector<std::string> team_addresses{};
+  /// A connection the RefBox has said nothing on for this long is shown as silent.
+  double silent_after_s = 2.0;
+  double reconnect_initial_s = 0.1;  ///< first wait after a failed or lost connection
+  double reconnect_max_s = 2.0;      ///< the wait doubles up to this
   /// 12.5 Hz: the protocol asks for 10 Hz or more; the margin absorbs timer jitter.
   double world_state_period_s = 0.08;
   /// Called from the client's thread with every message in (incoming = true) and out, text
@@ -45,6 +52,7 @@ void ParseRefboxAddress(const std::string& host_port, ClientOptions* options);
 struct ClientStats {
   std::uint64_t messages_received = 0;  ///< whole messages, valid or not
   std::uint64_t rejected = 0;           ///< not JSON, missing fields, unknown command
+  std::uint64_t bytes_received = 0;     ///< on every connection so far
   std::uint64_t dropped_oversize = 0;   ///< > 100,000 bytes without a NUL
   std::uint64_t world_states_sent = 0;
   std::uint64_t world_states_skipped = 0;  ///< not sent because the previous one was still queued

@@ -69,13 +69,21 @@ bool SameTeam(std::string_view target_team, std::string_view our_address);
 class Parser {
  public:
   /// `our_address` is our team's multicast address, e.g. "224.16.32.49".
-  explicit Parser(std::string our_address = kLoopbackTeam) : our_address_(std::move(our_address)) {}
+  explicit Parser(std::string our_address = kLoopbackTeam)
+      : our_address_(our_address), our_addresses_{std::move(our_address)} {}
+  /// Every targetTeam that means us (the seed base station takes several, refBox.py myIPs); the
+  /// first is our_address(). An empty list is taken as {kLoopbackTeam}.
+  explicit Parser(std::vector<std::string> our_addresses)
+      : our_address_(our_addresses.empty() ? kLoopbackTeam : our_addresses.front()),
+        our_addresses_(our_addresses.empty() ? std::vector<std::string>{kLoopbackTeam}
+                                             : std::move(our_addresses)) {}
 
   /// The event of one message, or nullopt (counted in rejected(), described in last_error())
   /// when it is not JSON, misses command or targetTeam, has a wrong type or an unknown command.
   std::optional<RefboxEvent> Parse(const std::string& text);
 
   const std::string& our_address() const { return our_address_; }
+  const std::vector<std::string>& our_addresses() const { return our_addresses_; }
   std::uint64_t accepted() const { return accepted_; }
   std::uint64_t rejected() const { return rejected_; }
   /// "RefBox message 3: unknown command 'KIKOFF' (did you mean 'KICKOFF'?)"; "" when none.
@@ -85,6 +93,7 @@ class Parser {
   std::optional<RefboxEvent> Reject(const std::string& why);
 
   std::string our_address_;
+  std::vector<std::string> our_addresses_;
   std::uint64_t accepted_ = 0, rejected_ = 0;
   std::string last_error_;
 };
