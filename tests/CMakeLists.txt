@@ -38,3 +38,20 @@ set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)
 # The command line, end to end.
 add_test(NAME cli_unknown_command COMMAND pbs frobnicate)
 set_tests_properties(cli_unknown_command PROPERTIES WILL_FAIL TRUE)
+
+# The seed team's programs against ours, over loopback UDP: peers in Python that behave like
+# their Go robot, their Webots controller and their base station (tests/core/seed_peers/).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(seed_peers ${CMAKE_CURRENT_SOURCE_DIR}/core/seed_peers)
+  add_test(NAME seed_robots_drive_pbs_station
+    COMMAND ${Python3_EXECUTABLE} ${seed_peers}/test_station_with_seed_robots.py
+      $<TARGET_FILE:pbs> ${CMAKE_SOURCE_DIR}/config/network/lar-sim.json)
+  add_test(NAME seed_base_station_reads_pbs_sim
+    COMMAND ${Python3_EXECUTABLE} ${seed_peers}/test_sim_with_seed_base_station.py
+      $<TARGET_FILE:pbs> ${CMAKE_SOURCE_DIR}/config/network/lar-sim.json)
+  set_tests_properties(seed_robots_drive_pbs_station seed_base_station_reads_pbs_sim
+    PROPERTIES TIMEOUT 120)
+else()
+  message(STATUS "python3 not found: the seed-peer tests (tests/core/seed_peers) are off")
+endif()
