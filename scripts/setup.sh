@@ -12,7 +12,7 @@ packages=(
   libeigen3-dev libboost-dev libboost-filesystem-dev nlohmann-json3-dev
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-declarative-dev qt6-speech-dev
   qt6-speech-flite-plugin libxkbcommon-dev fonts-dejavu-core xvfb xauth
-  libsimbody-dev liblapack-dev libblas-dev
+  libsimbody-dev liblapack-dev libblas-dev python3
 )
 missing=()
 for p in "${packages[@]}"; do
