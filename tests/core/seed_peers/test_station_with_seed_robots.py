@@ -14,6 +14,7 @@ import os
 import sys
 import time
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from lar_test_util import Child, shifted_preset, temp_dir  # noqa: E402
 from seed_peers import GoRobot, WebotsV5  # noqa: E402
