@@ -1,5 +1,6 @@
 #include "pbs/gui/runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 
@@ -152,6 +153,12 @@ void Runner::Loop() {
       next = now;  // late: skip, do not catch up
       continue;
     }
+    // The source's own waiting (a station drains its sockets) in short slices, so that a stop
+    // is seen within a few milliseconds.
+    auto left_s = [&] { return std::chrono::duration<double>(next - Clock::now()).count(); };
+    bool idled = false;
+    while (!stop_ && left_s() > 0 && source_->Idle(std::min(0.005, left_s()))) idled = true;
+    if (idled) continue;
     std::unique_lock lock(mu_);
     wake_.wait_until(lock, next, [&] { return stop_.load(); });
   }

@@ -53,6 +53,10 @@ class StationSource final : public Source {
     station_ = std::make_unique<Station>(so, net, *strategy_, udp_);
   }
 
+  bool Idle(double timeout_s) override {
+    station_->link().WaitAndDrain(timeout_s);
+    return true;
+  }
   bool Step() override {
     station_->Step();
     for (const RobotReport& r : station_->reports()) reports_[r.robot_id] = r;

@@ -124,6 +124,10 @@ class Source {
   virtual void Fill(Frame& frame, const ViewRequest& view) = 0;
   /// Seconds between ticks at normal speed.
   virtual double period_s() const { return 0.04; }
+  /// Between two ticks, waits at most `timeout_s` doing what the source needs done meanwhile
+  /// (a station reads its robots' sockets, so a flood cannot overflow them) and returns true;
+  /// false when it has nothing to do (the runner then simply sleeps).
+  virtual bool Idle(double /*timeout_s*/) { return false; }
 
   /// Our strategy (trees, maps, live tuning); null where there is none.
   virtual Strategy* strategy() = 0;
