@@ -67,9 +67,9 @@ class Network {
 /// Real UDP over the operating system (Boost.Asio in udp_transport.cpp).
 class UdpNetwork final : public Network {
  public:
-  /// The receive buffer every socket asks for: 80 ms of a 10,000 datagrams/s flood at the
-  /// kernel's ~1 KB accounting per small datagram, twice over (docs/network.md). Linux grants
-  /// at most net.core.rmem_max (212,992 bytes unless raised; see docs/network.md).
+  /// The receive buffer every socket asks for: Linux doubles it to 4 MiB of accounting, about
+  /// 5,500 small datagrams (~750 bytes each), half a second of a 10,000 datagrams/s flood
+  /// (docs/network.md). Linux caps the request at net.core.rmem_max (212,992 unless raised).
   static constexpr int kReceiveBufferBytes = 2 * 1024 * 1024;
 
   /// With `loopback_only`, sending to anything outside 127.0.0.0/8 throws: what tests and
