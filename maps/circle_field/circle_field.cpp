@@ -1,5 +1,7 @@
 #include "circle_field.h"
 
+#include "../radial_shapes.h"
+
 namespace pbs::maps {
 
 std::vector<sdk::ParamDecl> CircleField::Parameters() const {
@@ -8,7 +10,7 @@ std::vector<sdk::ParamDecl> CircleField::Parameters() const {
 
 void CircleField::Placements(const sdk::MapContext& ctx, const sdk::Params&,
                              std::vector<sdk::Placement>& out) const {
-  out.push_back({ctx.self().pose.position()});
+  PlaceAtRobot(ctx, out);
 }
 
 }  // namespace pbs::maps

@@ -9,7 +9,7 @@ std::vector<sdk::ParamDecl> Distance::Parameters() const {
 
 void Distance::Placements(const sdk::MapContext& ctx, const sdk::Params&,
                           std::vector<sdk::Placement>& out) const {
-  out.push_back({ctx.self().pose.position()});
+  PlaceAtRobot(ctx, out);
 }
 
 }  // namespace pbs::maps

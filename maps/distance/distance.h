@@ -7,6 +7,7 @@
 // 0 at the edge; beta > 1 makes the rim negative).
 #pragma once
 
+#include "../radial_shapes.h"
 #include "pbs/sdk/base_map.h"
 
 namespace pbs::maps {
@@ -19,15 +20,10 @@ class Distance : public sdk::BaseMap {
   sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
   double StampRadius(const sdk::Params& p) const override { return p[kRadius]; }
   float StampValue(double dx, double dy, int, const sdk::Params& p) const override {
-    return Value(std::hypot(dx, dy), p[kRadius], p[kBeta]);
+    return LinearFall(std::hypot(dx, dy), p[kRadius], p[kBeta]);
   }
   void Placements(const sdk::MapContext& ctx, const sdk::Params& p,
                   std::vector<sdk::Placement>& out) const override;
-  /// eq 7.7 at distance d_m from the centre (shared with `zone`).
-  static float Value(double d_m, double radius_m, double beta) {
-    return sdk::WithinRadius(d_m, radius_m) ? static_cast<float>(1.0 - beta * d_m / radius_m)
-                                            : 0.0f;
-  }
 };
 
 }  // namespace pbs::maps

@@ -8,6 +8,7 @@
 // Parameters: radius_m (m, default 3), beta (1, default 1).
 #pragma once
 
+#include "../radial_shapes.h"
 #include "pbs/sdk/base_map.h"
 
 namespace pbs::maps {
@@ -20,16 +21,10 @@ class OpponentsCircle : public sdk::BaseMap {
   sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
   double StampRadius(const sdk::Params& p) const override { return p[kRadius]; }
   float StampValue(double dx, double dy, int, const sdk::Params& p) const override {
-    return Value(std::hypot(dx, dy), p[kRadius], p[kBeta]);
+    return SquaredRise(std::hypot(dx, dy), p[kRadius], p[kBeta]);
   }
   void Placements(const sdk::MapContext& ctx, const sdk::Params& p,
                   std::vector<sdk::Placement>& out) const override;
-  /// eq 7.9 at distance d_m (shared with `teammates`).
-  static float Value(double d_m, double radius_m, double beta) {
-    if (!sdk::WithinRadius(d_m, radius_m)) return 0.0f;
-    const double t = beta * d_m / radius_m;
-    return static_cast<float>(t * t - 1.0);
-  }
 };
 
 }  // namespace pbs::maps

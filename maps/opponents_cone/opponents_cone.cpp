@@ -1,6 +1,7 @@
 #include "opponents_cone.h"
 
 #include <cmath>
+#include <limits>
 
 namespace pbs::maps {
 
@@ -13,8 +14,15 @@ std::vector<sdk::ParamDecl> OpponentsCone::Parameters() const {
 float OpponentsCone::Value(double dx, double dy, double ball_rad, double radius_m) {
   const double d = std::hypot(dx, dy);
   if (d < 1e-9 || !sdk::WithinRadius(d, radius_m)) return 0.0f;
+  // The engine asks for every cell of one direction in a row: its cosine and sine once (the same
+  // values std::cos and std::sin give; a cache of a pure function, per thread).
+  struct Direction {
+    double angle = std::numeric_limits<double>::quiet_NaN(), cos = 0, sin = 0;
+  };
+  thread_local Direction last;
+  if (!(last.angle == ball_rad)) last = {ball_rad, std::cos(ball_rad), std::sin(ball_rad)};
   // cos(eps) = unit(opponent -> ball) . unit(opponent -> cell)
-  const double cos_eps = (std::cos(ball_rad) * dx + std::sin(ball_rad) * dy) / d;
+  const double cos_eps = (last.cos * dx + last.sin * dy) / d;
   return static_cast<float>(cos_eps * (radius_m - d) / radius_m);
 }
 

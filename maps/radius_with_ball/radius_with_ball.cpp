@@ -1,5 +1,7 @@
 #include "radius_with_ball.h"
 
+#include "../radial_shapes.h"
+
 namespace pbs::maps {
 
 std::vector<sdk::ParamDecl> RadiusWithBall::Parameters() const {
@@ -8,7 +10,7 @@ std::vector<sdk::ParamDecl> RadiusWithBall::Parameters() const {
 
 void RadiusWithBall::Placements(const sdk::MapContext& ctx, const sdk::Params&,
                                 std::vector<sdk::Placement>& out) const {
-  out.push_back({ctx.self().pose.position()});
+  PlaceAtRobot(ctx, out);
 }
 
 }  // namespace pbs::maps

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "../radial_shapes.h"
+
 namespace pbs::maps {
 
 std::vector<sdk::ParamDecl> Teammates::Parameters() const {
@@ -10,10 +12,7 @@ std::vector<sdk::ParamDecl> Teammates::Parameters() const {
 }
 
 float Teammates::StampValue(double dx, double dy, int, const sdk::Params& p) const {
-  const double d = std::hypot(dx, dy), r = p[kRadius];
-  if (!sdk::WithinRadius(d, r)) return 0.0f;
-  const double t = p[kBeta] * d / r;
-  return static_cast<float>(t * t - 1.0);
+  return SquaredRise(std::hypot(dx, dy), p[kRadius], p[kBeta]);
 }
 
 void Teammates::Placements(const sdk::MapContext& ctx, const sdk::Params&,

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "../radial_shapes.h"
+
 namespace pbs::maps {
 
 std::vector<sdk::ParamDecl> Zone::Parameters() const {
@@ -11,8 +13,7 @@ std::vector<sdk::ParamDecl> Zone::Parameters() const {
 }
 
 float Zone::StampValue(double dx, double dy, int, const sdk::Params& p) const {
-  const double d = std::hypot(dx, dy), r = p[kRadius];
-  return sdk::WithinRadius(d, r) ? static_cast<float>(1.0 - p[kBeta] * d / r) : 0.0f;
+  return LinearFall(std::hypot(dx, dy), p[kRadius], p[kBeta]);
 }
 
 void Zone::Placements(const sdk::MapContext& ctx, const sdk::Params&,
