@@ -4,11 +4,36 @@
 #include <limits>
 
 namespace pbs {
+namespace {
+
+int Find(PositioningScratch& s, int i) {
+  while (s.runs[static_cast<std::size_t>(i)].parent != i) {
+    auto& p = s.runs[static_cast<std::size_t>(i)].parent;
+    p = s.runs[static_cast<std::size_t>(p)].parent;
+    i = p;
+  }
+  return i;
+}
+
+// Joins the runs [begin, end) of one row with the runs [prev_begin, prev_end) of the row above
+// where they touch, 8-connected. The root of a set is its first run in scan order.
+void JoinRows(PositioningScratch& s, int prev_begin, int prev_end, int begin, int end) {
+  int a = prev_begin;
+  for (int b = begin; b < end; ++b) {
+    const auto& rb = s.runs[static_cast<std::size_t>(b)];
+    while (a < prev_end && s.runs[static_cast<std::size_t>(a)].c1 + 1 < rb.c0) ++a;
+    for (int k = a; k < prev_end && s.runs[static_cast<std::size_t>(k)].c0 <= rb.c1 + 1; ++k) {
+      const int ra = Find(s, k), rr = Find(s, b);
+      if (ra != rr) s.runs[static_cast<std::size_t>(std::max(ra, rr))].parent = std::min(ra, rr);
+    }
+  }
+}
+
+}  // namespace
 
 TargetResult FindTarget(const float* values, const float* rules, const sdk::GridSpec& grid,
                         float tolerance, sdk::Vec2 robot, PositioningScratch& s,
                         const float* row_max) {
-  TargetResult result;
   const int cols = grid.cols, rows = grid.rows, n = grid.size();
   constexpr float kNone = std::numeric_limits<float>::lowest();
 
@@ -19,29 +44,17 @@ TargetResult FindTarget(const float* values, const float* rules, const sdk::Grid
     for (int i = 0; i < n; ++i)
       if (!rules || rules[i] > 0) max = std::max(max, values[i]);
   }
-  if (max == kNone) return result;
-  result.max_value = max;
+  if (max == kNone) return TargetResult{};
   const float threshold = max - tolerance;
 
-  // The binary map as runs of cells at the maximum, row by row; 8-connected runs of adjacent
-  // rows are joined with union-find. Far cheaper than a flood fill over every cell on the
-  // large plateaus the clip to [-1, 1] makes.
-  auto find = [&s](int i) {
-    while (s.runs[static_cast<std::size_t>(i)].parent != i) {
-      auto& p = s.runs[static_cast<std::size_t>(i)].parent;
-      p = s.runs[static_cast<std::size_t>(p)].parent;
-      i = p;
-    }
-    return i;
-  };
+  // The binary map as runs of cells at the maximum, row by row (far cheaper than a flood fill
+  // over every cell on the large plateaus the clip to [-1, 1] makes).
   s.runs.clear();
-  int prev_begin = 0, prev_end = 0, prev_row = -2;
   for (int r = 0; r < rows; ++r) {
     if (row_max && row_max[r] < threshold) continue;
     const float* v = values + static_cast<std::size_t>(r) * static_cast<std::size_t>(cols);
     const float* q =
         rules ? rules + static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) : nullptr;
-    const int begin = static_cast<int>(s.runs.size());
     for (int c = 0; c < cols;) {
       // Skip blocks of 16 cells below the threshold at once (the test vectorises).
       if (c + 16 <= cols) {
@@ -58,35 +71,35 @@ TargetResult FindTarget(const float* values, const float* rules, const sdk::Grid
       }
       const int c0 = c;
       while (c < cols && v[c] >= threshold && (!q || q[c] > 0)) ++c;
-      const int id = static_cast<int>(s.runs.size());
-      s.runs.push_back({r, c0, c - 1, id});
+      s.AddRun(r, c0, c - 1);
     }
-    const int end = static_cast<int>(s.runs.size());
-    if (prev_row == r - 1) {
-      int a = prev_begin;
-      for (int b = begin; b < end; ++b) {
-        const auto& rb = s.runs[static_cast<std::size_t>(b)];
-        while (a < prev_end && s.runs[static_cast<std::size_t>(a)].c1 + 1 < rb.c0) ++a;
-        for (int k = a; k < prev_end && s.runs[static_cast<std::size_t>(k)].c0 <= rb.c1 + 1; ++k) {
-          const int ra = find(k), rr = find(b);
-          if (ra != rr)
-            s.runs[static_cast<std::size_t>(std::max(ra, rr))].parent = std::min(ra, rr);
-        }
-      }
-    }
-    if (end > begin) {
-      prev_begin = begin;
-      prev_end = end;
-      prev_row = r;
-    }
+  }
+  return TargetFromRuns(s, grid, max, robot);
+}
+
+TargetResult TargetFromRuns(PositioningScratch& s, const sdk::GridSpec& grid, float max_value,
+                            sdk::Vec2 robot) {
+  TargetResult result;
+  // 8-connected runs of adjacent rows are joined with union-find.
+  const int count = static_cast<int>(s.runs.size());
+  int prev_begin = 0, prev_end = 0, prev_row = -2;
+  for (int begin = 0; begin < count;) {
+    const int row = s.runs[static_cast<std::size_t>(begin)].row;
+    int end = begin;
+    while (end < count && s.runs[static_cast<std::size_t>(end)].row == row) ++end;
+    if (prev_row == row - 1) JoinRows(s, prev_begin, prev_end, begin, end);
+    prev_begin = begin;
+    prev_end = end;
+    prev_row = row;
+    begin = end;
   }
 
   // Regions in order of their first run (scan order); sizes and centres of mass.
   s.regions.assign(s.runs.size(), PositioningScratch::Region{});
   int region_count = 0;
-  for (int i = 0; i < static_cast<int>(s.runs.size()); ++i) {
+  for (int i = 0; i < count; ++i) {
     const auto& run = s.runs[static_cast<std::size_t>(i)];
-    auto& g = s.regions[static_cast<std::size_t>(find(i))];
+    auto& g = s.regions[static_cast<std::size_t>(Find(s, i))];
     if (g.cells == 0) ++region_count;
     const long long len = run.c1 - run.c0 + 1;
     g.cells += len;
@@ -108,12 +121,11 @@ TargetResult FindTarget(const float* values, const float* rules, const sdk::Grid
       best = centre;
     }
   }
-  const int region = region_count;
-
   result.found = true;
   result.target = best;
+  result.max_value = max_value;
   result.region_cells = best_cells;
-  result.regions = region;
+  result.regions = region_count;
   return result;
 }
 

@@ -17,6 +17,7 @@ struct TargetResult {
   float max_value = 0;   ///< the map's maximum over the cells that may be chosen
   int region_cells = 0;  ///< size of the chosen region
   int regions = 0;       ///< how many regions were at the maximum
+  friend bool operator==(const TargetResult&, const TargetResult&) = default;
 };
 
 /// Buffers FindTarget() reuses between calls, so a tick allocates nothing once warm.
@@ -30,6 +31,13 @@ struct PositioningScratch {
     long long cells = 0, sum_c = 0, sum_r = 0;
   };
   std::vector<Region> regions;
+
+  /// Appends cells [c0, c1] of `row` to the binary map. Runs must come in scan order (rows
+  /// ascending, columns ascending within a row), each a maximal stretch of cells.
+  void AddRun(int row, int c0, int c1) {
+    const int id = static_cast<int>(runs.size());
+    runs.push_back({row, c0, c1, id});
+  }
 };
 
 /// Finds the target on `values` (grid.size() floats, row-major). A cell may be chosen when
@@ -40,5 +48,11 @@ struct PositioningScratch {
 TargetResult FindTarget(const float* values, const float* rules, const sdk::GridSpec& grid,
                         float tolerance, sdk::Vec2 robot, PositioningScratch& scratch,
                         const float* row_max = nullptr);
+
+/// The second half of FindTarget(), for a caller that builds the binary map itself: joins the
+/// runs in `scratch.runs` (AddRun(), scan order) into 8-connected regions and picks the target
+/// as FindTarget() does. `max_value` is the map's maximum, reported as it is.
+TargetResult TargetFromRuns(PositioningScratch& scratch, const sdk::GridSpec& grid, float max_value,
+                            sdk::Vec2 robot);
 
 }  // namespace pbs
