@@ -10,7 +10,8 @@ target_link_libraries(pbs_core PUBLIC pbs::sdk nlohmann_json::nlohmann_json
 target_compile_definitions(pbs_core PUBLIC PBS_VERSION="${PROJECT_VERSION}")
 # The heat maps' fused clip / rule / max pass only vectorises with these (no errno from math,
 # no NaN or inf in the maps: the engine refuses non-finite plugin values).
-set_source_files_properties(src/heat_map.cpp src/positioning.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(src/heat_map.cpp src/heat_map_tiles.cpp src/positioning.cpp
+  PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;-ffinite-math-only;-fno-signed-zeros;-fno-trapping-math")
 # The commit a log header names, read when CMake configures (re-run cmake to refresh it), into a
 # generated source of its own so a new commit recompiles one file. "unknown" outside a git checkout.

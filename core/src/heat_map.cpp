@@ -1,11 +1,16 @@
 #include "pbs/core/heat_map.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
+#include <condition_variable>
 #include <cstring>
 #include <limits>
+#include <mutex>
+#include <thread>
 
+#include "heat_map_internal.h"
 #include "pbs/core/config.h"
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
@@ -13,66 +18,9 @@
 
 namespace pbs {
 
-struct HeatMapEngine::Slot {
-  std::string name;
-  std::shared_ptr<const sdk::BaseMap> map;
-  sdk::Params params;
-  sdk::MapScope scope = sdk::MapScope::kTeam;
-  sdk::MapKind kind = sdk::MapKind::kInfluence;
-  bool is_stamp = false;
-  bool is_static = false;
-
-  // Precomputed once per parameter change.
-  bool ready = false;
-  int half = 0;  // stamp half-width in cells
-  int side = 1;
-  int variants = 1;
-  float background = 0;
-  std::vector<float> stamps;  // variants x side x side; influences store value - background
-  std::vector<float> field;   // static whole-field values
-
-  // This tick.
-  bool used = false;
-  std::vector<sdk::Placement> team_placements;
-  std::vector<float> team_field;
-
-  bool rule() const { return kind == sdk::MapKind::kRule; }
-  bool team() const { return scope == sdk::MapScope::kTeam; }
-};
-
-struct HeatMapEngine::Impl {
-  struct Cached {
-    std::vector<float> key;
-    std::vector<float> values;
-  };
-  static constexpr std::size_t kCacheEntries = 32;
-  std::vector<Cached> influence_cache, rule_cache;
-  std::vector<int> static_influences, static_rules;
-
-  struct Group {
-    const MapWeights* weights = nullptr;
-    std::vector<int> members;
-    std::vector<float> sum;
-    float offset = 0;
-  };
-  std::vector<Group> groups;
-  std::size_t group_count = 0;
-  std::vector<std::vector<float>> finals;
-  std::vector<std::vector<float>> robot_rules;  // per robot, when it has rules placed this tick
-  std::vector<const float*> rules;              // per robot: its rule product, or null
-  std::vector<std::vector<float>> row_max;
-  std::vector<TargetResult> targets;
-  std::vector<float> layer, fill;
-  std::vector<sdk::Placement> placements;
-  std::vector<float> key;
-  PositioningScratch positioning;
-};
+using heat::Prepared;
 
 namespace {
-
-float EffectiveRule(float weight, float value) {
-  return 1.0f - weight * (1.0f - value);
-}
 
 // The passes are built with finite math, so a NaN or infinity from a plugin must never get in
 // (tested on the bits: under -ffinite-math-only std::isfinite may fold to true); rules must stay
@@ -81,10 +29,9 @@ bool Finite(float value) {
   return (std::bit_cast<std::uint32_t>(value) & 0x7F800000u) != 0x7F800000u;
 }
 
-template <class Slot>
-bool IsValid(const Slot& s, float value) {
+bool IsValid(bool rule, float value) {
   if (!Finite(value)) return false;
-  return !s.rule() || (value >= 0.0f && value <= 1.0f);
+  return !rule || (value >= 0.0f && value <= 1.0f);
 }
 
 std::string ParamsText(const sdk::Params& p) {
@@ -94,18 +41,264 @@ std::string ParamsText(const sdk::Params& p) {
   return text.empty() ? "no parameters" : text;
 }
 
-template <class Slot>
-void CheckValue(const Slot& s, float value, const std::string& where) {
-  if (IsValid(s, value)) return;
-  throw Error("base map '" + s.name + "': " + where + " = " + FormatNumber(value) + " is " +
-              (Finite(value) ? "outside [0, 1], the range of a rule" : "not a finite number") +
-              " (" + ParamsText(s.params) + ")");
+// What a base map is asked while precomputing, with the checks on what it answers.
+struct MapToPrepare {
+  const std::string& name;
+  const sdk::BaseMap& map;
+  bool rule;
+  const sdk::Params& params;
+
+  void Check(float value, const std::string& where) const {
+    if (IsValid(rule, value)) return;
+    throw Error("base map '" + name + "': " + where + " = " + FormatNumber(value) + " is " +
+                (Finite(value) ? "outside [0, 1], the range of a rule" : "not a finite number") +
+                " (" + ParamsText(params) + ")");
+  }
+};
+
+void PrepareStamps(const MapToPrepare& m, const sdk::GridSpec& grid, Prepared& p) {
+  const double radius = m.map.StampRadius(m.params);
+  p.half = std::min(grid.StampHalfCells(radius), std::max(grid.cols, grid.rows));
+  p.side = 2 * p.half + 1;
+  p.variants = std::max(1, m.map.StampVariants(m.params));
+  const std::size_t area = static_cast<std::size_t>(p.side) * static_cast<std::size_t>(p.side);
+  p.stamps.assign(area * static_cast<std::size_t>(p.variants), 0.0f);
+  const float shift = m.rule ? 0.0f : p.background;
+  for (int v = 0; v < p.variants; ++v) {
+    float* out = p.stamps.data() + area * static_cast<std::size_t>(v);
+    for (int j = -p.half; j <= p.half; ++j)
+      for (int i = -p.half; i <= p.half; ++i) {
+        const double dx = i * grid.cell_m, dy = j * grid.cell_m;
+        const float value = m.map.StampValue(dx, dy, v, m.params);
+        if (!IsValid(m.rule, value))
+          m.Check(value, "StampValue(" + FormatNumber(dx) + ", " + FormatNumber(dy) + ", " +
+                             std::to_string(v) + ")");
+        *out++ = value - shift;
+      }
+  }
+  heat::BuildWindowBounds(p);
+}
+
+void PrepareStaticField(const MapToPrepare& m, const sdk::GridSpec& grid, const sdk::Field& field,
+                        Prepared& p) {
+  p.field.assign(static_cast<std::size_t>(grid.size()), 0.0f);
+  sdk::MapContext ctx;
+  ctx.field = &field;
+  ctx.grid = &grid;
+  m.map.FillField(ctx, m.params, sdk::MapView{p.field.data(), &grid});
+  for (int i = 0; i < grid.size(); ++i) {
+    const float value = p.field[static_cast<std::size_t>(i)];
+    if (IsValid(m.rule, value)) continue;
+    const sdk::Vec2 at = grid.CellCentre(i);
+    m.Check(value, "FillField() at (" + FormatNumber(at.x) + ", " + FormatNumber(at.y) + ")");
+  }
+}
+
+// Everything `map` precomputes at `params`: its stamps (with their tile bounds) or its static
+// field. Reads only its arguments, so it runs on any thread.
+std::shared_ptr<const Prepared> PrepareMap(const std::string& name, const sdk::BaseMap& map,
+                                           sdk::MapKind kind, sdk::Params params,
+                                           const sdk::GridSpec& grid, const sdk::Field& field) {
+  auto p = std::make_shared<Prepared>();
+  p->params = std::move(params);
+  const MapToPrepare m{name, map, kind == sdk::MapKind::kRule, p->params};
+  p->is_stamp = map.StampRadius(p->params) > 0;
+  p->is_static = !p->is_stamp && map.IsStatic();
+  p->background = map.Background(p->params);
+  m.Check(p->background, "Background()");
+  if (p->is_stamp)
+    PrepareStamps(m, grid, *p);
+  else if (p->is_static)
+    PrepareStaticField(m, grid, field, *p);
+  return p;
 }
 
 }  // namespace
 
+struct HeatMapEngine::Slot {
+  std::string name;
+  std::shared_ptr<const sdk::BaseMap> map;
+  sdk::MapScope scope = sdk::MapScope::kTeam;
+  sdk::MapKind kind = sdk::MapKind::kInfluence;
+  std::shared_ptr<const Prepared> prep;
+  std::uint64_t serial = 0;       // of the latest parameters asked for (see Background)
+  std::vector<double> requested;  // their values
+
+  // This tick.
+  bool used = false;
+  std::vector<sdk::Placement> team_placements;
+  std::vector<heat::Placed> team_placed;
+  std::vector<float> team_field;
+  heat::TileBounds team_bounds;
+
+  bool rule() const { return kind == sdk::MapKind::kRule; }
+  bool team() const { return scope == sdk::MapScope::kTeam; }
+  bool stamp() const { return prep->is_stamp; }
+  bool is_static() const { return prep->is_static; }
+
+  // The engine's only calls into a base map during a tick.
+  void Placements(const sdk::MapContext& ctx, std::vector<sdk::Placement>& out) const {
+    out.clear();
+    map->Placements(ctx, prep->params, out);
+  }
+  void FillField(const sdk::MapContext& ctx, const sdk::GridSpec& grid, float* out) const {
+    map->FillField(ctx, prep->params, sdk::MapView{out, &grid});
+  }
+};
+
+// The worker thread of SetParamsInBackground(): one job at a time, the newest request per map.
+struct HeatMapEngine::Background {
+  struct Job {
+    int index;
+    std::uint64_t serial;
+    const Slot* slot;  // name, map and kind never change
+    sdk::Params params;
+  };
+  struct Done {
+    int index;
+    std::uint64_t serial;
+    std::shared_ptr<const Prepared> prep;
+    std::string error;
+  };
+  std::mutex mutex;
+  std::condition_variable wake, idle;
+  std::vector<Job> queue;
+  std::vector<Done> done;
+  bool running = false;
+  bool stop = false;
+  std::thread thread;
+
+  void Run(const sdk::GridSpec& grid, const sdk::Field& field, std::atomic<int>& count) {
+    std::unique_lock lock(mutex);
+    for (;;) {
+      wake.wait(lock, [&] { return stop || !queue.empty(); });
+      if (stop) return;
+      Job job = std::move(queue.front());
+      queue.erase(queue.begin());
+      running = true;
+      lock.unlock();
+      Done d{job.index, job.serial, nullptr, {}};
+      try {
+        d.prep =
+            PrepareMap(job.slot->name, *job.slot->map, job.slot->kind, job.params, grid, field);
+        ++count;
+      } catch (const std::exception& e) {
+        d.error = e.what();
+      } catch (...) {
+        d.error = "base map '" + job.slot->name + "': precomputing threw a non-standard exception";
+      }
+      lock.lock();
+      done.push_back(std::move(d));
+      running = false;
+      idle.notify_all();
+    }
+  }
+};
+
+struct HeatMapEngine::Impl {
+  struct Cached {
+    std::vector<float> key;
+    std::vector<float> values;
+    heat::TileBounds bounds;
+  };
+  // The robots of the last Compute(), copied.
+  struct Robot {
+    int robot_index = -1;
+    MapWeights weights;
+    sdk::RobotAnchors anchors;
+  };
+  static constexpr std::size_t kCacheEntries = 32;
+
+  Impl(const sdk::Field& f, const sdk::GridSpec& g, float tol)
+      : field(f), grid(g), tolerance(tol), tiling(heat::Tiling::For(g, f)) {}
+
+  sdk::Field field;
+  sdk::GridSpec grid;
+  float tolerance;
+  heat::Tiling tiling;
+  std::vector<std::unique_ptr<Slot>> slots;
+  std::vector<int> static_influences, static_rules;
+  std::vector<std::unique_ptr<Cached>> influence_cache, rule_cache;
+  std::atomic<int> precompute_count{0};
+  std::uint64_t serial = 0;
+  Background background;
+  std::vector<std::string> param_errors;
+
+  sdk::World world;
+  std::vector<Robot> robots;
+  std::size_t count = 0;
+  std::vector<TargetResult> targets;
+  std::vector<int> composed_tiles;
+  std::vector<std::uint8_t> whole_ready, whole_has_rules;
+  std::vector<std::vector<float>> finals, robot_rules;
+
+  heat::RobotPlan plan;
+  std::vector<std::vector<sdk::Placement>> placement_pool;
+  std::vector<std::vector<heat::Placed>> placed_pool;
+  std::vector<std::vector<float>> field_pool;
+  std::vector<heat::TileBounds> bound_pool;
+  heat::TileScratch tiles;
+  PositioningScratch positioning;
+  std::vector<float> layer, key, row_max;
+
+  std::size_t cells() const { return static_cast<std::size_t>(grid.size()); }
+  sdk::MapContext TeamContext() const {
+    sdk::MapContext ctx;
+    ctx.world = &world;
+    ctx.field = &field;
+    ctx.grid = &grid;
+    return ctx;
+  }
+  void Install(int index, std::shared_ptr<const Prepared> prep);
+  void SwapInFinished();
+  const Cached& StaticInfluenceSum(const MapWeights& w);
+  const Cached* StaticRuleProduct(const MapWeights& w);
+  void TeamWork();
+  bool BuildPlan(std::size_t k, bool with_bounds);
+  void RobotTerm(const Slot& s, float weight, const sdk::MapContext& ctx, std::size_t& pool,
+                 bool with_bounds, bool rule);
+  void ComposeWhole(std::size_t k, bool plan_built = false);
+};
+
+void HeatMapEngine::Impl::Install(int index, std::shared_ptr<const Prepared> prep) {
+  Slot& s = *slots[static_cast<std::size_t>(index)];
+  const bool was_static = s.prep && s.prep->is_static;
+  s.prep = std::move(prep);
+  if (was_static != s.prep->is_static) {
+    auto& list = s.rule() ? static_rules : static_influences;
+    if (s.prep->is_static) {
+      list.push_back(index);
+      std::sort(list.begin(), list.end());
+    } else {
+      list.erase(std::remove(list.begin(), list.end(), index), list.end());
+    }
+  }
+  if (was_static || s.prep->is_static) {
+    influence_cache.clear();
+    rule_cache.clear();
+  }
+}
+
+void HeatMapEngine::Impl::SwapInFinished() {
+  std::vector<Background::Done> done;
+  {
+    std::lock_guard lock(background.mutex);
+    if (background.done.empty()) return;
+    done.swap(background.done);
+  }
+  for (Background::Done& d : done) {
+    Slot& s = *slots[static_cast<std::size_t>(d.index)];
+    if (!d.error.empty()) {
+      param_errors.push_back(std::move(d.error));
+      if (d.serial == s.serial) s.requested = s.prep->params.values();
+      continue;
+    }
+    if (d.serial == s.serial) Install(d.index, std::move(d.prep));  // else superseded
+  }
+}
+
 HeatMapEngine::HeatMapEngine(const sdk::Field& field, double cell_m, double target_tolerance)
-    : field_(field), tolerance_(static_cast<float>(target_tolerance)), impl_(new Impl) {
+    : field_(field), tolerance_(static_cast<float>(target_tolerance)) {
   if (!sdk::GridSpec::Fits(field, cell_m))
     throw Error("grid.cell_m " + FormatNumber(cell_m) + " m does not divide the field plus its " +
                 "border (" + FormatNumber(field.length_m + 2 * field.border_m) + " x " +
@@ -113,79 +306,129 @@ HeatMapEngine::HeatMapEngine(const sdk::Field& field, double cell_m, double targ
   if (!(target_tolerance >= 0))
     throw Error("grid.target_tolerance " + FormatNumber(target_tolerance) + " must be >= 0");
   grid_ = sdk::GridSpec::ForField(field, cell_m);
+  impl_ = std::make_unique<Impl>(field_, grid_, tolerance_);
 }
 
-HeatMapEngine::~HeatMapEngine() = default;
+HeatMapEngine::~HeatMapEngine() {
+  Background& b = impl_->background;
+  if (!b.thread.joinable()) return;
+  {
+    std::lock_guard lock(b.mutex);
+    b.stop = true;
+    b.queue.clear();
+  }
+  b.wake.notify_all();
+  b.thread.join();
+}
 
 int HeatMapEngine::AddMap(std::string name, std::shared_ptr<const sdk::BaseMap> map,
                           sdk::Params params) {
   if (IndexOf(name) >= 0) throw Error("base map '" + name + "' added twice");
+  Impl& m = *impl_;
   auto slot = std::make_unique<Slot>();
   slot->name = std::move(name);
   slot->scope = map->Scope();
   slot->kind = map->Kind();
-  slot->params = std::move(params);
   slot->map = std::move(map);
-  slot->is_stamp = slot->map->StampRadius(slot->params) > 0;
-  slot->is_static = !slot->is_stamp && slot->map->IsStatic();
-  const int index = static_cast<int>(slots_.size());
-  if (slot->is_static) {
-    (slot->rule() ? impl_->static_rules : impl_->static_influences).push_back(index);
-    impl_->influence_cache.clear();
-    impl_->rule_cache.clear();
-  }
-  slots_.push_back(std::move(slot));
+  slot->requested = params.values();
+  const int index = static_cast<int>(m.slots.size());
+  auto prep = PrepareMap(slot->name, *slot->map, slot->kind, std::move(params), grid_, field_);
+  ++m.precompute_count;
+  m.slots.push_back(std::move(slot));
+  m.Install(index, std::move(prep));
   return index;
 }
 
+int HeatMapEngine::map_count() const {
+  return static_cast<int>(impl_->slots.size());
+}
+
 int HeatMapEngine::IndexOf(std::string_view name) const {
-  for (std::size_t i = 0; i < slots_.size(); ++i)
-    if (slots_[i]->name == name) return static_cast<int>(i);
+  for (std::size_t i = 0; i < impl_->slots.size(); ++i)
+    if (impl_->slots[i]->name == name) return static_cast<int>(i);
   return -1;
 }
 
 const std::string& HeatMapEngine::name(int index) const {
-  return slots_.at(index)->name;
+  return impl_->slots.at(static_cast<std::size_t>(index))->name;
 }
 const sdk::BaseMap& HeatMapEngine::map(int index) const {
-  return *slots_.at(index)->map;
+  return *impl_->slots.at(static_cast<std::size_t>(index))->map;
 }
 const sdk::Params& HeatMapEngine::params(int index) const {
-  return slots_.at(index)->params;
+  return impl_->slots.at(static_cast<std::size_t>(index))->prep->params;
+}
+
+int HeatMapEngine::precompute_count() const {
+  return impl_->precompute_count.load();
 }
 
 void HeatMapEngine::SetParams(int index, sdk::Params params) {
-  Slot& s = *slots_.at(static_cast<std::size_t>(index));
-  if (params.values() == s.params.values()) return;  // what is cached is still right
-  s.params = std::move(params);
-  s.ready = false;
-  // A stamp map may become a whole-field map or back when its radius changes.
-  const bool was_static = s.is_static;
-  s.is_stamp = s.map->StampRadius(s.params) > 0;
-  s.is_static = !s.is_stamp && s.map->IsStatic();
-  if (was_static != s.is_static) {
-    auto& list = s.rule() ? impl_->static_rules : impl_->static_influences;
-    if (s.is_static) {
-      list.push_back(index);
-      std::sort(list.begin(), list.end());
-    } else {
-      list.erase(std::remove(list.begin(), list.end(), index), list.end());
+  Impl& m = *impl_;
+  Slot& s = *m.slots.at(static_cast<std::size_t>(index));
+  m.SwapInFinished();
+  if (params.values() == s.prep->params.values()) {  // what is precomputed is still right
+    if (s.requested != s.prep->params.values()) {    // drop a background request
+      s.serial = ++m.serial;
+      s.requested = s.prep->params.values();
     }
+    return;
   }
-  if (was_static || s.is_static) {
-    impl_->influence_cache.clear();
-    impl_->rule_cache.clear();
+  auto prep = PrepareMap(s.name, *s.map, s.kind, std::move(params), grid_, field_);
+  ++m.precompute_count;
+  s.serial = ++m.serial;  // a background result still to come is stale now
+  s.requested = prep->params.values();
+  m.Install(index, std::move(prep));
+}
+
+void HeatMapEngine::SetParamsInBackground(int index, sdk::Params params) {
+  Impl& m = *impl_;
+  Slot& s = *m.slots.at(static_cast<std::size_t>(index));
+  if (params.values() == s.requested) return;
+  s.requested = params.values();
+  s.serial = ++m.serial;
+  Background& b = m.background;
+  {
+    std::lock_guard lock(b.mutex);
+    std::erase_if(b.queue, [index](const Background::Job& j) { return j.index == index; });
+    b.queue.push_back({index, s.serial, &s, std::move(params)});
+    if (!b.thread.joinable())
+      b.thread =
+          std::thread([this] { impl_->background.Run(grid_, field_, impl_->precompute_count); });
   }
+  b.wake.notify_all();
+}
+
+bool HeatMapEngine::params_pending() const {
+  Background& b = impl_->background;
+  std::lock_guard lock(b.mutex);
+  return !b.queue.empty() || b.running || !b.done.empty();
+}
+
+void HeatMapEngine::WaitForParams() {
+  Background& b = impl_->background;
+  {
+    std::unique_lock lock(b.mutex);
+    b.idle.wait(lock, [&] { return b.queue.empty() && !b.running; });
+  }
+  impl_->SwapInFinished();
+}
+
+std::vector<std::string> HeatMapEngine::TakeParamErrors() {
+  impl_->SwapInFinished();
+  std::vector<std::string> out;
+  out.swap(impl_->param_errors);
+  return out;
 }
 
 MapWeights HeatMapEngine::MakeWeights(const std::vector<WeightEntry>& entries,
                                       const std::string& file) const {
-  MapWeights w(std::vector<float>(slots_.size(), 0.0f));
+  MapWeights w(std::vector<float>(impl_->slots.size(), 0.0f));
   for (const WeightEntry& e : entries) {
     const int index = IndexOf(e.map);
     if (index < 0) {
       std::vector<std::string> names;
-      for (const auto& s : slots_) names.push_back(s->name);
+      for (const auto& s : impl_->slots) names.push_back(s->name);
       JsonFail(file, e.pointer, "no base map '" + e.map + "'" + DidYouMean(e.map, names));
     }
     if (!(e.weight >= 0 && e.weight <= 1))
@@ -196,412 +439,258 @@ MapWeights HeatMapEngine::MakeWeights(const std::vector<WeightEntry>& entries,
   return w;
 }
 
-void HeatMapEngine::Prepare(Slot& s) {
-  if (s.ready) return;
-  ++precompute_count_;
-  s.background = s.map->Background(s.params);
-  if (s.is_stamp) {
-    const double radius = s.map->StampRadius(s.params);
-    s.half = std::min(grid_.StampHalfCells(radius), std::max(grid_.cols, grid_.rows));
-    s.side = 2 * s.half + 1;
-    s.variants = std::max(1, s.map->StampVariants(s.params));
-    const std::size_t area = static_cast<std::size_t>(s.side) * static_cast<std::size_t>(s.side);
-    s.stamps.assign(area * static_cast<std::size_t>(s.variants), 0.0f);
-    CheckValue(s, s.background, "Background()");
-    const float shift = s.rule() ? 0.0f : s.background;
-    for (int v = 0; v < s.variants; ++v) {
-      float* out = s.stamps.data() + area * static_cast<std::size_t>(v);
-      for (int j = -s.half; j <= s.half; ++j)
-        for (int i = -s.half; i <= s.half; ++i) {
-          const double dx = i * grid_.cell_m, dy = j * grid_.cell_m;
-          const float value = s.map->StampValue(dx, dy, v, s.params);
-          if (!IsValid(s, value))
-            CheckValue(s, value,
-                       "StampValue(" + FormatNumber(dx) + ", " + FormatNumber(dy) + ", " +
-                           std::to_string(v) + ")");
-          *out++ = value - shift;
-        }
-    }
-  } else if (s.is_static) {
-    s.field.assign(static_cast<std::size_t>(grid_.size()), 0.0f);
-    sdk::MapContext ctx;
-    ctx.field = &field_;
-    ctx.grid = &grid_;
-    s.map->FillField(ctx, s.params, sdk::MapView{s.field.data(), &grid_});
-    for (int i = 0; i < grid_.size(); ++i) {
-      const float value = s.field[static_cast<std::size_t>(i)];
-      if (IsValid(s, value)) continue;
-      const sdk::Vec2 at = grid_.CellCentre(i);
-      CheckValue(s, value,
-                 "FillField() at (" + FormatNumber(at.x) + ", " + FormatNumber(at.y) + ")");
-    }
-  }
-  s.ready = true;
-}
-
-const float* HeatMapEngine::StaticInfluenceSum(const MapWeights& w) {
-  Impl& m = *impl_;
-  m.key.clear();
-  for (int i : m.static_influences) m.key.push_back(w[static_cast<std::size_t>(i)]);
-  for (const auto& c : m.influence_cache)
-    if (c.key == m.key) return c.values.data();
-  if (m.influence_cache.size() >= Impl::kCacheEntries)
-    m.influence_cache.erase(m.influence_cache.begin());
-  Impl::Cached c;
-  c.key = m.key;
-  c.values.assign(static_cast<std::size_t>(grid_.size()), 0.0f);
-  for (std::size_t k = 0; k < m.static_influences.size(); ++k) {
-    const float weight = m.key[k];
+const HeatMapEngine::Impl::Cached& HeatMapEngine::Impl::StaticInfluenceSum(const MapWeights& w) {
+  key.clear();
+  for (int i : static_influences) key.push_back(w[static_cast<std::size_t>(i)]);
+  for (const auto& c : influence_cache)
+    if (c->key == key) return *c;
+  auto c = std::make_unique<Cached>();
+  c->key = key;
+  c->values.assign(cells(), 0.0f);
+  for (std::size_t k = 0; k < static_influences.size(); ++k) {
+    const float weight = c->key[k];
     if (weight == 0) continue;
-    Slot& s = *slots_[static_cast<std::size_t>(m.static_influences[k])];
-    Prepare(s);
-    const float* src = s.field.data();
-    float* dst = c.values.data();
-    for (int i = 0, n = grid_.size(); i < n; ++i) dst[i] += weight * src[i];
+    const float* src = slots[static_cast<std::size_t>(static_influences[k])]->prep->field.data();
+    float* dst = c->values.data();
+    for (int i = 0, n = grid.size(); i < n; ++i) dst[i] += weight * src[i];
   }
-  m.influence_cache.push_back(std::move(c));
-  return m.influence_cache.back().values.data();
+  heat::FieldTileBounds(c->values.data(), tiling, c->bounds);
+  influence_cache.push_back(std::move(c));
+  return *influence_cache.back();
 }
 
-const float* HeatMapEngine::StaticRuleProduct(const MapWeights& w) {
-  Impl& m = *impl_;
-  m.key.clear();
+const HeatMapEngine::Impl::Cached* HeatMapEngine::Impl::StaticRuleProduct(const MapWeights& w) {
+  key.clear();
   bool any = false;
-  for (int i : m.static_rules) {
-    m.key.push_back(w[static_cast<std::size_t>(i)]);
-    any = any || m.key.back() > 0;
+  for (int i : static_rules) {
+    key.push_back(w[static_cast<std::size_t>(i)]);
+    any = any || key.back() > 0;
   }
   if (!any) return nullptr;
-  for (const auto& c : m.rule_cache)
-    if (c.key == m.key) return c.values.data();
-  // Bounded like the influence cache: live tuning makes a new key per trackbar step.
-  if (m.rule_cache.size() >= Impl::kCacheEntries) m.rule_cache.erase(m.rule_cache.begin());
-  Impl::Cached c;
-  c.key = m.key;
-  c.values.assign(static_cast<std::size_t>(grid_.size()), 1.0f);
-  for (std::size_t k = 0; k < m.static_rules.size(); ++k) {
-    const float weight = m.key[k];
+  for (const auto& c : rule_cache)
+    if (c->key == key) return c.get();
+  auto c = std::make_unique<Cached>();
+  c->key = key;
+  c->values.assign(cells(), 1.0f);
+  for (std::size_t k = 0; k < static_rules.size(); ++k) {
+    const float weight = c->key[k];
     if (weight == 0) continue;
-    Slot& s = *slots_[static_cast<std::size_t>(m.static_rules[k])];
-    Prepare(s);
-    for (int i = 0, n = grid_.size(); i < n; ++i)
-      c.values[static_cast<std::size_t>(i)] *=
-          EffectiveRule(weight, s.field[static_cast<std::size_t>(i)]);
+    const float* src = slots[static_cast<std::size_t>(static_rules[k])]->prep->field.data();
+    for (int i = 0, n = grid.size(); i < n; ++i)
+      c->values[static_cast<std::size_t>(i)] *= heat::EffectiveRule(weight, src[i]);
   }
-  m.rule_cache.push_back(std::move(c));
-  return m.rule_cache.back().values.data();
+  heat::FieldTileBounds(c->values.data(), tiling, c->bounds);
+  rule_cache.push_back(std::move(c));
+  return rule_cache.back().get();
 }
 
-void HeatMapEngine::AddStamps(const Slot& s, const std::vector<sdk::Placement>& placements,
-                              float weight, float* dst) const {
-  const int cols = grid_.cols, rows = grid_.rows, h = s.half, side = s.side;
-  const std::size_t area = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
-  for (const sdk::Placement& p : placements) {
-    const int variant = ((p.variant % s.variants) + s.variants) % s.variants;
-    const float* stamp = s.stamps.data() + area * static_cast<std::size_t>(variant);
-    const int cc = grid_.Col(p.centre.x), cr = grid_.Row(p.centre.y);
-    const int r0 = std::max(0, cr - h), r1 = std::min(rows - 1, cr + h);
-    const int c0 = std::max(0, cc - h), c1 = std::min(cols - 1, cc + h);
-    if (r0 > r1 || c0 > c1) continue;
-    const float ws = weight * p.scale;
-    const int width = c1 - c0 + 1;
-    for (int r = r0; r <= r1; ++r) {
-      const float* __restrict src = stamp + (r - cr + h) * side + (c0 - cc + h);
-      float* __restrict out = dst + r * cols + c0;
-      for (int k = 0; k < width; ++k) out[k] += ws * src[k];
-    }
-  }
-}
-
-// The values of one rule map over the whole grid into `dst`: its background, then its stamps
-// (the value furthest from the background wins where they overlap), or its field.
-void HeatMapEngine::RuleLayer(const Slot& s, const sdk::MapContext& ctx, float* dst) {
-  const int n = grid_.size();
-  if (s.is_static) {
-    std::memcpy(dst, s.field.data(), sizeof(float) * static_cast<std::size_t>(n));
-    return;
-  }
-  if (!s.is_stamp) {
-    s.map->FillField(ctx, s.params, sdk::MapView{dst, &grid_});
-    return;
-  }
-  const std::vector<sdk::Placement>& placements = s.team() ? s.team_placements : impl_->placements;
-  std::fill(dst, dst + n, s.background);
-  const int cols = grid_.cols, rows = grid_.rows, h = s.half, side = s.side;
-  const std::size_t area = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
-  const float bg = s.background;
-  for (const sdk::Placement& p : placements) {
-    const int variant = ((p.variant % s.variants) + s.variants) % s.variants;
-    const float* stamp = s.stamps.data() + area * static_cast<std::size_t>(variant);
-    const int cc = grid_.Col(p.centre.x), cr = grid_.Row(p.centre.y);
-    const int r0 = std::max(0, cr - h), r1 = std::min(rows - 1, cr + h);
-    const int c0 = std::max(0, cc - h), c1 = std::min(cols - 1, cc + h);
-    for (int r = r0; r <= r1; ++r) {
-      const float* src = stamp + (r - cr + h) * side + (c0 - cc + h);
-      float* out = dst + r * cols + c0;
-      for (int k = 0; k <= c1 - c0; ++k)
-        if (std::abs(src[k] - bg) > std::abs(out[k] - bg)) out[k] = src[k];
+// Which maps any robot uses, and the team maps' placements or fields for this tick.
+void HeatMapEngine::Impl::TeamWork() {
+  const sdk::MapContext ctx = TeamContext();
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    Slot& s = *slots[i];
+    s.used = false;
+    for (std::size_t k = 0; k < count; ++k)
+      if (robots[k].weights[i] != 0) s.used = true;
+    if (!s.used || !s.team() || s.is_static()) continue;
+    if (s.stamp()) {
+      s.Placements(ctx, s.team_placements);
+      heat::Resolve(*s.prep, s.team_placements, grid, s.team_placed);
+      heat::StampTileBounds(*s.prep, s.rule(), s.team_placed, tiling, s.team_bounds);
+    } else {
+      s.team_field.resize(cells());
+      s.FillField(ctx, grid, s.team_field.data());
+      heat::FieldTileBounds(s.team_field.data(), tiling, s.team_bounds);
     }
   }
 }
 
-// Multiplies `rules` by a stamp rule without a whole-grid layer: the cells outside the stamps'
-// bounding box all take the background (one scalar), only the box is built cell by cell. For the
-// dribble radius (background 0) that is a cleared grid and one small square.
-void HeatMapEngine::ApplyStampRule(const Slot& s, const std::vector<sdk::Placement>& placements,
-                                   float weight, float* rules) {
-  const int cols = grid_.cols, rows = grid_.rows, h = s.half, side = s.side;
-  int br0 = rows, br1 = -1, bc0 = cols, bc1 = -1;
-  for (const sdk::Placement& p : placements) {
-    const int cc = grid_.Col(p.centre.x), cr = grid_.Row(p.centre.y);
-    br0 = std::min(br0, std::max(0, cr - h));
-    br1 = std::max(br1, std::min(rows - 1, cr + h));
-    bc0 = std::min(bc0, std::max(0, cc - h));
-    bc1 = std::max(bc1, std::min(cols - 1, cc + h));
+// One robot-scope term of robot `ctx.robot_index`: its placements or field into the next pool
+// entry; nothing when a stamp map places nothing.
+void HeatMapEngine::Impl::RobotTerm(const Slot& s, float weight, const sdk::MapContext& ctx,
+                                    std::size_t& pool, bool with_bounds, bool rule) {
+  heat::Term term{s.prep.get(), weight, nullptr, nullptr, &bound_pool[pool]};
+  if (s.stamp()) {
+    std::vector<sdk::Placement>& placements = placement_pool[pool];
+    s.Placements(ctx, placements);
+    if (placements.empty()) return;
+    heat::Resolve(*s.prep, placements, grid, placed_pool[pool]);
+    term.placed = &placed_pool[pool];
+    // A rule's bounds are a layer per tile; an influence's are added placement by placement.
+    if (!rule) {
+      term.bounds = nullptr;
+      plan.offset += weight * s.prep->background;
+    } else if (with_bounds) {
+      heat::StampTileBounds(*s.prep, rule, placed_pool[pool], tiling, bound_pool[pool]);
+    }
+  } else {
+    std::vector<float>& values = field_pool[pool];
+    values.resize(cells());
+    s.FillField(ctx, grid, values.data());
+    if (with_bounds) heat::FieldTileBounds(values.data(), tiling, bound_pool[pool]);
+    term.field = values.data();
   }
-  const float bg = s.background, outside = EffectiveRule(weight, bg);
-  if (outside != 1.0f) {
-    for (int r = 0; r < rows; ++r) {
-      float* row = rules + r * cols;
-      if (r < br0 || r > br1 || bc0 > bc1) {
-        for (int c = 0; c < cols; ++c) row[c] *= outside;
-      } else {
-        for (int c = 0; c < bc0; ++c) row[c] *= outside;
-        for (int c = bc1 + 1; c < cols; ++c) row[c] *= outside;
-      }
+  (rule ? plan.rules : plan.influences).push_back(term);
+  ++pool;
+}
+
+// Robot k's terms in composition order: the static sum, the team influences, the robot
+// influences; the static rule product, then every other rule in map order. False when the tile
+// search cannot bound the map (a rule weight outside [0, 1]).
+bool HeatMapEngine::Impl::BuildPlan(std::size_t k, bool with_bounds) {
+  const Robot& in = robots[k];
+  const MapWeights& w = in.weights;
+  if (placement_pool.size() < slots.size()) {  // one entry per robot map at most; terms point in
+    placement_pool.resize(slots.size());
+    placed_pool.resize(slots.size());
+    field_pool.resize(slots.size());
+    bound_pool.resize(slots.size());
+  }
+  plan.influences.clear();
+  plan.rules.clear();
+  plan.offset = 0;
+  const Cached& sum = StaticInfluenceSum(w);
+  plan.static_sum = sum.values.data();
+  plan.static_sum_bounds = &sum.bounds;
+  const Cached* rules = StaticRuleProduct(w);
+  plan.static_rules = rules ? rules->values.data() : nullptr;
+  plan.static_rule_bounds = rules ? &rules->bounds : nullptr;
+  bool bounded = true;
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    const Slot& s = *slots[i];
+    const float weight = w[i];
+    if (weight == 0 || s.rule() || !s.team() || s.is_static()) continue;
+    if (s.stamp() && s.team_placements.empty()) continue;
+    plan.influences.push_back({s.prep.get(), weight, s.stamp() ? &s.team_placed : nullptr,
+                               s.stamp() ? nullptr : s.team_field.data(), &s.team_bounds});
+    if (s.stamp()) plan.offset += weight * s.prep->background;
+  }
+  sdk::MapContext ctx = TeamContext();
+  ctx.robot_index = in.robot_index;
+  ctx.anchors = &in.anchors;
+  std::size_t pool = 0;
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    const Slot& s = *slots[i];
+    if (w[i] != 0 && !s.rule() && !s.team()) RobotTerm(s, w[i], ctx, pool, with_bounds, false);
+  }
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    const Slot& s = *slots[i];
+    const float weight = w[i];
+    if (weight == 0 || !s.rule()) continue;
+    bounded = bounded && weight >= 0 && weight <= 1;
+    if (s.is_static()) continue;
+    if (!s.team()) {
+      RobotTerm(s, weight, ctx, pool, with_bounds, true);
+    } else if (!s.stamp() || !s.team_placements.empty()) {
+      plan.rules.push_back({s.prep.get(), weight, s.stamp() ? &s.team_placed : nullptr,
+                            s.stamp() ? nullptr : s.team_field.data(), &s.team_bounds});
     }
   }
-  if (br0 > br1 || bc0 > bc1) return;
-  const int bw = bc1 - bc0 + 1, bh = br1 - br0 + 1;
-  std::vector<float>& box = impl_->layer;
-  box.assign(static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh), bg);
-  const std::size_t area = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
-  for (const sdk::Placement& p : placements) {
-    const int variant = ((p.variant % s.variants) + s.variants) % s.variants;
-    const float* stamp = s.stamps.data() + area * static_cast<std::size_t>(variant);
-    const int cc = grid_.Col(p.centre.x), cr = grid_.Row(p.centre.y);
-    const int r0 = std::max(0, cr - h), r1 = std::min(rows - 1, cr + h);
-    const int c0 = std::max(0, cc - h), c1 = std::min(cols - 1, cc + h);
-    for (int r = r0; r <= r1; ++r) {
-      const float* src = stamp + (r - cr + h) * side + (c0 - cc + h);
-      float* out = box.data() + (r - br0) * bw + (c0 - bc0);
-      for (int k = 0; k <= c1 - c0; ++k)
-        if (std::abs(src[k] - bg) > std::abs(out[k] - bg)) out[k] = src[k];
-    }
-  }
-  for (int r = br0; r <= br1; ++r) {
-    float* row = rules + r * cols + bc0;
-    const float* b = box.data() + (r - br0) * bw;
-    for (int k = 0; k < bw; ++k) row[k] *= EffectiveRule(weight, b[k]);
-  }
+  return bounded;
+}
+
+void HeatMapEngine::Impl::ComposeWhole(std::size_t k, bool plan_built) {
+  if (!plan_built) BuildPlan(k, false);
+  finals[k].resize(cells());
+  const bool has_rules = plan.has_rules();
+  if (has_rules) robot_rules[k].resize(cells());
+  row_max.resize(static_cast<std::size_t>(grid.rows));
+  heat::ComposeRect(plan, grid, heat::Rect{0, 0, grid.cols - 1, grid.rows - 1}, finals[k].data(),
+                    has_rules ? robot_rules[k].data() : nullptr, grid.cols, layer, row_max.data());
+  whole_has_rules[k] = has_rules;
+  whole_ready[k] = 1;
 }
 
 void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInput> robots) {
   Impl& m = *impl_;
-  const int n = grid_.size();
-  const std::size_t nn = static_cast<std::size_t>(n);
-  const std::size_t count = robots.size();
-  if (m.finals.size() < count) {
-    m.finals.resize(count);
-    m.robot_rules.resize(count);
-    m.row_max.resize(count);
-  }
   for (const RobotMapInput& r : robots)
     if (r.robot_index < 0 || r.robot_index >= static_cast<int>(world.team.size()))
       throw Error("heat maps: robot index " + std::to_string(r.robot_index) +
                   " is not in the team (" + std::to_string(world.team.size()) + " robots)");
-  m.rules.assign(count, nullptr);
+  m.SwapInFinished();
   // Cached sums are only dropped between ticks, so this tick's pointers stay valid.
   if (m.influence_cache.size() >= Impl::kCacheEntries) m.influence_cache.clear();
   if (m.rule_cache.size() >= Impl::kCacheEntries) m.rule_cache.clear();
-  m.targets.assign(count, TargetResult{});
-  for (std::size_t k = 0; k < count; ++k) {
-    m.finals[k].resize(nn);
-    m.row_max[k].resize(static_cast<std::size_t>(grid_.rows));
+  m.world = world;
+  m.count = robots.size();
+  if (m.robots.size() < m.count) {
+    m.robots.resize(m.count);
+    m.finals.resize(m.count);
+    m.robot_rules.resize(m.count);
   }
-
-  // Which maps any robot uses, and the team maps' work for this tick.
-  sdk::MapContext team_ctx;
-  team_ctx.world = &world;
-  team_ctx.field = &field_;
-  team_ctx.grid = &grid_;
-  for (std::size_t i = 0; i < slots_.size(); ++i) {
-    Slot& s = *slots_[i];
-    s.used = false;
-    for (const RobotMapInput& r : robots)
-      if (r.weights && (*r.weights)[i] > 0) s.used = true;
-    if (!s.used) continue;
-    Prepare(s);
-    if (!s.team() || s.is_static) continue;
-    if (s.is_stamp) {
-      s.team_placements.clear();
-      s.map->Placements(team_ctx, s.params, s.team_placements);
-    } else {
-      s.team_field.resize(nn);
-      s.map->FillField(team_ctx, s.params, sdk::MapView{s.team_field.data(), &grid_});
-    }
+  static const MapWeights kNoWeights;
+  static const sdk::RobotAnchors kNoAnchors;
+  for (std::size_t k = 0; k < m.count; ++k) {
+    m.robots[k].robot_index = robots[k].robot_index;
+    m.robots[k].weights = robots[k].weights ? *robots[k].weights : kNoWeights;
+    m.robots[k].anchors = robots[k].anchors ? *robots[k].anchors : kNoAnchors;
   }
-
-  // Robots sharing a player state's weights share the team part of their map.
-  m.group_count = 0;
-  for (std::size_t k = 0; k < count; ++k) {
-    static const MapWeights kNoWeights;
-    const MapWeights* w = robots[k].weights ? robots[k].weights : &kNoWeights;
-    std::size_t g = 0;
-    while (g < m.group_count && !(m.groups[g].weights == w || *m.groups[g].weights == *w)) ++g;
-    if (g == m.group_count) {
-      if (m.groups.size() <= g) m.groups.emplace_back();
-      m.groups[g].weights = w;
-      m.groups[g].members.clear();
-      ++m.group_count;
-    }
-    m.groups[g].members.push_back(static_cast<int>(k));
-  }
-
-  for (std::size_t g = 0; g < m.group_count; ++g) {
-    Impl::Group& group = m.groups[g];
-    const MapWeights& w = *group.weights;
-    const bool shared = group.members.size() > 1;
-    if (shared) group.sum.resize(nn);
-    float* sum =
-        shared ? group.sum.data() : m.finals[static_cast<std::size_t>(group.members[0])].data();
-    std::memcpy(sum, StaticInfluenceSum(w), sizeof(float) * nn);
-    group.offset = 0;
-    for (std::size_t i = 0; i < slots_.size(); ++i) {
-      const Slot& s = *slots_[i];
-      const float weight = w[i];
-      if (weight == 0 || s.rule() || !s.team() || s.is_static) continue;
-      if (s.is_stamp) {
-        if (s.team_placements.empty()) continue;
-        AddStamps(s, s.team_placements, weight, sum);
-        group.offset += weight * s.background;
-      } else {
-        for (std::size_t c = 0; c < nn; ++c) sum[c] += weight * s.team_field[c];
+  m.targets.assign(m.count, TargetResult{});
+  m.composed_tiles.assign(m.count, 0);
+  m.whole_ready.assign(m.count, 0);
+  m.whole_has_rules.assign(m.count, 0);
+  m.TeamWork();
+  for (std::size_t k = 0; k < m.count; ++k) {
+    const sdk::Vec2 self =
+        m.world.team[static_cast<std::size_t>(m.robots[k].robot_index)].pose.position();
+    // The tile search, or the whole map when the bounds cannot help (see FindTargetByTiles).
+    const bool bounded = m.BuildPlan(k, true);
+    if (bounded) {
+      if (auto found = heat::FindTargetByTiles(m.plan, grid_, m.tiling, tolerance_, self, m.tiles,
+                                               m.positioning)) {
+        m.targets[k] = *found;
+        m.composed_tiles[k] = m.tiles.composed;
+        continue;
       }
     }
-
-    for (int member : group.members) {
-      const std::size_t k = static_cast<std::size_t>(member);
-      const RobotMapInput& in = robots[k];
-      float* out = m.finals[k].data();
-      if (shared) std::memcpy(out, sum, sizeof(float) * nn);
-      sdk::MapContext ctx = team_ctx;
-      ctx.robot_index = in.robot_index;
-      static const sdk::RobotAnchors kNoAnchors;
-      ctx.anchors = in.anchors ? in.anchors : &kNoAnchors;
-      float offset = group.offset;
-
-      // Robot influences, over their footprints only.
-      for (std::size_t i = 0; i < slots_.size(); ++i) {
-        const Slot& s = *slots_[i];
-        const float weight = w[i];
-        if (weight == 0 || s.rule() || s.team()) continue;
-        if (s.is_stamp) {
-          m.placements.clear();
-          s.map->Placements(ctx, s.params, m.placements);
-          if (m.placements.empty()) continue;
-          AddStamps(s, m.placements, weight, out);
-          offset += weight * s.background;
-        } else {
-          m.fill.resize(nn);
-          s.map->FillField(ctx, s.params, sdk::MapView{m.fill.data(), &grid_});
-          for (std::size_t c = 0; c < nn; ++c) out[c] += weight * m.fill[c];
-        }
-      }
-
-      // Rules: the cached product of the static ones, times the ones placed this tick.
-      const float* rules = StaticRuleProduct(w);
-      bool copied = false;
-      for (std::size_t i = 0; i < slots_.size(); ++i) {
-        const Slot& s = *slots_[i];
-        const float weight = w[i];
-        if (weight == 0 || !s.rule() || s.is_static) continue;
-        if (s.is_stamp) {
-          if (s.team()) {
-            if (s.team_placements.empty()) continue;
-          } else {
-            m.placements.clear();
-            s.map->Placements(ctx, s.params, m.placements);
-            if (m.placements.empty()) continue;
-          }
-        }
-        std::vector<float>& rule_buf = m.robot_rules[k];
-        if (!copied) {
-          rule_buf.resize(nn);
-          if (rules)
-            std::memcpy(rule_buf.data(), rules, sizeof(float) * nn);
-          else
-            std::fill(rule_buf.begin(), rule_buf.end(), 1.0f);
-          copied = true;
-        }
-        if (s.is_stamp) {
-          ApplyStampRule(s, s.team() ? s.team_placements : m.placements, weight, rule_buf.data());
-          continue;
-        }
-        m.layer.resize(nn);
-        if (s.team())
-          std::memcpy(m.layer.data(), s.team_field.data(), sizeof(float) * nn);
-        else
-          RuleLayer(s, ctx, m.layer.data());
-        for (std::size_t c = 0; c < nn; ++c) rule_buf[c] *= EffectiveRule(weight, m.layer[c]);
-      }
-      if (copied) rules = m.robot_rules[k].data();
-      m.rules[k] = rules;
-
-      // One pass: clip, rules, exclusion and each row's maximum. Written branch-free so that it
-      // vectorises (this file is built with finite math, see core/CMakeLists.txt).
-      constexpr float kNone = std::numeric_limits<float>::lowest();
-      float* row_max = m.row_max[k].data();
-      const int cols = grid_.cols;
-      for (int r = 0; r < grid_.rows; ++r) {
-        float best = kNone;
-        float* __restrict v = out + r * cols;
-        if (rules) {
-          const float* __restrict q = rules + r * cols;
-          for (int c = 0; c < cols; ++c) {
-            const float x = std::min(1.0f, std::max(-1.0f, v[c] + offset)) * q[c];
-            const bool allowed = q[c] > 0.0f;
-            v[c] = allowed ? x : -1.0f;
-            best = std::max(best, allowed ? x : kNone);
-          }
-        } else {
-          for (int c = 0; c < cols; ++c) {
-            const float x = std::min(1.0f, std::max(-1.0f, v[c] + offset));
-            v[c] = x;
-            best = std::max(best, x);
-          }
-        }
-        row_max[r] = best;
-      }
-      const sdk::Vec2 self =
-          in.robot_index >= 0 && in.robot_index < static_cast<int>(world.team.size())
-              ? world.team[static_cast<std::size_t>(in.robot_index)].pose.position()
-              : sdk::Vec2{};
-      m.targets[k] = FindTarget(out, rules, grid_, tolerance_, self, m.positioning, row_max);
-    }
+    m.ComposeWhole(k, true);
+    m.targets[k] =
+        FindTarget(m.finals[k].data(), m.whole_has_rules[k] ? m.robot_rules[k].data() : nullptr,
+                   grid_, tolerance_, self, m.positioning, m.row_max.data());
   }
 }
 
 const float* HeatMapEngine::final_map(int k) const {
-  return impl_->finals.at(static_cast<std::size_t>(k)).data();
+  Impl& m = *impl_;
+  const std::size_t i = static_cast<std::size_t>(k);
+  if (k < 0 || i >= m.count) throw std::out_of_range("heat maps: no robot " + std::to_string(k));
+  if (!m.whole_ready[i]) m.ComposeWhole(i);
+  return m.finals[i].data();
 }
 
 const float* HeatMapEngine::rules(int k) const {
-  return impl_->rules.at(static_cast<std::size_t>(k));
+  final_map(k);
+  const std::size_t i = static_cast<std::size_t>(k);
+  return impl_->whole_has_rules[i] ? impl_->robot_rules[i].data() : nullptr;
 }
 
 const TargetResult& HeatMapEngine::target(int k) const {
-  return impl_->targets.at(static_cast<std::size_t>(k));
+  if (k < 0 || static_cast<std::size_t>(k) >= impl_->count)
+    throw std::out_of_range("heat maps: no robot " + std::to_string(k));
+  return impl_->targets[static_cast<std::size_t>(k)];
+}
+
+int HeatMapEngine::composed_tiles(int k) const {
+  return impl_->composed_tiles.at(static_cast<std::size_t>(k));
+}
+
+int HeatMapEngine::robot_count() const {
+  return static_cast<int>(impl_->count);
+}
+
+int HeatMapEngine::tile_count() const {
+  return impl_->tiling.count();
 }
 
 void HeatMapEngine::Contribution(const sdk::World& world, const RobotMapInput& robot, int index,
                                  std::vector<float>& out) {
-  Slot& s = *slots_.at(static_cast<std::size_t>(index));
-  const std::size_t nn = static_cast<std::size_t>(grid_.size());
+  Impl& m = *impl_;
+  m.SwapInFinished();
+  const Slot& s = *m.slots.at(static_cast<std::size_t>(index));
+  const Prepared& p = *s.prep;
   const float weight = robot.weights ? (*robot.weights)[static_cast<std::size_t>(index)] : 0.0f;
-  out.assign(nn, s.rule() ? 1.0f : 0.0f);
+  out.assign(m.cells(), s.rule() ? 1.0f : 0.0f);
   if (weight == 0) return;
-  Prepare(s);
   sdk::MapContext ctx;
   ctx.world = &world;
   ctx.field = &field_;
@@ -611,23 +700,30 @@ void HeatMapEngine::Contribution(const sdk::World& world, const RobotMapInput& r
     ctx.robot_index = robot.robot_index;
     ctx.anchors = robot.anchors ? robot.anchors : &kNoAnchors;
   }
-  std::vector<sdk::Placement>& placements = s.team() ? s.team_placements : impl_->placements;
-  if (s.is_stamp) {
-    placements.clear();
-    s.map->Placements(ctx, s.params, placements);
+  std::vector<sdk::Placement> placements;
+  std::vector<heat::Placed> placed;
+  if (p.is_stamp) {
+    s.Placements(ctx, placements);
     if (placements.empty()) return;
+    heat::Resolve(p, placements, grid_, placed);
   }
+  const heat::Rect all{0, 0, grid_.cols - 1, grid_.rows - 1};
   if (s.rule()) {
-    RuleLayer(s, ctx, out.data());
-    for (float& v : out) v = EffectiveRule(weight, v);
-  } else if (s.is_stamp) {
-    std::fill(out.begin(), out.end(), weight * s.background);
-    AddStamps(s, placements, weight, out.data());
-  } else {
-    if (s.is_static)
-      out = s.field;
+    if (p.is_static)
+      out = p.field;
+    else if (p.is_stamp)
+      heat::StampLayerRect(p, placed, all, out.data(), grid_.cols);
     else
-      s.map->FillField(ctx, s.params, sdk::MapView{out.data(), &grid_});
+      s.FillField(ctx, grid_, out.data());
+    for (float& v : out) v = heat::EffectiveRule(weight, v);
+  } else if (p.is_stamp) {
+    std::fill(out.begin(), out.end(), weight * p.background);
+    heat::AddStampsRect(p, placed, weight, all, out.data(), grid_.cols);
+  } else {
+    if (p.is_static)
+      out = p.field;
+    else
+      s.FillField(ctx, grid_, out.data());
     for (float& v : out) v *= weight;
   }
 }

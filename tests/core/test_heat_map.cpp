@@ -114,15 +114,16 @@ TEST(HeatMapEngine, ExcludedCellsReadMinusOneAndAreNeverTheTarget) {
   EXPECT_FALSE(f.engine.target(0).found);
 }
 
-TEST(HeatMapEngine, ZeroWeightMapsCostNothing) {
+TEST(HeatMapEngine, ZeroWeightMapsCostNothingInATick) {
   MapFixture f;
   const int counting = AddCounting(f);
+  EXPECT_EQ(CountingMap::values, 21 * 21);  // precomputed when added, not in a tick
   f.AddRobot({0.05, 0.05});
   f.Weights({{"forward_field", 1.0}});
   f.Compute();
   f.Compute();
   EXPECT_EQ(CountingMap::placements, 0);
-  EXPECT_EQ(CountingMap::values, 0);
+  EXPECT_EQ(CountingMap::values, 21 * 21);
   f.weights[0].Set(static_cast<std::size_t>(counting), 1.0f);
   f.Compute();
   EXPECT_EQ(CountingMap::placements, 1);
@@ -130,28 +131,29 @@ TEST(HeatMapEngine, ZeroWeightMapsCostNothing) {
   EXPECT_NEAR(f.At(0, {0.55, 0.05}), std::min(1.0, (0.55 + 11) / 22 + 0.25), kEps);
 }
 
-TEST(HeatMapEngine, PrecomputesOncePerParameterChange) {
+TEST(HeatMapEngine, PrecomputesWhenAddedAndOncePerParameterChange) {
   MapFixture f;
+  const int builtins = f.engine.map_count();
+  EXPECT_EQ(f.engine.precompute_count(), builtins);
   const int counting = AddCounting(f);
+  EXPECT_EQ(f.engine.precompute_count(), builtins + 1);
   f.AddRobot({0.05, 0.05});
   f.AddOpponent({2.05, 2.05});
   f.Weights({{"opponents_cone", 1.0}, {"ideal_goal", 0.3}, {"counting", 1.0}});
-  f.Compute();
-  const int prepared = f.engine.precompute_count();
-  EXPECT_EQ(prepared, 3);
   const int values = CountingMap::values;
-  for (int i = 0; i < 5; ++i) f.Compute();
-  EXPECT_EQ(f.engine.precompute_count(), prepared);
+  for (int i = 0; i < 5; ++i) f.Compute();  // no tick precomputes, not even the first
+  EXPECT_EQ(f.engine.precompute_count(), builtins + 1);
   EXPECT_EQ(CountingMap::values, values);
-  // Setting the same values again changes nothing; changing one map's redoes that map only.
+  // Setting the same values again changes nothing; changing one map's redoes that map only, at
+  // once.
   f.engine.SetParams(counting, f.engine.params(counting));
-  f.Compute();
-  EXPECT_EQ(f.engine.precompute_count(), prepared);
+  EXPECT_EQ(f.engine.precompute_count(), builtins + 1);
   sdk::Params p = f.engine.params(counting);
   p.Set(0, 2.0);
   f.engine.SetParams(counting, p);
+  EXPECT_EQ(f.engine.precompute_count(), builtins + 2);
+  EXPECT_EQ(CountingMap::values, values + 41 * 41);
   f.Compute();
-  EXPECT_EQ(f.engine.precompute_count(), prepared + 1);
   EXPECT_EQ(CountingMap::values, values + 41 * 41);
   EXPECT_NEAR(f.At(0, {-1.85, 0.05}), 0.25f, 1e-4);  // 1.9 m out: inside the 2 m stamp only
   // A static map's change shows in the next tick (its cached weighted sum is dropped).
@@ -162,7 +164,7 @@ TEST(HeatMapEngine, PrecomputesOncePerParameterChange) {
   f.engine.SetParams(goal, g);
   f.Compute();
   EXPECT_NE(f.At(0, {6.05, 0.05}), before);
-  EXPECT_EQ(f.engine.precompute_count(), prepared + 2);
+  EXPECT_EQ(f.engine.precompute_count(), builtins + 3);
 }
 
 TEST(HeatMapEngine, RobotsSharingWeightsGetTheSameMapsAsAlone) {
@@ -273,13 +275,16 @@ class BadMap : public sdk::BaseMap {
   float value_;
 };
 
+// Refused when the map is added (at load), not in a tick, and again when its parameters change.
 void ExpectRefused(sdk::MapKind kind, float value, const std::string& regex) {
   test::MapFixture f;
   auto map = std::make_shared<BadMap>(kind, value);
-  f.engine.AddMap("bad", map, sdk::Params(map->Parameters(), {0.2}));
-  f.AddRobot({0.05, 0.05});
-  f.Weights({{"bad", 1.0}});
-  EXPECT_THROW_MSG(f.Compute(), Error, regex);
+  EXPECT_THROW_MSG(f.engine.AddMap("bad", map, sdk::Params(map->Parameters(), {0.2})), Error,
+                   regex);
+  EXPECT_EQ(f.engine.IndexOf("bad"), -1);
+  const int index = f.engine.AddMap("bad", map, sdk::Params(map->Parameters(), {0.1}));
+  EXPECT_THROW_MSG(f.engine.SetParams(index, sdk::Params(map->Parameters(), {0.2})), Error, regex);
+  EXPECT_EQ(f.engine.params(index)[0], 0.1);  // kept what it had
 }
 
 TEST(HeatMapEngine, RefusesPluginValuesItCannotUse) {

@@ -8,10 +8,13 @@
 // other cells hold. The target is the centre of mass of the largest 8-connected region of cells
 // at the maximum (pbs/core/positioning.h).
 //
-// Cost: static whole-field maps and stamps are precomputed once per parameter change (SetParams
-// invalidates one map); the weighted sum of the static maps is cached per distinct weight vector;
-// team maps are placed once per tick per distinct weight vector; robot maps only over their
-// footprint; a map whose weight is 0 costs nothing; no allocation per tick once warm.
+// Cost: every base map's stamps or static field are precomputed when it is added and when its
+// parameters change, never in a tick (SetParamsInBackground() does it on another thread and
+// swaps the result in at the start of a later tick); the weighted sum of the static maps is
+// cached per distinct weight vector; a tick finds each robot's target over tiles, composing
+// exactly only the tiles that may hold the maximum or its region's edge, and composes a robot's
+// whole map only when final_map() asks for it; a map whose weight is 0 costs nothing; no
+// allocation per tick once warm (docs/heat_maps.md, "Cost").
 // Not for choosing weights (the player tree does) or drawing (map_export.h, the GUI).
 //
 // @code
@@ -89,28 +92,43 @@ class HeatMapEngine {
 
   /// Adds a base map under `name` with resolved `params`; returns its index.
   int AddMap(std::string name, std::shared_ptr<const sdk::BaseMap> map, sdk::Params params);
-  int map_count() const { return static_cast<int>(slots_.size()); }
+  int map_count() const;
   /// Index of the map called `name`, or -1.
   int IndexOf(std::string_view name) const;
   const std::string& name(int index) const;
   const sdk::BaseMap& map(int index) const;
   const sdk::Params& params(int index) const;
-  /// Replaces a map's parameters (live tuning); its precomputed stamps or field are redone
-  /// on the next use, other maps keep theirs. Setting the values it already has costs nothing.
+  /// Replaces a map's parameters and precomputes its stamps or field now, on this thread (the
+  /// next Compute() uses them); other maps keep theirs. Setting the values it already has costs
+  /// nothing. Throws pbs::Error (naming the map, the value and the parameters) when the map gives
+  /// a value it may not, and then keeps the parameters it had.
   void SetParams(int index, sdk::Params params);
+  /// The same for live tuning: the precomputation runs on the engine's worker thread while ticks
+  /// go on with the parameters in use; the first Compute() after it finished swaps it in. Later
+  /// requests for the same map replace one not yet started. A precomputation that fails keeps the
+  /// old parameters and leaves its message for TakeParamErrors().
+  void SetParamsInBackground(int index, sdk::Params params);
+  /// True while a background precomputation is queued, running, or done but not swapped in.
+  bool params_pending() const;
+  /// Waits for the background precomputations and swaps them in (tests, shutdown).
+  void WaitForParams();
+  /// The messages of background precomputations that failed since the last call.
+  std::vector<std::string> TakeParamErrors();
 
   /// Dense weights from named entries; throws "FILE: POINTER: no base map 'x' (did you mean
   /// 'y'?)" for an unknown name and "FILE: POINTER: weight W is out of [0, 1]" for a bad value.
   MapWeights MakeWeights(const std::vector<WeightEntry>& entries, const std::string& file) const;
 
-  /// Composes the final map and finds the target of every robot in `robots`; the results are
-  /// read with final_map(k), rules(k) and target(k), k the position in `robots`.
+  /// Finds the target of every robot in `robots`, read with target(k), k the position in
+  /// `robots`. The world, weights and anchors are copied: they need not outlive the call.
   void Compute(const sdk::World& world, std::span<const RobotMapInput> robots);
+  const TargetResult& target(int k) const;
+  /// Robot k's final map of the last Compute(), composed on the first call (the tick itself
+  /// needs only the target); valid until the next Compute().
   const float* final_map(int k) const;
   /// Robot k's rule product per cell (a cell is excluded where it is <= 0), or null when no rule
-  /// applied to it. Valid until the next Compute().
+  /// applied to it; composed with final_map(k). Valid until the next Compute().
   const float* rules(int k) const;
-  const TargetResult& target(int k) const;
 
   /// The weighted contribution of one map to one robot's map, before the clip: w * A for an
   /// influence, 1 - w * (1 - R) for a rule (for `pbs eval --maps-detail` and the GUI; slow).
@@ -118,26 +136,22 @@ class HeatMapEngine {
                     std::vector<float>& out);
 
   /// How many times stamps or static fields were precomputed (tests check the caching).
-  int precompute_count() const { return precompute_count_; }
+  int precompute_count() const;
+  /// How many tiles the last Compute() composed cell by cell for robot k, of tile_count()
+  /// (benchmarks; 0 when robot k's whole map was composed instead).
+  int composed_tiles(int k) const;
+  int tile_count() const;
+  /// How many robots the last Compute() was given.
+  int robot_count() const;
 
  private:
   struct Slot;
-  struct Group;
-  void Prepare(Slot& slot);
-  const float* StaticInfluenceSum(const MapWeights& w);
-  const float* StaticRuleProduct(const MapWeights& w);
-  void AddStamps(const Slot& slot, const std::vector<sdk::Placement>& placements, float weight,
-                 float* dst) const;
-  void RuleLayer(const Slot& slot, const sdk::MapContext& ctx, float* dst);
-  void ApplyStampRule(const Slot& slot, const std::vector<sdk::Placement>& placements, float weight,
-                      float* rules);
+  struct Impl;
+  struct Background;
 
   sdk::Field field_;
   sdk::GridSpec grid_;
   float tolerance_;
-  std::vector<std::unique_ptr<Slot>> slots_;
-  int precompute_count_ = 0;
-  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
