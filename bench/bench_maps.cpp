@@ -94,6 +94,10 @@ void BM_Maps(benchmark::State& state) {
     engine.Compute(world, inputs);
     benchmark::DoNotOptimize(engine.target(0));
   }
+  double composed = 0;
+  for (int k = 0; k < static_cast<int>(inputs.size()); ++k) composed += engine.composed_tiles(k);
+  state.counters["composed_tiles"] = composed / static_cast<double>(inputs.size());
+  state.counters["tiles"] = engine.tile_count();
   state.SetLabel(std::to_string(inputs.size()) + " field robots, " +
                  std::to_string(engine.grid().cols) + "x" + std::to_string(engine.grid().rows) +
                  (ours ? ", our ball" : ", their ball"));

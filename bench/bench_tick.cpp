@@ -1,5 +1,7 @@
 // The full strategy tick (fusion, play, trees, heat maps and targets for every field robot,
-// assignment, skill arguments) on fixed seeded situations, one core.
+// assignment, skill arguments), one core: on the representative situations of bench/situations/
+// (random ones and ones recorded from a self-play match; docs/benchmarks.md says why they are the
+// figures to quote), and on the older seeded ticks of one jittered situation.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -8,11 +10,59 @@
 #include <vector>
 
 #include "pbs/core/config.h"
+#include "pbs/core/heat_map.h"
+#include "pbs/core/json.h"
 #include "pbs/core/plugin_host.h"
+#include "pbs/core/situation_stream.h"
 #include "pbs/core/strategy.h"
 #include "pbs/core/trees.h"
+#include "pbs/core/world_json.h"
 
 namespace {
+
+std::vector<pbs::sdk::World> LoadSituations(const std::string& name) {
+  const std::string path = std::string(PBS_SOURCE_DIR) + "/bench/situations/" + name;
+  std::vector<pbs::sdk::World> worlds;
+  pbs::ForEachSituation(pbs::ReadTextFile(path), path,
+                        [&](const pbs::Json& j, const std::string& where) {
+                          worlds.push_back(pbs::WorldFromSituation(j, where));
+                        });
+  return worlds;
+}
+
+// Each situation decided on its own, as `pbs eval --repeat` does (Reset, then Decide), cycling
+// through the file. Counters: the mean of the tick's own maps stage, and the tiles the heat maps
+// composed cell by cell per field robot (of `tiles`).
+void BM_Situations(benchmark::State& state, const char* file) {
+  const pbs::StrategyConfig config =
+      pbs::LoadStrategyConfig(std::string(PBS_SOURCE_DIR) + "/config/strategy.json");
+  pbs::PluginHost host;
+  host.AddStaticPlugins();
+  pbs::Strategy strategy(config, host);
+  const std::vector<pbs::sdk::World> worlds = LoadSituations(file);
+  for (const auto& w : worlds) {  // warm: every buffer grown, every static sum cached
+    strategy.Reset();
+    strategy.Decide(w);
+  }
+  std::size_t k = 0;
+  double maps_us = 0, composed = 0, robots = 0;
+  for (auto _ : state) {
+    strategy.Reset();
+    const pbs::Decision& d = strategy.Decide(worlds[k++ % worlds.size()]);
+    maps_us += d.timing.maps;
+    const pbs::HeatMapEngine& engine = strategy.heat_maps();
+    for (int r = 0; r < engine.robot_count(); ++r) composed += engine.composed_tiles(r);
+    robots += engine.robot_count();
+    benchmark::DoNotOptimize(d.robots.data());
+  }
+  state.counters["maps_us"] = maps_us / static_cast<double>(state.iterations());
+  state.counters["composed_tiles"] = robots > 0 ? composed / robots : 0;
+  state.counters["tiles"] = strategy.heat_maps().tile_count();
+  state.SetLabel(std::to_string(worlds.size()) + " situations");
+}
+BENCHMARK_CAPTURE(BM_Situations, random_5v5, "random-5v5.jsonl")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Situations, random_11v11, "random-11v11.jsonl")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Situations, match_5v5, "match-5v5.jsonl")->Unit(benchmark::kMicrosecond);
 
 std::vector<pbs::TickInput> Ticks(int team, int opponents, int count, unsigned seed) {
   std::mt19937 rng(seed);
