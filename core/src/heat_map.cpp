@@ -251,6 +251,7 @@ struct HeatMapEngine::Impl {
   }
   void Install(int index, std::shared_ptr<const Prepared> prep);
   void SwapInFinished();
+  const Cached& CachedStatic(bool rule, const MapWeights& w);
   const Cached& StaticInfluenceSum(const MapWeights& w);
   const Cached* StaticRuleProduct(const MapWeights& w);
   void TeamWork();
@@ -439,49 +440,43 @@ MapWeights HeatMapEngine::MakeWeights(const std::vector<WeightEntry>& entries,
   return w;
 }
 
-const HeatMapEngine::Impl::Cached& HeatMapEngine::Impl::StaticInfluenceSum(const MapWeights& w) {
+// The weighted sum of the static influences, or product of the static rules, for the weights
+// `w`: looked up by the weights of those maps, made and cached on the first tick that uses them.
+const HeatMapEngine::Impl::Cached& HeatMapEngine::Impl::CachedStatic(bool rule,
+                                                                     const MapWeights& w) {
+  const std::vector<int>& indices = rule ? static_rules : static_influences;
+  auto& cache = rule ? rule_cache : influence_cache;
   key.clear();
-  for (int i : static_influences) key.push_back(w[static_cast<std::size_t>(i)]);
-  for (const auto& c : influence_cache)
+  for (int i : indices) key.push_back(w[static_cast<std::size_t>(i)]);
+  for (const auto& c : cache)
     if (c->key == key) return *c;
   auto c = std::make_unique<Cached>();
   c->key = key;
-  c->values.assign(cells(), 0.0f);
-  for (std::size_t k = 0; k < static_influences.size(); ++k) {
+  c->values.assign(cells(), rule ? 1.0f : 0.0f);
+  float* dst = c->values.data();
+  for (std::size_t k = 0; k < indices.size(); ++k) {
     const float weight = c->key[k];
     if (weight == 0) continue;
-    const float* src = slots[static_cast<std::size_t>(static_influences[k])]->prep->field.data();
-    float* dst = c->values.data();
-    for (int i = 0, n = grid.size(); i < n; ++i) dst[i] += weight * src[i];
+    const float* src = slots[static_cast<std::size_t>(indices[k])]->prep->field.data();
+    if (rule) {
+      for (int i = 0, n = grid.size(); i < n; ++i) dst[i] *= heat::EffectiveRule(weight, src[i]);
+    } else {
+      for (int i = 0, n = grid.size(); i < n; ++i) dst[i] += weight * src[i];
+    }
   }
   heat::FieldTileBounds(c->values.data(), tiling, c->bounds);
-  influence_cache.push_back(std::move(c));
-  return *influence_cache.back();
+  cache.push_back(std::move(c));
+  return *cache.back();
+}
+
+const HeatMapEngine::Impl::Cached& HeatMapEngine::Impl::StaticInfluenceSum(const MapWeights& w) {
+  return CachedStatic(false, w);
 }
 
 const HeatMapEngine::Impl::Cached* HeatMapEngine::Impl::StaticRuleProduct(const MapWeights& w) {
-  key.clear();
-  bool any = false;
-  for (int i : static_rules) {
-    key.push_back(w[static_cast<std::size_t>(i)]);
-    any = any || key.back() > 0;
-  }
-  if (!any) return nullptr;
-  for (const auto& c : rule_cache)
-    if (c->key == key) return c.get();
-  auto c = std::make_unique<Cached>();
-  c->key = key;
-  c->values.assign(cells(), 1.0f);
-  for (std::size_t k = 0; k < static_rules.size(); ++k) {
-    const float weight = c->key[k];
-    if (weight == 0) continue;
-    const float* src = slots[static_cast<std::size_t>(static_rules[k])]->prep->field.data();
-    for (int i = 0, n = grid.size(); i < n; ++i)
-      c->values[static_cast<std::size_t>(i)] *= heat::EffectiveRule(weight, src[i]);
-  }
-  heat::FieldTileBounds(c->values.data(), tiling, c->bounds);
-  rule_cache.push_back(std::move(c));
-  return rule_cache.back().get();
+  for (int i : static_rules)
+    if (w[static_cast<std::size_t>(i)] > 0) return &CachedStatic(true, w);
+  return nullptr;  // no static rule applies
 }
 
 // Which maps any robot uses, and the team maps' placements or fields for this tick.

@@ -652,6 +652,91 @@ float ComposeTiles(const RobotPlan& plan, const sdk::GridSpec& grid, const Tilin
   return max;
 }
 
+// Tile t alone: one cell when nothing varies over it, else every cell. Returns its maximum.
+float ComposeOne(const RobotPlan& plan, const sdk::GridSpec& grid, const Tiling& tiling,
+                 std::size_t t, TileScratch& ts) {
+  const int tx = static_cast<int>(t) % tiling.nx, ty = static_cast<int>(t) / tiling.nx;
+  if (ts.uniform[t]) {
+    bool allowed = true;
+    const float v = ComposeCell(plan, grid, tiling.X0(tx), tiling.Y0(ty), allowed);
+    ts.state[t] = allowed ? kUniform : kExcluded;
+    ts.f_lo[t] = ts.f_hi[t] = v;
+    return ts.tile_max[t] = allowed ? v : kNone;
+  }
+  return ts.tile_max[t] = ComposeTiles(plan, grid, tiling, ty, tx, tx, ts);
+}
+
+// The maximum is at least the best lower bound of a tile whose cells all may be chosen; true
+// when most tiles might reach that, so that composing tile by tile costs more than the whole map.
+bool MostTilesInDoubt(const TileScratch& ts, std::size_t n, float tolerance) {
+  float known = kNone;
+  for (std::size_t t = 0; t < n; ++t)
+    if (ts.state[t] == kUnknown && ts.all_allowed[t]) known = std::max(known, ts.f_lo[t]);
+  std::size_t doubtful = 0;
+  for (std::size_t t = 0; t < n; ++t)
+    doubtful += ts.state[t] == kUnknown && !ts.uniform[t] && ts.f_hi[t] >= known - tolerance;
+  return doubtful * 100 > n * kWholeMapShare;
+}
+
+// The maximum of the map (kNone when every cell is excluded): 1 if a tile is saturated (no
+// value is higher); else from the tiles that might beat what is known, the most promising
+// (highest sum of bounds) first.
+float FindMaximum(const RobotPlan& plan, const sdk::GridSpec& grid, const Tiling& tiling,
+                  std::size_t n, TileScratch& ts) {
+  float max = kNone;
+  for (std::size_t t = 0; t < n; ++t) {
+    if (ts.state[t] != kUnknown || !ts.saturated[t]) continue;
+    ts.state[t] = kUniform;
+    ts.f_lo[t] = ts.f_hi[t] = ts.tile_max[t] = 1.0f;
+    max = 1.0f;
+  }
+  for (std::size_t t = 0; t < n; ++t)  // a uniform tile costs one cell
+    if (ts.state[t] == kUnknown && ts.uniform[t] && ts.f_hi[t] > max)
+      max = std::max(max, ComposeOne(plan, grid, tiling, t, ts));
+  ts.order.clear();
+  for (std::size_t t = 0; t < n; ++t)
+    if (ts.state[t] == kUnknown && ts.f_hi[t] > max) ts.order.push_back(static_cast<int>(t));
+  std::sort(ts.order.begin(), ts.order.end(), [&](int a, int b) {
+    return ts.priority[static_cast<std::size_t>(a)] > ts.priority[static_cast<std::size_t>(b)];
+  });
+  for (const int i : ts.order) {
+    const std::size_t t = static_cast<std::size_t>(i);
+    if (ts.state[t] == kUnknown && ts.f_hi[t] > max)
+      max = std::max(max, ComposeOne(plan, grid, tiling, t, ts));
+  }
+  return max;
+}
+
+// Every tile not yet settled: wholly below the band from `threshold` up (kEmpty), wholly in it
+// (kFull), or composed (neighbours in a tile row together).
+void SettleTiles(const RobotPlan& plan, const sdk::GridSpec& grid, const Tiling& tiling,
+                 float threshold, TileScratch& ts) {
+  for (int ty = 0; ty < tiling.ny; ++ty) {
+    int run = -1;  // first tile of a stretch still to compose
+    for (int tx = 0; tx <= tiling.nx; ++tx) {
+      const std::size_t t = static_cast<std::size_t>(ty * tiling.nx + tx);
+      bool needs = false;
+      if (tx < tiling.nx && ts.state[t] == kUnknown) {
+        if (ts.f_hi[t] < threshold)
+          ts.state[t] = kEmpty;
+        else if (ts.all_allowed[t] && ts.f_lo[t] >= threshold)
+          ts.state[t] = kFull;
+        else if (ts.uniform[t])
+          ComposeOne(plan, grid, tiling, t, ts);
+        else
+          needs = true;
+      }
+      if (tx < tiling.nx && ts.state[t] == kUniform)
+        ts.state[t] = ts.tile_max[t] >= threshold ? kFull : kEmpty;
+      if (needs && run < 0) run = tx;
+      if (!needs && run >= 0) {
+        ComposeTiles(plan, grid, tiling, ty, run, tx - 1, ts);
+        run = -1;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::optional<TargetResult> FindTargetByTiles(const RobotPlan& plan, const sdk::GridSpec& grid,
@@ -665,79 +750,11 @@ std::optional<TargetResult> FindTargetByTiles(const RobotPlan& plan, const sdk::
   ts.composed = 0;
   ts.used = 0;
   FinalBounds(plan, tiling, ts);
-  // Tile t alone: one cell when nothing varies over it, else every cell.
-  auto compose = [&](std::size_t t) {
-    const int tx = static_cast<int>(t) % tiling.nx, ty = static_cast<int>(t) / tiling.nx;
-    if (ts.uniform[t]) {
-      bool allowed = true;
-      const float v = ComposeCell(plan, grid, tiling.X0(tx), tiling.Y0(ty), allowed);
-      ts.state[t] = allowed ? kUniform : kExcluded;
-      ts.f_lo[t] = ts.f_hi[t] = v;
-      return ts.tile_max[t] = allowed ? v : kNone;
-    }
-    return ts.tile_max[t] = ComposeTiles(plan, grid, tiling, ty, tx, tx, ts);
-  };
-
-  // The maximum is at least the best lower bound of a tile whose cells all may be chosen; when
-  // most tiles might reach that, composing tile by tile costs more than the whole map at once.
-  float known = kNone;
-  for (std::size_t t = 0; t < n; ++t)
-    if (ts.state[t] == kUnknown && ts.all_allowed[t]) known = std::max(known, ts.f_lo[t]);
-  std::size_t doubtful = 0;
-  for (std::size_t t = 0; t < n; ++t)
-    doubtful += ts.state[t] == kUnknown && !ts.uniform[t] && ts.f_hi[t] >= known - tolerance;
-  if (doubtful * 100 > n * kWholeMapShare) return std::nullopt;
-
-  // The maximum: 1 if a tile is saturated (no value is higher); else the tiles that might beat
-  // what is known, the most promising (highest sum of bounds) first.
-  float max = kNone;
-  for (std::size_t t = 0; t < n; ++t) {
-    if (ts.state[t] != kUnknown || !ts.saturated[t]) continue;
-    ts.state[t] = kUniform;
-    ts.f_lo[t] = ts.f_hi[t] = ts.tile_max[t] = 1.0f;
-    max = 1.0f;
-  }
-  for (std::size_t t = 0; t < n; ++t)  // a uniform tile costs one cell
-    if (ts.state[t] == kUnknown && ts.uniform[t] && ts.f_hi[t] > max)
-      max = std::max(max, compose(t));
-  ts.order.clear();
-  for (std::size_t t = 0; t < n; ++t)
-    if (ts.state[t] == kUnknown && ts.f_hi[t] > max) ts.order.push_back(static_cast<int>(t));
-  std::sort(ts.order.begin(), ts.order.end(), [&](int a, int b) {
-    return ts.priority[static_cast<std::size_t>(a)] > ts.priority[static_cast<std::size_t>(b)];
-  });
-  for (const int i : ts.order) {
-    const std::size_t t = static_cast<std::size_t>(i);
-    if (ts.state[t] == kUnknown && ts.f_hi[t] > max) max = std::max(max, compose(t));
-  }
+  if (MostTilesInDoubt(ts, n, tolerance)) return std::nullopt;
+  const float max = FindMaximum(plan, grid, tiling, n, ts);
   if (max == kNone) return TargetResult{};
   const float threshold = max - tolerance;
-
-  // Every other tile: wholly below the band, wholly in it, or composed (neighbours together).
-  for (int ty = 0; ty < tiling.ny; ++ty) {
-    int run = -1;  // first tile of a stretch still to compose
-    for (int tx = 0; tx <= tiling.nx; ++tx) {
-      const std::size_t t = static_cast<std::size_t>(ty * tiling.nx + tx);
-      bool needs = false;
-      if (tx < tiling.nx && ts.state[t] == kUnknown) {
-        if (ts.f_hi[t] < threshold)
-          ts.state[t] = kEmpty;
-        else if (ts.all_allowed[t] && ts.f_lo[t] >= threshold)
-          ts.state[t] = kFull;
-        else if (ts.uniform[t])
-          compose(t);
-        else
-          needs = true;
-      }
-      if (tx < tiling.nx && ts.state[t] == kUniform)
-        ts.state[t] = ts.tile_max[t] >= threshold ? kFull : kEmpty;
-      if (needs && run < 0) run = tx;
-      if (!needs && run >= 0) {
-        ComposeTiles(plan, grid, tiling, ty, run, tx - 1, ts);
-        run = -1;
-      }
-    }
-  }
+  SettleTiles(plan, grid, tiling, threshold, ts);
   BuildRuns(ts, tiling, threshold, plan.has_rules(), positioning);
   return TargetFromRuns(positioning, grid, max, robot);
 }
