@@ -53,6 +53,10 @@ class StationSource final : public Source {
     station_ = std::make_unique<Station>(so, net, *strategy_, udp_);
   }
 
+  bool Idle(double timeout_s) override {
+    station_->link().WaitAndDrain(timeout_s);
+    return true;
+  }
   bool Step() override {
     station_->Step();
     for (const RobotReport& r : station_->reports()) reports_[r.robot_id] = r;
@@ -76,6 +80,8 @@ class StationSource final : public Source {
         f.pid[static_cast<std::size_t>(s.robot_id - 1)] = station_->link().pid(s.robot_id);
     const StationStatus st = station_->TakeStatus();
     f.refbox_state = st.refbox;
+    if (st.refbox_rejected > 0)
+      f.refbox_state += " (" + std::to_string(st.refbox_rejected) + " rejected)";
     f.refbox_last_command = st.refbox_last_command;
     f.score = {d.world.game.score_ours, d.world.game.score_theirs};
     f.game_time_s = st.time_s;

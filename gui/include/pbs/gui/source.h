@@ -71,7 +71,9 @@ struct Frame {
   std::vector<link::RobotLinkStats> link;  ///< per configured robot
   std::array<link::PidStatus, 5> pid{};    ///< by robot id - 1 (empty without a debug channel)
   // The RefBox.
-  std::string refbox_state;  ///< "embedded", "connected", "disconnected", "off", "replay"
+  /// "embedded", "connected", "silent", "disconnected", "off", "replay"; a station adds how
+  /// many RefBox messages it refused (" (3 rejected)")
+  std::string refbox_state;
   std::string refbox_last_command;
   std::array<int, 2> score{};  ///< ours, theirs
   int half = 0;
@@ -125,6 +127,10 @@ class Source {
   virtual void Fill(Frame& frame, const ViewRequest& view) = 0;
   /// Seconds between ticks at normal speed.
   virtual double period_s() const { return 0.04; }
+  /// Between two ticks, waits at most `timeout_s` doing what the source needs done meanwhile
+  /// (a station reads its robots' sockets, so a flood cannot overflow them) and returns true;
+  /// false when it has nothing to do (the runner then simply sleeps).
+  virtual bool Idle(double /*timeout_s*/) { return false; }
 
   /// Our strategy (trees, maps, live tuning); null where there is none.
   virtual Strategy* strategy() = 0;
