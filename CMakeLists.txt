@@ -65,6 +65,7 @@ endforeach()
 
 add_subdirectory(plugins/sdk)
 add_subdirectory(core)
+add_subdirectory(vision)
 add_subdirectory(plugins)
 add_subdirectory(maps)
 add_subdirectory(trees)

@@ -15,12 +15,14 @@ add_library(pbs_sim STATIC
   src/referee.cpp
   src/match.cpp
   src/sim_session.cpp
+  src/camera.cpp
+  src/camera_render.cpp
   $<TARGET_OBJECTS:pbs_sim_simbody>
 )
 add_library(pbs::sim ALIAS pbs_sim)
 target_include_directories(pbs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(pbs_sim PUBLIC pbs::core PRIVATE SimTKsimbody)
+target_link_libraries(pbs_sim PUBLIC pbs::core pbs::vision_api PRIVATE SimTKsimbody)
 
 # The `sim` backend plugin: the world in-process for the GUI and tests. It carries its own copy
 # of pbs::sim, core and the built-in skills (static libraries' symbols kept private).

@@ -11,6 +11,9 @@ endif()
 if(TARGET pbs_gui)
   add_subdirectory(gui)
 endif()
+if(TARGET pbs_vision)
+  add_subdirectory(vision)
+endif()
 
 file(GLOB_RECURSE unit_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plugins/test_*.cpp

@@ -17,6 +17,7 @@
 #include "pbs/core/recorder.h"
 #include "pbs/core/refbox/protocol.h"
 #include "pbs/core/strategy.h"
+#include "pbs/sim/camera.h"
 #include "pbs/sim/perception.h"
 #include "pbs/sim/robot_runner.h"
 #include "pbs/sim/sim_session.h"
@@ -286,6 +287,7 @@ struct Match::Impl {
       runner.Advance(step_s, &pending);
       CountStep(step_s);
     }
+    if (options.cameras) options.cameras->Publish(world, eyes);
     const double t = world.State().time_s;
     DeliverRefbox(t);
     if (!referee.finished()) {

@@ -1,6 +1,7 @@
 #include "pbs/sim/sim_session.h"
 
 #include "pbs/core/error.h"
+#include "pbs/sim/camera.h"
 #include "pbs/sim/perception.h"
 
 namespace pbs::sim {
@@ -71,6 +72,7 @@ void SimSession::Advance(double duration_s, std::vector<RobotReport>& reports) {
         reports.push_back(std::move(r.report));
       }
   }
+  if (m.options.cameras) m.options.cameras->Publish(m.world, m.eyes);
 }
 
 void SimSession::SetCommand(int id, const sdk::SkillCommand& command) {

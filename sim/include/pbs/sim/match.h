@@ -46,6 +46,8 @@ struct Decision;
 
 namespace pbs::sim {
 
+class CameraFeed;
+
 /// Who plays team 1.
 enum class OpponentKind : std::uint8_t {
   kPbs,         ///< a second Strategy with MatchOptions::theirs
@@ -74,6 +76,9 @@ struct MatchOptions {
   /// Records team 0's packets (codec bytes), the RefBox messages of both teams and team 0's
   /// decisions, with simulated time. Not owned; may be null.
   Recorder* recorder = nullptr;
+  /// Team 0's simulated cameras (camera.h) get every tick's moment. Not owned; may be null
+  /// (nothing is copied then).
+  CameraFeed* cameras = nullptr;
 };
 
 /// Figures of one team. Definitions in docs/simulator.md ("Match statistics").

@@ -17,6 +17,8 @@
 
 namespace pbs::sim {
 
+class CameraFeed;
+
 /// The baselines' commands for `team` on the true state (they are yardsticks, not strategies):
 /// the ball chaser Attacks with everyone and shoots at the goal when holding; the static team
 /// Stops. With `playing` false (play stopped by the referee) both stand still. kPbs is refused.
@@ -29,6 +31,9 @@ struct SimSessionOptions {
   bool referee = false;  ///< the automatic referee restarts play (its calls go to referee_calls)
   RefereeConfig referee_config;
   bool perception_noise = true;
+  /// Our team's simulated cameras (camera.h) get the moment after every Advance(). Not owned;
+  /// may be null.
+  CameraFeed* cameras = nullptr;
 };
 
 class SimSession {
