@@ -9,8 +9,15 @@ add_executable(pbs
   pbs/cmd_refbox.cpp
   pbs/cmd_replay.cpp
   pbs/cmd_log.cpp
+  pbs/cmd_vision.cpp
 )
 target_link_libraries(pbs PRIVATE pbs::core pbs::sim)
+# `pbs vision` and the cameras `pbs sim` serves; without gRPC they say what was missing.
+if(TARGET pbs_vision)
+  target_link_libraries(pbs PRIVATE pbs::vision)
+else()
+  target_compile_definitions(pbs PRIVATE PBS_VISION_MISSING="${PBS_VISION_MISSING}")
+endif()
 add_dependencies(pbs pbs_all_plugins)
 install(TARGETS pbs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

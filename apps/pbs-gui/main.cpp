@@ -159,6 +159,7 @@ int Run(int argc, char** argv) {
       runner.Refresh();
       window.Pump();
       app.processEvents();
+      static_cast<pbs::gui::Tab*>(window.tabs()->widget(i))->WaitForContent(10000);
       QString name = window.tabs()->tabText(i).section(' ', 1).toLower();
       name.replace(QRegularExpression("[^a-z0-9]+"), "-");
       const QString file = dir + "/" + prefix + name + suffix + ".png";

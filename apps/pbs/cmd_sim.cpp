@@ -13,7 +13,11 @@
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/refbox/protocol.h"
 #include "pbs/core/refbox/server.h"
+#include "pbs/sim/camera.h"
 #include "pbs/sim/sim_session.h"
+#ifdef PBS_HAVE_VISION
+#include "pbs/vision/server.h"
+#endif
 
 namespace pbs::app {
 
@@ -51,9 +55,33 @@ int RunSim(const Args& args) {
   o.referee = p.Has("--referee");
   if (o.referee) o.referee_config.duration_s = duration_s > 0 ? duration_s : 1200;
 
+  // The robots' cameras (docs/vision.md): rendered only for the streams a client asks for.
+  sim::CameraFeed feed;
+  o.cameras = &feed;
   PluginHost host;
   host.ScanDefaultDirs();
   sim::SimSession session(o, sim::LoadSkills(host));
+  sim::SimCameras cameras(feed);
+  std::string vision_note;
+#ifdef PBS_HAVE_VISION
+  std::unique_ptr<vision::Server> vision_server;
+  {
+    vision::ServerOptions vo;
+    for (const link::RobotAddress& a : net.robots)
+      if (a.vision_port != 0 && a.id >= 1 && a.id <= sim::kRobotsPerTeam)
+        vo.listen.push_back(link::FormatIpv4(a.vision_address) + ":" +
+                            std::to_string(a.vision_port));
+    if (vo.listen.empty()) {
+      vision_note = ", no cameras (no vision_port in the network config)";
+    } else {
+      vision_server = std::make_unique<vision::Server>(cameras, vo);
+      vision_note = ", cameras on " + vo.listen.front() +
+                    (vo.listen.size() > 1 ? " .. " + vo.listen.back() : "");
+    }
+  }
+#else
+  vision_note = ", no cameras (built without gRPC)";
+#endif
   link::UdpNetwork udp;
   std::vector<std::unique_ptr<link::RobotSide>> robots;
   for (int id = 1; id <= sim::kRobotsPerTeam; ++id) {
@@ -74,7 +102,7 @@ int RunSim(const Args& args) {
   std::cerr << "pbs sim: " << net.robots.size() << " robots (" << net.codec << ") from "
             << (net.file.empty() ? "the default network" : net.file) << ", opponent " << opponent
             << (o.referee ? ", referee on RefBox port " + std::to_string(net.refbox_port) : "")
-            << "\n";
+            << vision_note << "\n";
 
   // Real time: the world is advanced to the wall clock in 5 ms slices; reports go out as the
   // robots' 25 Hz frames come due, commands are read as they arrive.
@@ -116,9 +144,16 @@ int RunSim(const Args& args) {
     }
   }
   if (refbox_server) refbox_server->Stop();
+#ifdef PBS_HAVE_VISION
+  if (vision_server) vision_server->Stop();
+#endif
   std::uint64_t drops = 0;
   for (const auto& r : robots)
     for (std::uint64_t n : r->drops()) drops += n;
+  std::uint64_t frames_sent = 0;
+#ifdef PBS_HAVE_VISION
+  if (vision_server) frames_sent = vision_server->frames_sent();
+#endif
   const sim::SimState& s = session.state();
   if (p.Has("--json")) {
     Json j = {{"sim_s", s.time_s},
@@ -126,13 +161,14 @@ int RunSim(const Args& args) {
               {"commands_received", received},
               {"undecodable_received", drops},
               {"refbox_commands_sent", calls_sent},
+              {"camera_frames_sent", frames_sent},
               {"codec", net.codec}};
     std::cout << j.dump() << "\n";
   } else {
     std::cout << "pbs sim: " << s.time_s << " s simulated; " << sent << " reports sent, "
               << received << " commands received, " << drops << " undecodable datagrams"
               << (o.referee ? ", " + std::to_string(calls_sent) + " RefBox commands sent" : "")
-              << "\n";
+              << ", " << frames_sent << " camera frames sent\n";
   }
   return 0;
 }

@@ -17,5 +17,6 @@ int RunSim(const Args& args);
 int RunRefbox(const Args& args);
 int RunReplay(const Args& args);
 int RunLog(const Args& args);
+int RunVision(const Args& args);
 
 }  // namespace pbs::app

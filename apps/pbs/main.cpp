@@ -32,6 +32,8 @@ const Command kCommands[] = {
      pbs::app::RunLog},
     {"plugins", "every plugin found, with its parameters, defaults, ranges and units",
      pbs::app::RunPlugins},
+    {"vision", "a robot's cameras over gRPC: list them, or grab one frame as PNG or JPEG",
+     pbs::app::RunVision},
 };
 
 void PrintHelp() {

@@ -32,13 +32,19 @@ inline std::vector<std::uint16_t> FreeUdpPorts(
 /// A network config as the JSON text of a config file (the RefBox on loopback).
 inline std::string NetworkConfigText(const link::NetworkConfig& c) {
   Json robots = Json::array();
-  for (const auto& a : c.robots)
+  for (const auto& a : c.robots) {
     robots.push_back({{"id", a.id},
                       {"address", link::FormatIpv4(a.address)},
                       {"report_port", a.report_port},
                       {"command_port", a.command_port},
                       {"debug_port", a.debug_port},
                       {"debug_robot_port", a.debug_robot_port}});
+    if (a.vision_port != 0) {
+      robots.back()["vision_port"] = a.vision_port;
+      if (a.vision_address != 0 && a.vision_address != a.address)
+        robots.back()["vision_address"] = link::FormatIpv4(a.vision_address);
+    }
+  }
   const Json j{{"codec", c.codec},
                {"base_station", {{"address", link::FormatIpv4(c.base_station)}}},
                {"refbox", {{"address", "127.0.0.1"}, {"port", c.refbox_port}}},

@@ -205,7 +205,7 @@ std::vector<CameraInfo> Client::ListCameras(int robot_id, double timeout_s) {
   request.set_robot_id(static_cast<std::uint32_t>(robot_id));
   pb::ListCamerasReply reply;
   const grpc::Status s = impl_->stub->ListCameras(&context, request, &reply);
-  if (!s.ok()) throw Error(Describe(impl_->target, s));
+  if (!s.ok()) throw RpcError(Describe(impl_->target, s), CodeName(s.error_code()));
   std::vector<CameraInfo> out;
   for (const pb::Camera& c : reply.cameras()) out.push_back(FromProto(c));
   return out;
@@ -221,15 +221,15 @@ ReceivedFrame Client::Grab(const StreamOptions& options, double timeout_s) {
   const bool got = reader->Read(&f);
   if (!got) {
     const grpc::Status s = reader->Finish();
-    throw Error(s.ok() ? impl_->target + ": the stream ended without a frame"
-                       : Describe(impl_->target, s));
+    if (s.ok()) throw RpcError(impl_->target + ": the stream ended without a frame", "OK");
+    throw RpcError(Describe(impl_->target, s), CodeName(s.error_code()));
   }
   ReceivedFrame out;
   std::string why;
   const bool ok = FromFrame(f, out, why);
   context.TryCancel();
   reader->Finish();
-  if (!ok) throw Error(impl_->target + ": " + why);
+  if (!ok) throw RpcError(impl_->target + ": " + why, "DATA_LOSS");
   return out;
 }
 

@@ -149,6 +149,11 @@ void JpegExit(j_common_ptr cinfo) {
 
 void JpegSilent(j_common_ptr, int) {}
 
+// Decoding: a warning (a premature end, corrupt data) means a broken picture, not a grey one.
+void JpegStrict(j_common_ptr cinfo, int level) {
+  if (level < 0) JpegExit(cinfo);
+}
+
 // `out` and `out_size` come back from libjpeg's memory destination (malloc'ed, freed by us).
 bool WriteJpeg(const Image& image, int quality, JpegError* err, unsigned char** out,
                unsigned long* out_size) {
@@ -191,7 +196,7 @@ bool ReadJpeg(const unsigned char* data, std::size_t size, JpegError* err, JpegH
   jpeg_decompress_struct cinfo;
   cinfo.err = jpeg_std_error(&err->manager);
   err->manager.error_exit = JpegExit;
-  err->manager.emit_message = JpegSilent;
+  err->manager.emit_message = JpegStrict;
   if (setjmp(err->jump)) {
     jpeg_destroy_decompress(&cinfo);
     return false;

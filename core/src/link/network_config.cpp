@@ -87,6 +87,7 @@ NetworkConfig ParseNetworkConfig(const Json& json, const std::string& file) {
     auto [it, fresh] = bound.emplace(e, pointer);
     if (!fresh) JsonFail(file, pointer, e.ToString() + " is already used by " + it->second);
   };
+  std::map<Endpoint, std::string> vision;  // TCP: a namespace of its own
   std::map<int, std::string> ids;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const std::string ptr = JoinPointer(robots_ptr, i);
@@ -103,7 +104,16 @@ NetworkConfig ParseNetworkConfig(const Json& json, const std::string& file) {
     a.command_source_port = Port(r, "command_source_port", false, 0);
     a.debug_port = Port(r, "debug_port", true, 1);
     a.debug_robot_port = Port(r, "debug_robot_port", true, 1);
+    a.vision_address = r.Find("vision_address") ? Address(r, "vision_address") : a.address;
+    a.vision_port = Port(r, "vision_port", false, 1);
+    if (r.Find("vision_address") && a.vision_port == 0)
+      r.Fail("vision_address", "given without a vision_port");
     r.Finish();
+    if (a.vision_port != 0) {
+      const Endpoint e{a.vision_address, a.vision_port};
+      if (auto [it, fresh] = vision.emplace(e, r.PointerTo("vision_port")); !fresh)
+        r.Fail("vision_port", e.ToString() + " is already used by " + it->second);
+    }
     claim(c.base_station, a.report_port, r.PointerTo("report_port"));
     claim(c.base_station, a.command_source_port, r.PointerTo("command_source_port"));
     claim(c.base_station, a.debug_port, r.PointerTo("debug_port"));

@@ -23,9 +23,24 @@
 #include <string>
 #include <vector>
 
+#include "pbs/core/error.h"
 #include "pbs/vision/camera.h"
 
 namespace pbs::vision {
+
+/// A call the robot refused or could not answer. `status` is gRPC's code name
+/// ("UNAVAILABLE", "INVALID_ARGUMENT", "NOT_FOUND", ...); what() has the address and the reason.
+class RpcError : public Error {
+ public:
+  RpcError(const std::string& message, std::string status)
+      : Error(message), status_(std::move(status)) {}
+  const std::string& status() const { return status_; }
+  /// The request itself was wrong (an unknown robot, camera or overlay, a bad rate).
+  bool refused() const { return status_ == "INVALID_ARGUMENT" || status_ == "NOT_FOUND"; }
+
+ private:
+  std::string status_;
+};
 
 struct StreamOptions {
   CaptureRequest request;
@@ -60,9 +75,9 @@ class Client {
   Client& operator=(const Client&) = delete;
   const std::string& target() const;
 
-  /// Robot `robot_id`'s cameras. Throws pbs::Error naming the address and why.
+  /// Robot `robot_id`'s cameras. Throws RpcError naming the address and why.
   std::vector<CameraInfo> ListCameras(int robot_id, double timeout_s = 3);
-  /// One frame: a stream of one. Throws pbs::Error naming the address and why.
+  /// One frame: a stream of one. Throws RpcError naming the address and why.
   ReceivedFrame Grab(const StreamOptions& options, double timeout_s = 5);
 
   class Stream {

@@ -22,6 +22,10 @@ struct RobotAddress {
   std::uint16_t command_source_port = 0;  ///< the base station sends commands from (0: any)
   std::uint16_t debug_port = 0;           ///< the base station's end of the debug (PID) socket
   std::uint16_t debug_robot_port = 0;     ///< the robot's end of the debug socket
+  /// Where the robot serves its cameras (the vision service, docs/vision.md, TCP): 0 when it
+  /// does not. The address defaults to the robot's own.
+  std::uint32_t vision_address = 0;
+  std::uint16_t vision_port = 0;
 };
 
 /// Timing of the link.
