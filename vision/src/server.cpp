@@ -190,6 +190,9 @@ struct Server::Impl {
     for (std::size_t i = 0; i < o.listen.size(); ++i)
       builder.AddListeningPort(o.listen[i], grpc::InsecureServerCredentials(), &ports[i]);
     builder.RegisterService(&service);
+    // gRPC shares a port with another server by default (SO_REUSEPORT): a second simulator on
+    // the same ports would get half of the calls. One server a port, or an error.
+    builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
     // Camera pictures are larger than gRPC's 4 MB default allows for a big camera.
     builder.SetMaxSendMessageSize(64 << 20);
     server = builder.BuildAndStart();
