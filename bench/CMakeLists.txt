@@ -11,6 +11,13 @@ endforeach()
 if(TARGET pbs_sim AND TARGET bench_sim)
   target_link_libraries(bench_sim PRIVATE pbs::sim)
 endif()
+# The simulated cameras; with the vision service, encoding and whole frames over gRPC too.
+if(TARGET pbs_sim AND TARGET bench_camera)
+  target_link_libraries(bench_camera PRIVATE pbs::sim)
+  if(TARGET pbs_vision)
+    target_link_libraries(bench_camera PRIVATE pbs::vision)
+  endif()
+endif()
 # The window's costs (Qt, offscreen) and the Plots tab's history.
 if(TARGET pbs_gui AND TARGET bench_gui)
   target_link_libraries(bench_gui PRIVATE pbs::gui)

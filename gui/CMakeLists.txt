@@ -13,3 +13,9 @@ target_include_directories(pbs_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pbs_gui PUBLIC pbs::core pbs::sim Qt6::Widgets
   PRIVATE Qt6::Charts Qt6::TextToSpeech)
+# The Vision tab's client and the embedded match's camera server (optional, vision/).
+if(TARGET pbs_vision)
+  target_link_libraries(pbs_gui PRIVATE pbs::vision)
+else()
+  target_compile_definitions(pbs_gui PRIVATE PBS_VISION_MISSING="${PBS_VISION_MISSING}")
+endif()

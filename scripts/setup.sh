@@ -13,6 +13,7 @@ packages=(
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-declarative-dev qt6-speech-dev
   qt6-speech-flite-plugin libxkbcommon-dev fonts-dejavu-core xvfb xauth
   libsimbody-dev liblapack-dev libblas-dev
+  libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler libpng-dev libjpeg-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -54,6 +54,7 @@ MainWindow::MainWindow(Runner& runner, WindowOptions options, QWidget* parent)
   AddTab(MakeHeatMapTab(controller_), tr("F3 Heat Maps"));
   AddTab(MakeSkillsTab(controller_), tr("F4 Skills"));
   AddTab(MakePlotsTab(controller_), tr("F5 Plots"));
+  AddTab(MakeVisionTab(controller_), tr("F7 Vision"));  // F6 closes the window (Table 8)
 
   connect(boxes_, &RobotBoxes::robotClicked, &controller_, &Controller::SelectRobot);
   connect(&controller_, &Controller::selectionChanged, this, [this] {
@@ -81,6 +82,9 @@ MainWindow::MainWindow(Runner& runner, WindowOptions options, QWidget* parent)
     });
     shortcut(QKeySequence(Qt::Key_1 + i), [this, i] { controller_.SelectRobot(i + 1); });
   }
+  shortcut(QKeySequence(Qt::Key_F7), [this] {
+    if (Tab* t = tab("Vision")) tabs_->setCurrentWidget(t);
+  });
   // The rest of Table 8 as menu actions, so the mouse reaches them too.
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("Open log..."));

@@ -249,6 +249,7 @@ bool ReplaySource::Step() {
 
 void ReplaySource::Fill(Frame& f, const ViewRequest& view) {
   f.source = "replay";
+  f.vision_note = "a replay has no cameras (a log records no pictures)";
   f.field = config_.field;
   f.refbox_state = "replay";
   ReplayPosition& p = f.replay.emplace();

@@ -10,8 +10,12 @@
 #include "pbs/core/tree_edit.h"
 #include "pbs/core/trees.h"
 #include "pbs/gui/source.h"
+#include "pbs/sim/camera.h"
 #include "pbs/sim/match.h"
 #include "source_util.h"
+#ifdef PBS_HAVE_VISION
+#include "pbs/vision/server.h"
+#endif
 
 namespace pbs::gui {
 namespace {
@@ -45,7 +49,11 @@ class SimSource final : public Source {
       recorder_ = std::make_unique<Recorder>(ro, header);
       mo.recorder = recorder_.get();
     }
+#ifdef PBS_HAVE_VISION
+    mo.cameras = &feed_;
+#endif
     match_ = std::make_unique<sim::Match>(mo, host_, host_);
+    StartCameras();
   }
 
   bool Step() override {
@@ -83,10 +91,14 @@ class SimSource final : public Source {
     f.finished = match_->finished();
     f.manual = manual_;
     for (int id = 1; id <= 5; ++id) f.truth.push_back({1, id, match_->state().robot(1, id).pose});
+    f.vision = vision_;
+    f.vision_note = vision_note_;
     if (view.want_map) FillHeatMap(f, view, match_->decision(0) != nullptr, s, *this);
   }
 
-  Strategy* strategy() override { return match_->strategy(0); }
+  Strategy* strategy() override {
+    return match_->strategy(0);
+  }
   TreeWeightEditor* weights() override {
     if (!editor_) editor_ = std::make_unique<TreeWeightEditor>(match_->strategy(0)->player_tree());
     return editor_.get();
@@ -101,8 +113,12 @@ class SimSource final : public Source {
     if (team == 0) manual_[static_cast<std::size_t>(id - 1)] = command;
     return "";
   }
-  link::RobotLink* link() override { return &match_->link(); }
-  void ResetCommunication() override { match_->link().Reset(); }
+  link::RobotLink* link() override {
+    return &match_->link();
+  }
+  void ResetCommunication() override {
+    match_->link().Reset();
+  }
   std::string CloseLog() override {
     if (!recorder_) return "";
     recorder_->Flush();
@@ -110,9 +126,34 @@ class SimSource final : public Source {
   }
 
  private:
+  // Our robots' simulated cameras, served on a free loopback port for the Vision tab (and any
+  // other client); rendered only for the streams asked for.
+  void StartCameras() {
+#ifdef PBS_HAVE_VISION
+    cameras_ = std::make_unique<sim::SimCameras>(feed_);
+    vision::ServerOptions so;
+    so.listen = {"127.0.0.1:0"};
+    try {
+      vision_server_ = std::make_unique<vision::Server>(*cameras_, so);
+      vision_.fill("127.0.0.1:" + std::to_string(vision_server_->ports()[0]));
+    } catch (const Error& e) {
+      vision_note_ = e.what();
+    }
+#else
+    vision_note_ = "built without the vision service: " PBS_VISION_MISSING " were not found";
+#endif
+  }
+
   PluginHost host_;
   std::unique_ptr<Recorder> recorder_;
+  sim::CameraFeed feed_;  // outlives the match that publishes into it
   std::unique_ptr<sim::Match> match_;
+#ifdef PBS_HAVE_VISION
+  std::unique_ptr<sim::SimCameras> cameras_;
+  std::unique_ptr<vision::Server> vision_server_;  // stops before the cameras go
+#endif
+  std::array<std::string, 5> vision_{};
+  std::string vision_note_;
   std::unique_ptr<TreeWeightEditor> editor_;
   std::map<int, RobotReport> reports_;
   std::array<std::optional<sdk::SkillCommand>, 5> manual_{};

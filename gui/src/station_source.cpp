@@ -51,6 +51,17 @@ class StationSource final : public Source {
       so.refbox_port = co.port;
     }
     station_ = std::make_unique<Station>(so, net, *strategy_, udp_);
+    const std::string file = net.file.empty() ? "the network config" : net.file;
+    for (int id = 1; id <= 5; ++id) {
+      const link::RobotAddress* a = net.Find(id);
+      if (a && a->vision_port != 0)
+        vision_[static_cast<std::size_t>(id - 1)] =
+            link::FormatIpv4(a->vision_address) + ":" + std::to_string(a->vision_port);
+      else
+        vision_note_ +=
+            (vision_note_.empty() ? "no vision_port in " + file + " for robot " : ", ") +
+            std::to_string(id);
+    }
   }
 
   bool Step() override {
@@ -84,6 +95,8 @@ class StationSource final : public Source {
     f.log_path = st.log_path;
     f.tree_reload_error = reload_error_.empty() ? st.tree_reload_error : reload_error_;
     f.manual = manual_;
+    f.vision = vision_;
+    f.vision_note = vision_note_;
     if (view.want_map) FillHeatMap(f, view, ticks_ > 0, *strategy_, *this);
   }
 
@@ -129,6 +142,8 @@ class StationSource final : public Source {
   std::array<std::optional<sdk::SkillCommand>, 5> manual_{};
   std::uint64_t ticks_ = 0;
   std::string reload_error_;
+  std::array<std::string, 5> vision_{};
+  std::string vision_note_;
 };
 
 }  // namespace

@@ -87,8 +87,16 @@ struct Noise {
     return z ^ (z >> 31);
   }
   double Uniform() { return static_cast<double>(Next() >> 11) * (1.0 / 9007199254740992.0); }
-  // Sum of three uniforms: close enough to a Gaussian for pixel noise, and cheap.
-  double Gauss() { return (Uniform() + Uniform() + Uniform() - 1.5) * 2.0; }
+  // Sum of three uniforms (21 bits each, one draw): close enough to a Gaussian for pixel
+  // noise, and cheap. Unit standard deviation.
+  double Gauss() {
+    const std::uint64_t r = Next();
+    constexpr double k = 1.0 / 2097152.0;
+    return (static_cast<double>(r & 0x1FFFFF) + static_cast<double>((r >> 21) & 0x1FFFFF) +
+            static_cast<double>((r >> 42) & 0x1FFFFF)) *
+               k * 2.0 -
+           3.0;
+  }
   std::uint64_t s;
 };
 
@@ -102,7 +110,8 @@ class FieldTexture {
     hy_ = f.half_width() + f.border_m;
     nx_ = static_cast<int>(std::ceil(2 * hx_ / kCell));
     ny_ = static_cast<int>(std::ceil(2 * hy_ / kCell));
-    line_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0);
+    // One bit a cell (480 kB for the MSL field): a picture's floor lookups stay in the cache.
+    line_.assign((static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) + 63) / 64, 0);
     const double hl = f.half_length(), hw = f.half_width(), w = f.line_width_m / 2;
     auto segment = [&](double x0, double y0, double x1, double y1) {
       Stamp(std::min(x0, x1) - w, std::max(x0, x1) + w, std::min(y0, y1) - w, std::max(y0, y1) + w,
@@ -150,8 +159,9 @@ class FieldTexture {
     const int ix = static_cast<int>((x + hx_) * (1 / kCell));
     const int iy = static_cast<int>((y + hy_) * (1 / kCell));
     if (x < -hx_ || y < -hy_ || ix >= nx_ || iy >= ny_) return 2;
-    return line_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) +
-                 static_cast<std::size_t>(ix)];
+    const std::size_t bit =
+        static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix);
+    return static_cast<int>((line_[bit >> 6] >> (bit & 63)) & 1);
   }
   double half_x() const { return hx_; }
   double half_y() const { return hy_; }
@@ -166,13 +176,15 @@ class FieldTexture {
     const int j1 = std::min(ny_ - 1, static_cast<int>((y1 + hy_) / kCell));
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i)
-        if (on_line((i + 0.5) * kCell - hx_, (j + 0.5) * kCell - hy_))
-          line_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) +
-                static_cast<std::size_t>(i)] = 1;
+        if (on_line((i + 0.5) * kCell - hx_, (j + 0.5) * kCell - hy_)) {
+          const std::size_t bit = static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) +
+                                  static_cast<std::size_t>(i);
+          line_[bit >> 6] |= std::uint64_t{1} << (bit & 63);
+        }
   }
   double hx_ = 0, hy_ = 0;
   int nx_ = 0, ny_ = 0;
-  std::vector<std::uint8_t> line_;
+  std::vector<std::uint64_t> line_;
 };
 
 // --- camera models --------------------------------------------------------------------
@@ -189,6 +201,7 @@ class Model {
   V3 eye;                          // the viewpoint, robot frame, z above the floor
   std::vector<float> dirs;         // 3 per pixel: the ray, robot frame, unit
   std::vector<std::uint8_t> mask;  // 0 no ray (outside the mirror), 1 blind centre, 2 a ray
+  std::vector<float> gain;         // brightness per pixel (empty: 1)
   // A point relative to the eye (robot frame) to pixel coordinates; false when not seen.
   virtual bool Project(V3 rel, double& u, double& v) const = 0;
   // Pixels a sphere (centre relative to the eye, robot frame) can cover.
@@ -223,6 +236,7 @@ class OmniModel final : public Model {
     const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     dirs.assign(3 * n, 0.f);
     mask.assign(n, 0);
+    gain.assign(n, 1.f);
     for (int v = 0; v < height; ++v)
       for (int u = 0; u < width; ++u) {
         const double du = u + 0.5 - centre_, dv = v + 0.5 - centre_;
@@ -236,6 +250,7 @@ class OmniModel final : public Model {
         }
         const double theta = ThetaAt(rr * centre_);
         const double phi = std::atan2(-du, -dv);
+        gain[i] = static_cast<float>(1 - 0.25 * rr * rr);  // the mirror darkens towards its rim
         dirs[3 * i] = static_cast<float>(std::sin(theta) * std::cos(phi));
         dirs[3 * i + 1] = static_cast<float>(std::sin(theta) * std::sin(phi));
         dirs[3 * i + 2] = static_cast<float>(-std::cos(theta));
@@ -406,54 +421,56 @@ bool HitBox(V3 e, V3 d, const Box3& b, double& t, V3& normal) {
   return true;
 }
 
+// A robot as the rays see it: a hexagonal prism (a flat face at the front), the intersection
+// of three slabs across its faces and one across its height; the slabs' normals are worked out
+// once per picture, not per ray.
 struct Robot {
+  Robot(V3 c, double heading, int t, double apothem, double height) : centre(c), team(t) {
+    for (int k = 0; k < 3; ++k) {
+      const double a = heading + k * kPi / 3;
+      normal[k] = {std::cos(a), std::sin(a), 0};
+      const double mid = Dot(normal[k], c);
+      lo[k] = mid - apothem;
+      hi[k] = mid + apothem;
+    }
+    normal[3] = {0, 0, 1};
+    lo[3] = 0;
+    hi[3] = height;
+  }
   V3 centre;  // on the floor
-  double heading = 0;
   int team = 0;
+  V3 normal[4];
+  double lo[4], hi[4];
 };
 
-// Ray against a robot's hexagonal prism (a flat face at the front): the intersection of three
-// slabs across the faces and one across its height.
-bool HitRobot(V3 e, V3 d, const Robot& r, double apothem, double height, double& t, V3& normal) {
+bool HitRobot(V3 e, V3 d, const Robot& r, double& t, V3& normal) {
   double t0 = 1e-6, t1 = 1e30;
-  V3 n_enter;
-  bool entered = false;
+  int enter = -1;
+  double enter_sign = 0;
   for (int k = 0; k < 4; ++k) {
-    V3 n;
-    double lo, hi;
-    if (k < 3) {
-      const double a = r.heading + k * kPi / 3;
-      n = {std::cos(a), std::sin(a), 0};
-      const double c = Dot(n, r.centre);
-      lo = c - apothem;
-      hi = c + apothem;
-    } else {
-      n = {0, 0, 1};
-      lo = 0;
-      hi = height;
-    }
+    const V3& n = r.normal[k];
     const double dn = Dot(d, n), en = Dot(e, n);
     if (std::abs(dn) < 1e-12) {
-      if (en < lo || en > hi) return false;
+      if (en < r.lo[k] || en > r.hi[k]) return false;
       continue;
     }
-    double a = (lo - en) / dn, c = (hi - en) / dn;
-    V3 face = -1.0 * n;
+    double a = (r.lo[k] - en) / dn, c = (r.hi[k] - en) / dn;
+    double sign = -1;
     if (a > c) {
       std::swap(a, c);
-      face = n;
+      sign = 1;
     }
     if (a > t0) {
       t0 = a;
-      n_enter = face;
-      entered = true;
+      enter = k;
+      enter_sign = sign;
     }
     t1 = std::min(t1, c);
     if (t0 > t1) return false;
   }
-  if (!entered) return false;
+  if (enter < 0) return false;
   t = t0;
-  normal = n_enter;
+  normal = enter_sign * r.normal[enter];
   return true;
 }
 
@@ -547,7 +564,8 @@ struct CameraRenderer::Impl {
       for (int i = 1; i <= kRobotsPerTeam; ++i) {
         if (t == team && i == id) continue;  // its own body is the blind centre / behind the lens
         const SimRobotState& r = m.state.robot(t, i);
-        s.robots.push_back({{r.pose.x, r.pose.y, 0}, r.pose.theta, t});
+        s.robots.emplace_back(V3{r.pose.x, r.pose.y, 0}, r.pose.theta, t, apothem,
+                              world.robot_height_m);
       }
     const Vec3& b = m.state.ball.position;
     s.ball_centre = {b.x, b.y, b.z};
@@ -640,8 +658,7 @@ struct CameraRenderer::Impl {
       over(r.centre + V3{0, 0, world.robot_height_m / 2}, r_bound, [&](std::size_t i, V3 d) {
         double t;
         V3 normal;
-        if (!HitRobot(eye, d, r, apothem, world.robot_height_m, t, normal) || t >= canvas.t[i])
-          return;
+        if (!HitRobot(eye, d, r, t, normal) || t >= canvas.t[i]) return;
         const double z = eye.z + t * d.z;
         const Rgb base = z >= kMarkerLowM && z <= kMarkerHighM
                              ? kTeamRgb[static_cast<std::size_t>(r.team)]
@@ -840,7 +857,6 @@ struct CameraRenderer::Impl {
       return;
     }
     out.image = vision::Image::Blank(model.width, model.height, vision::PixelFormat::kRgb8);
-    const double centre = model.width / 2.0;
     for (std::size_t i = 0; i < n; ++i) {
       std::uint8_t* p = out.image.pixels.data() + 3 * i;
       if (canvas.cls[i] == kNothing) continue;  // outside the mirror: black
@@ -848,12 +864,7 @@ struct CameraRenderer::Impl {
         p[0] = p[1] = p[2] = 22;  // the camera's own reflection
         continue;
       }
-      double gain = 1;
-      if (is_omni) {  // the mirror darkens towards its rim
-        const double u = static_cast<double>(i % model.width) + 0.5 - centre;
-        const double v = static_cast<double>(i / model.width) + 0.5 - centre;
-        gain = 1 - 0.25 * (u * u + v * v) / (centre * centre);
-      }
+      const double gain = model.gain.empty() ? 1.0 : model.gain[i];
       const double grain = sigma > 0 ? sigma * noise.Gauss() : 0;
       for (int ch = 0; ch < 3; ++ch)
         p[ch] = static_cast<std::uint8_t>(

@@ -18,7 +18,9 @@ namespace pbs::test {
 /// it, so that sockets it binds to port 0 meanwhile cannot be given one of them).
 inline std::vector<std::uint16_t> FreeUdpPorts(
     std::size_t n, std::vector<std::unique_ptr<link::DatagramSocket>>* keep = nullptr) {
-  link::UdpNetwork udp(/*loopback_only=*/true);
+  // A socket unregisters itself from its network when it closes: sockets handed to `keep`
+  // must not outlive theirs, so that one lives as long as the test program.
+  static link::UdpNetwork udp(/*loopback_only=*/true);
   std::vector<std::unique_ptr<link::DatagramSocket>> held;
   std::vector<std::uint16_t> ports;
   for (std::size_t i = 0; i < n; ++i) {

@@ -8,6 +8,9 @@ target_link_libraries(pbs_gui_tests PRIVATE pbs::gui pbs::sim pbs::core Qt6::Tes
   Qt6::TextToSpeech
   GTest::gtest GTest::gmock)
 target_include_directories(pbs_gui_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+if(TARGET pbs_vision)
+  target_link_libraries(pbs_gui_tests PRIVATE pbs::vision)  # the Vision tab's tests, real gRPC
+endif()
 target_compile_definitions(pbs_gui_tests PRIVATE
   PBS_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
   PBS_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"

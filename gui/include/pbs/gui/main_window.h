@@ -1,8 +1,8 @@
 // The base station window (seed chapter 8): the tabs (F1 Game + RefBox, F2 Strategy, F3 Heat
-// Maps, F4 Skills, F5 Plots), one information box per robot below them, the status bar, and the
-// spoken alerts. It takes the newest Frame from the Runner on its own timer (at least the
+// Maps, F4 Skills, F5 Plots, F7 Vision), one information box per robot below them, the status bar,
+// and the spoken alerts. It takes the newest Frame from the Runner on its own timer (at least the
 // robots' 25 Hz) and hands it to the visible tab only; what the user does goes back to the
-// Source as Runner actions. Keyboard (Table 8): F1-F5 tabs, 1-5 select a robot, F12 resets
+// Source as Runner actions. Keyboard (Table 8): F1-F5 and F7 tabs, 1-5 select a robot, F12 resets
 // communication, F6 or Esc closes and saves the log; the Skills tab adds q w e r a s d f.
 #pragma once
 
@@ -63,6 +63,9 @@ class Tab : public QWidget {
   virtual void Collect(const Frame& frame) { (void)frame; }
   /// What the tab needs computed (the Heat Maps tab asks for the map).
   virtual void AdjustView(ViewRequest& view) const { (void)view; }
+  /// Waits, handling events, up to `timeout_ms` for what the tab shows that arrives on its
+  /// own (the Vision tab's pictures); screenshots call it. Most tabs have nothing to wait for.
+  virtual void WaitForContent(int timeout_ms) { (void)timeout_ms; }
   /// A key the window did not take (the Skills tab's q w e r a s d f). True when used.
   virtual bool HandleKey(int key) {
     (void)key;

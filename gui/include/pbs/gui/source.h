@@ -109,6 +109,11 @@ struct Frame {
   std::vector<TruthRobot> truth;
   /// Set by a replay only.
   std::optional<ReplayPosition> replay;
+  /// Where each robot serves its cameras ("HOST:PORT", the vision service, docs/vision.md), by
+  /// robot id - 1; "" where it does not, and `vision_note` says why (no vision_port in the
+  /// network config, a replay, a build without gRPC).
+  std::array<std::string, 5> vision{};
+  std::string vision_note;
 };
 
 /// The base station loop behind the window. Every method is called from one thread (the

@@ -1,4 +1,5 @@
-// The tabs of the window, F1 to F5 in this order. Each lives in its own file under gui/src/.
+// The tabs of the window, F1 to F5 and F7 in this order (F6 closes the window, Table 8). Each
+// lives in its own file under gui/src/.
 #pragma once
 
 #include "pbs/gui/main_window.h"
@@ -17,5 +18,7 @@ Tab* MakeSkillsTab(Controller& controller);
 /// F5 (issue 10, seed 9.2): packet rate, loss and duplicates, battery per robot and the tick
 /// time per stage over time, live and in replay; charts exported as PNG (plots_tab.h).
 Tab* MakePlotsTab(Controller& controller);
+/// F7 (8.1.5): every robot's cameras over the vision service, five selectors (vision_tab.h).
+Tab* MakeVisionTab(Controller& controller);
 
 }  // namespace pbs::gui
