@@ -13,6 +13,8 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QShowEvent>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -546,7 +548,10 @@ VisionTab::VisionTab(Controller& c, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(4);
-  auto* bar = new QHBoxLayout();
+  // The selectors scroll sideways in a narrow window rather than widen it.
+  auto* bar_widget = new QWidget(this);
+  auto* bar = new QHBoxLayout(bar_widget);
+  bar->setContentsMargins(0, 0, 0, 0);
   bar->setSpacing(6);
   for (int i = 0; i < kRobots; ++i) {
     auto* label = new QLabel(tr("Robot %1").arg(i + 1), this);
@@ -579,7 +584,15 @@ VisionTab::VisionTab(Controller& c, QWidget* parent)
   m.rate->setToolTip(tr("Frames a second every stream asks for (a camera may send fewer)"));
   bar->addWidget(m.rate);
   connect(m.rate, &QDoubleSpinBox::valueChanged, this, [this](double v) { SetRate(v); });
-  layout->addLayout(bar);
+  auto* bar_scroll = new QScrollArea(this);
+  bar_scroll->setWidget(bar_widget);
+  bar_scroll->setWidgetResizable(true);
+  bar_scroll->setFrameShape(QFrame::NoFrame);
+  bar_scroll->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  bar_scroll->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  bar_scroll->setFixedHeight(bar_widget->sizeHint().height() +
+                             bar_scroll->horizontalScrollBar()->sizeHint().height());
+  layout->addWidget(bar_scroll);
   m.note = new QLabel(this);
   m.note->setObjectName("vision-note");
   m.note->setWordWrap(true);
