@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "pbs/core/cli.h"
+#include "pbs/core/config.h"
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
 #include "pbs/core/link/network_config.h"
@@ -26,9 +27,12 @@ int RunSim(const Args& args) {
               "The simulator as its own process, in real time: our five robots speak the robot "
               "link over UDP where the network config puts real robots, so `pbs station` drives "
               "them as it would drive real ones; the opponent team is driven in-process.",
-              "[--network FILE] [--seed N] [--opponent ball-chaser|static] [--duration SECONDS] "
-              "[--referee] [--json]");
+              "[--network FILE] [--config FILE] [--seed N] [--opponent ball-chaser|static] "
+              "[--duration SECONDS] [--referee] [--json]");
   p.Option("--network", "FILE", "network config (default config/network/loopback.json)")
+      .Option("--config", "FILE",
+              "strategy config whose plugin folders and skill parameters our robots use "
+              "(default: the built-in one)")
       .Option("--seed", "N", "random seed (default 1)")
       .Option("--opponent", "KIND", "ball-chaser (default) or static")
       .Option("--duration", "SECONDS", "stop after this long (default: run until killed)")
@@ -58,9 +62,10 @@ int RunSim(const Args& args) {
   // The robots' cameras (docs/vision.md): rendered only for the streams a client asks for.
   sim::CameraFeed feed;
   o.cameras = &feed;
+  const StrategyConfig config = LoadStrategyConfigOrDefault(p.Value("--config"));
   PluginHost host;
-  host.ScanDefaultDirs();
-  sim::SimSession session(o, sim::LoadSkills(host));
+  PreparePluginHost(host, config);
+  sim::SimSession session(o, sim::LoadSkills(host, config), sim::LoadSkills(host));
   sim::SimCameras cameras(feed);
   std::string vision_note;
 #ifdef PBS_HAVE_VISION

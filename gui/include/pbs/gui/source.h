@@ -114,6 +114,9 @@ struct Frame {
   /// network config, a replay, a build without gRPC).
   std::array<std::string, 5> vision{};
   std::string vision_note;
+  /// The skills the source's strategy knows (names, roles, arguments, how to draw them); null
+  /// before a strategy is loaded.
+  std::shared_ptr<const SkillRegistry> skills;
 };
 
 /// The base station loop behind the window. Every method is called from one thread (the
