@@ -18,7 +18,9 @@ namespace pbs::test {
 /// it, so that sockets it binds to port 0 meanwhile cannot be given one of them).
 inline std::vector<std::uint16_t> FreeUdpPorts(
     std::size_t n, std::vector<std::unique_ptr<link::DatagramSocket>>* keep = nullptr) {
-  link::UdpNetwork udp(/*loopback_only=*/true);
+  // A socket unregisters itself from its network when it closes: sockets handed to `keep`
+  // must not outlive theirs, so that one lives as long as the test program.
+  static link::UdpNetwork udp(/*loopback_only=*/true);
   std::vector<std::unique_ptr<link::DatagramSocket>> held;
   std::vector<std::uint16_t> ports;
   for (std::size_t i = 0; i < n; ++i) {
@@ -32,13 +34,19 @@ inline std::vector<std::uint16_t> FreeUdpPorts(
 /// A network config as the JSON text of a config file (the RefBox on loopback).
 inline std::string NetworkConfigText(const link::NetworkConfig& c) {
   Json robots = Json::array();
-  for (const auto& a : c.robots)
+  for (const auto& a : c.robots) {
     robots.push_back({{"id", a.id},
                       {"address", link::FormatIpv4(a.address)},
                       {"report_port", a.report_port},
                       {"command_port", a.command_port},
                       {"debug_port", a.debug_port},
                       {"debug_robot_port", a.debug_robot_port}});
+    if (a.vision_port != 0) {
+      robots.back()["vision_port"] = a.vision_port;
+      if (a.vision_address != 0 && a.vision_address != a.address)
+        robots.back()["vision_address"] = link::FormatIpv4(a.vision_address);
+    }
+  }
   const Json j{{"codec", c.codec},
                {"base_station", {{"address", link::FormatIpv4(c.base_station)}}},
                {"refbox", {{"address", "127.0.0.1"}, {"port", c.refbox_port}}},

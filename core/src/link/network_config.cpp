@@ -217,6 +217,7 @@ NetworkConfig ParseNetworkConfig(const Json& json, const std::string& file) {
                host + ":" + std::to_string(port) + " is already used by " + it->second);
   };
   const std::string bs = FormatIpv4(c.base_station);
+  std::map<std::pair<std::string, std::uint16_t>, std::string> vision;  // TCP: a namespace of its own
   std::map<int, std::string> ids;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const std::string ptr = JoinPointer(robots_ptr, i);
@@ -234,8 +235,20 @@ NetworkConfig ParseNetworkConfig(const Json& json, const std::string& file) {
     a.command_source_port = Port(r, "command_source_port", false, 0);
     a.debug_port = Port(r, "debug_port", true, 1);
     a.debug_robot_port = Port(r, "debug_robot_port", true, 1);
+    a.vision_address = r.Find("vision_address") ? Address(r, "vision_address") : a.address;
+    a.vision_port = Port(r, "vision_port", false, 1);
+    if (r.Find("vision_address") && a.vision_port == 0)
+      r.Fail("vision_address", "given without a vision_port");
     r.Finish();
     const std::string host = a.hosts.front();
+    if (a.vision_port != 0) {
+      const std::string vhost = r.Find("vision_address") ? FormatIpv4(a.vision_address) : host;
+      if (auto [it, fresh] = vision.emplace(std::make_pair(vhost, a.vision_port),
+                                            r.PointerTo("vision_port"));
+          !fresh)
+        r.Fail("vision_port", vhost + ":" + std::to_string(a.vision_port) +
+                                  " is already used by " + it->second);
+    }
     claim(bs, a.report_port, r.PointerTo("report_port"));
     claim(bs, a.command_source_port, r.PointerTo("command_source_port"));
     claim(bs, a.debug_port, r.PointerTo("debug_port"));
@@ -258,9 +271,11 @@ void ResolveHosts(NetworkConfig& c, bool offline) {
       if (Resolve(h, &a.address, &w)) break;
       why += (why.empty() ? "" : "; ") + w;
     }
+    if (a.vision_address == 0) a.vision_address = a.address;  // a camera on the robot itself
     if (a.address != 0) continue;
     if (offline) {
       a.address = 0x7FFF0000u + static_cast<std::uint32_t>(i + 1);
+      if (a.vision_address == 0) a.vision_address = a.address;
       continue;
     }
     throw Error((c.file.empty() ? std::string("network config") : c.file) + ": " +
