@@ -217,7 +217,8 @@ NetworkConfig ParseNetworkConfig(const Json& json, const std::string& file) {
                host + ":" + std::to_string(port) + " is already used by " + it->second);
   };
   const std::string bs = FormatIpv4(c.base_station);
-  std::map<std::pair<std::string, std::uint16_t>, std::string> vision;  // TCP: a namespace of its own
+  std::map<std::pair<std::string, std::uint16_t>, std::string>
+      vision;  // TCP: a namespace of its own
   std::map<int, std::string> ids;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const std::string ptr = JoinPointer(robots_ptr, i);
@@ -243,11 +244,11 @@ NetworkConfig ParseNetworkConfig(const Json& json, const std::string& file) {
     const std::string host = a.hosts.front();
     if (a.vision_port != 0) {
       const std::string vhost = r.Find("vision_address") ? FormatIpv4(a.vision_address) : host;
-      if (auto [it, fresh] = vision.emplace(std::make_pair(vhost, a.vision_port),
-                                            r.PointerTo("vision_port"));
+      if (auto [it, fresh] =
+              vision.emplace(std::make_pair(vhost, a.vision_port), r.PointerTo("vision_port"));
           !fresh)
-        r.Fail("vision_port", vhost + ":" + std::to_string(a.vision_port) +
-                                  " is already used by " + it->second);
+        r.Fail("vision_port",
+               vhost + ":" + std::to_string(a.vision_port) + " is already used by " + it->second);
     }
     claim(bs, a.report_port, r.PointerTo("report_port"));
     claim(bs, a.command_source_port, r.PointerTo("command_source_port"));
