@@ -10,6 +10,7 @@ add_executable(pbs
   pbs/cmd_refbox.cpp
   pbs/cmd_replay.cpp
   pbs/cmd_log.cpp
+  pbs/cmd_vision.cpp
 )
 target_link_libraries(pbs PRIVATE pbs::core)
 add_executable(pbs-simulator
@@ -19,6 +20,15 @@ add_executable(pbs-simulator
   pbs/cmd_sim.cpp
 )
 target_link_libraries(pbs-simulator PRIVATE pbs::core pbs::sim)
+# `pbs vision` (a client, in `pbs`) and the cameras `pbs sim` serves (in `pbs-simulator`);
+# without gRPC they say what was missing.
+foreach(exe pbs pbs-simulator)
+  if(TARGET pbs_vision)
+    target_link_libraries(${exe} PRIVATE pbs::vision)
+  else()
+    target_compile_definitions(${exe} PRIVATE PBS_VISION_MISSING="${PBS_VISION_MISSING}")
+  endif()
+endforeach()
 add_dependencies(pbs pbs-simulator pbs_all_plugins)
 install(TARGETS pbs pbs-simulator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

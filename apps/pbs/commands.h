@@ -18,6 +18,7 @@ int RunStation(const Args& args);
 int RunRefbox(const Args& args);
 int RunReplay(const Args& args);
 int RunLog(const Args& args);
+int RunVision(const Args& args);
 // In pbs-simulator only:
 int RunMatch(const Args& args);
 int RunSim(const Args& args);

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
        pbs::app::RunLog},
       {"plugins", "every plugin found, with its parameters, defaults, ranges and units",
        pbs::app::RunPlugins},
+      {"vision", "a robot's cameras over gRPC: list them, or grab one frame as PNG or JPEG",
+       pbs::app::RunVision},
   };
   return pbs::app::Dispatch(commands, "pbs", argc, argv);
 }

@@ -12,6 +12,12 @@
 namespace pbs {
 
 struct StationRerun::Impl {
+  // Host names get stand-in addresses: the re-run's network is in memory, any address will do.
+  static link::NetworkConfig Offline(link::NetworkConfig c) {
+    link::ResolveHosts(c, /*offline=*/true);
+    return c;
+  }
+
   Strategy& strategy;
   link::NetworkConfig config;
   link::MemoryNetwork network;
@@ -23,7 +29,7 @@ struct StationRerun::Impl {
   std::vector<RobotReport> reports;
 
   Impl(Strategy& s, link::NetworkConfig c)
-      : strategy(s), config(std::move(c)), parser(TeamAddressFor(config.base_station)) {
+      : strategy(s), config(Offline(std::move(c))), parser(config.TeamAddresses()) {
     link = std::make_unique<link::RobotLink>(config, network, clock.clock());
     // Each robot's reports come from where the config says it sends them, so the link's sender
     // check passes as it did for the robot at the match.

@@ -1,10 +1,12 @@
 #include "circle_field.h"
 
+#include "../radial_shapes.h"
+
 namespace pbs::maps {
 
 void CircleField::Placements(const sdk::MapContext& ctx, const sdk::Params&,
                              std::vector<sdk::Placement>& out) const {
-  out.push_back({ctx.self().pose.position()});
+  PlaceAtRobot(ctx, out);
 }
 
 }  // namespace pbs::maps

@@ -4,7 +4,7 @@ namespace pbs::maps {
 
 void Distance::Placements(const sdk::MapContext& ctx, const sdk::Params&,
                           std::vector<sdk::Placement>& out) const {
-  out.push_back({ctx.self().pose.position()});
+  PlaceAtRobot(ctx, out);
 }
 
 }  // namespace pbs::maps

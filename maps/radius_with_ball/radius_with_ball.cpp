@@ -1,10 +1,12 @@
 #include "radius_with_ball.h"
 
+#include "../radial_shapes.h"
+
 namespace pbs::maps {
 
 void RadiusWithBall::Placements(const sdk::MapContext& ctx, const sdk::Params&,
                                 std::vector<sdk::Placement>& out) const {
-  out.push_back({ctx.self().pose.position()});
+  PlaceAtRobot(ctx, out);
 }
 
 }  // namespace pbs::maps

@@ -2,11 +2,12 @@
 
 #include <cmath>
 
+#include "../radial_shapes.h"
+
 namespace pbs::maps {
 
 float Zone::StampValue(double dx, double dy, int, const sdk::Params& p) const {
-  const double d = std::hypot(dx, dy), r = p[kRadius];
-  return sdk::WithinRadius(d, r) ? static_cast<float>(1.0 - p[kBeta] * d / r) : 0.0f;
+  return LinearFall(std::hypot(dx, dy), p[kRadius], p[kBeta]);
 }
 
 void Zone::Placements(const sdk::MapContext& ctx, const sdk::Params&,
