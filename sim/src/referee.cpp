@@ -16,7 +16,7 @@ Referee::Referee(const RefereeConfig& config, const SimConfig& world)
   if (cfg_.half_s <= 0) cfg_.half_s = cfg_.duration_s / 2;
   if (cfg_.half_s > cfg_.duration_s) cfg_.half_s = cfg_.duration_s;
   if (cfg_.restart_delay_s < 0 || cfg_.goal_pause_s < 0 || cfg_.set_piece_radius_m < 0 ||
-      cfg_.idle_drop_s < 0)
+      cfg_.idle_drop_s < 0 || cfg_.drop_inset_m < 0)
     throw Error("referee: delays and the set-piece radius must not be negative");
   if (cfg_.first_kickoff_team != 0 && cfg_.first_kickoff_team != 1)
     throw Error("referee: the first kickoff team must be 0 or 1");
@@ -72,6 +72,12 @@ Referee::Restart Referee::RestartFor(const OutEvent& out) const {
     restart.ball = {sx * (hl - cfg_.goal_kick_distance_m), 0};
   }
   return restart;
+}
+
+sdk::Vec2 Referee::DropSpot(sdk::Vec2 ball) const {
+  const double x = world_.field.half_length() - cfg_.drop_inset_m;
+  const double y = world_.field.half_width() - cfg_.drop_inset_m;
+  return {std::clamp(ball.x, -x, x), std::clamp(ball.y, -y, y)};
 }
 
 void Referee::ClearRadius(SimWorld& world) {
@@ -188,6 +194,12 @@ void Referee::Update(SimWorld& world, std::vector<RefereeCall>& out) {
       phase_until_s_ = t + cfg_.goal_pause_s;
       return;
     }
+    // Pushed into a goal while the robots position themselves: no goal (play has not
+    // restarted); the ball goes back on its spot, like a ball pushed out during the wait.
+    if (phase_ == Phase::kWaitStart) {
+      world.PlaceBall({set_piece_ball_.x, set_piece_ball_.y, 0});
+      return;
+    }
   }
   if (s.last_out.count != outs_seen_) {
     outs_seen_ = s.last_out.count;
@@ -224,11 +236,11 @@ void Referee::Update(SimWorld& world, std::vector<RefereeCall>& out) {
         last_touch_id_ = s.ball.last_touch_id;
         last_touch_change_s_ = t;
       } else if (cfg_.idle_drop_s > 0 && t - last_touch_change_s_ >= cfg_.idle_drop_s) {
-        // Nobody plays the ball (stuck in a corner, say): a dropped ball where it lies.
+        // Nobody plays the ball (stuck in a corner, say): a dropped ball where it lies, but
+        // inside the field lines (never in a goal or against a wall).
         Call(t, RefboxCommand::kStop, -1, out);
         ++counts_[3];
-        const sdk::Vec2 b = s.ball.position.xy();
-        SetPiece(world, RefboxCommand::kDropBall, -1, b, out);
+        SetPiece(world, RefboxCommand::kDropBall, -1, DropSpot(s.ball.position.xy()), out);
         set_piece_team_ = -1;
       }
       break;

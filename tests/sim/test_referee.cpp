@@ -135,6 +135,43 @@ TEST(Referee, BallOverTheSideLineIsAThrowInOnTheLineAndOpponentsAreMovedOut) {
   EXPECT_NEAR(sdk::Distance(world.State().robot(0, 3).pose.position(), ball), 3.0, 0.05);
 }
 
+TEST(Referee, BallPushedIntoAGoalDuringTheWaitIsPutBackOnItsSpotNotCounted) {
+  SimWorld world(SimConfig{}, 1);
+  Referee ref(RefereeConfig{}, world.config());
+  std::vector<RefereeCall> calls;
+  RunFor(world, ref, 0.5, calls);  // the kickoff's positioning wait
+  ASSERT_FALSE(ref.playing());
+  calls.clear();
+  world.PlaceRobot(1, 1, {10.5, 4.0, 0});
+  world.PlaceBall({9.5, 0.3, 0}, {5.0, 0, 0});  // a robot pushed the placed ball away
+  RunFor(world, ref, 1.0, calls);
+  EXPECT_TRUE(calls.empty()) << "no STOP, no GOAL while play waits to restart";
+  EXPECT_EQ(ref.score()[0], 0);
+  EXPECT_TRUE(world.State().ball_in_field);
+  EXPECT_NEAR(world.State().ball.position.x, 0, 0.05);  // back on the centre spot
+  EXPECT_NEAR(world.State().ball.position.y, 0, 0.05);
+  RunFor(world, ref, 1.0, calls);
+  ASSERT_EQ(Commands(calls), (std::vector<RefboxCommand>{RefboxCommand::kStart}));
+  EXPECT_TRUE(ref.playing());
+  EXPECT_NEAR(world.State().ball.position.x, 0, 0.05);
+}
+
+TEST(Referee, AnUntouchedBallIsDroppedInsideTheFieldLines) {
+  SimWorld world(SimConfig{}, 1);
+  Referee ref(RefereeConfig{}, world.config());
+  std::vector<RefereeCall> calls;
+  RunFor(world, ref, 2.1, calls);
+  ASSERT_TRUE(ref.playing());
+  calls.clear();
+  world.PlaceBall({10.8, 6.8, 0});  // at rest in a corner, nobody near
+  RunFor(world, ref, 20.5, calls);
+  ASSERT_EQ(Commands(calls),
+            (std::vector<RefboxCommand>{RefboxCommand::kStop, RefboxCommand::kDropBall}));
+  EXPECT_EQ(ref.drop_balls(), 1);
+  EXPECT_NEAR(world.State().ball.position.x, 11.0 - 0.5, 0.02);
+  EXPECT_NEAR(world.State().ball.position.y, 7.0 - 0.5, 0.02);
+}
+
 TEST(Referee, HalvesAndTheEnd) {
   SimWorld world(SimConfig{}, 1);
   RefereeConfig c;

@@ -35,6 +35,8 @@ struct RefereeConfig {
   double corner_inset_m = 0.3;
   /// A ball nobody touches this long in play is dropped where it lies (0: never).
   double idle_drop_s = 20.0;
+  /// A dropped ball is put at least this far inside the field lines (out of goals and corners).
+  double drop_inset_m = 0.5;
   int first_kickoff_team = 0;
 };
 
@@ -93,6 +95,8 @@ class Referee {
   void SetPiece(SimWorld& world, sdk::RefboxCommand c, int team, sdk::Vec2 ball,
                 std::vector<RefereeCall>& out);
   void ClearRadius(SimWorld& world);
+  /// Where a ball lying at `ball` is dropped: the nearest point drop_inset_m inside the lines.
+  sdk::Vec2 DropSpot(sdk::Vec2 ball) const;
 
   RefereeConfig cfg_;
   SimConfig world_;
