@@ -92,6 +92,14 @@ StrategyConfig LoadStrategyConfig(const std::string& path) {
     to.Finish();
   }
   if (o.Has("formations")) c.formations = Resolve(base, o.String("formations"));
+  if (const Json* t = o.Find("tick")) {
+    JsonObject to(*t, path, "/tick");
+    c.tick.cover_aggressiveness =
+        to.Number("cover_aggressiveness", c.tick.cover_aggressiveness, 0.0, 1.0);
+    c.tick.taker_distance_m = to.Number("taker_distance_m", c.tick.taker_distance_m, 0.0, 3.0);
+    c.tick.park_margin_m = to.Number("park_margin_m", c.tick.park_margin_m, 0.0, 1.0);
+    to.Finish();
+  }
   o.Finish();
   return c;
 }

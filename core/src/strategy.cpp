@@ -65,7 +65,7 @@ struct Strategy::Impl {
 };
 
 Strategy::Strategy(const StrategyConfig& config, PluginHost& host)
-    : config_(config), host_(host), impl_(std::make_unique<Impl>()) {
+    : config_(config), host_(host), tick_(config.tick), impl_(std::make_unique<Impl>()) {
   play_ = std::make_unique<PlayGenerator>(CreatePlayFormulas(host, config));
   maps_ = std::make_unique<HeatMapEngine>(config.field, config.cell_m, config.target_tolerance);
   LoadBaseMaps(host, config, *maps_);

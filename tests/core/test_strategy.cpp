@@ -1,6 +1,7 @@
 // The strategy tick end to end, with the real built-in plugins (linked statically), the shipped
 // trees, formations and maps.
 #include <cmath>
+#include <fstream>
 #include <random>
 #include <set>
 
@@ -233,6 +234,36 @@ TEST_F(StrategyTest, ParkSendsEveryoneOffTheSideLine) {
     xs.insert(r.command.args[0]);
   }
   EXPECT_EQ(xs.size(), d.robots.size());
+}
+
+TEST_F(StrategyTest, TheConfigsTickSectionReachesTheTick) {
+  const std::string file = (test::FreshDir("pbs_tick_section", "d") / "strategy.json").string();
+  std::ofstream(file) << R"({"tick": {"cover_aggressiveness": 0.3, "park_margin_m": 0.8}})";
+  const StrategyConfig c = LoadStrategyConfig(file);
+  EXPECT_DOUBLE_EQ(c.tick.cover_aggressiveness, 0.3);
+  EXPECT_DOUBLE_EQ(c.tick.park_margin_m, 0.8);
+  EXPECT_DOUBLE_EQ(c.tick.taker_distance_m, TickParams{}.taker_distance_m);
+  Strategy s(c, host_);
+  int covers = 0;
+  for (const auto& r : s.Decide(World(kDefence)).robots) {
+    if (r.skill != "Cover") continue;
+    ++covers;
+    EXPECT_DOUBLE_EQ(r.command.args[4], 0.3) << r.id;
+  }
+  EXPECT_GT(covers, 0);
+  sdk::World w = World(kOffence);
+  w.game.command = RefboxCommand::kPark;
+  for (const auto& r : s.Decide(w).robots)
+    EXPECT_DOUBLE_EQ(r.command.args[1], -config_.field.half_width() - 0.8) << r.id;
+}
+
+TEST_F(StrategyTest, TheTickSectionRefusesUnknownKeysAndValuesOutOfRange) {
+  const std::string file = (test::FreshDir("pbs_tick_section", "d") / "strategy.json").string();
+  std::ofstream(file) << R"({"tick": {"cover_agressiveness": 0.3}})";
+  EXPECT_THROW_MSG(LoadStrategyConfig(file), Error,
+                   "/tick/cover_agressiveness.*did you mean 'cover_aggressiveness'");
+  std::ofstream(file) << R"({"tick": {"cover_aggressiveness": 1.5}})";
+  EXPECT_THROW_MSG(LoadStrategyConfig(file), Error, "/tick/cover_aggressiveness");
 }
 
 TEST_F(StrategyTest, GoalCountsTheScore) {

@@ -12,6 +12,15 @@
 
 namespace pbs {
 
+/// Tick behaviour that is not a plugin's parameter: the strategy config's "tick" section, e.g.
+/// `"tick": {"cover_aggressiveness": 0.6}` (every key optional, ranges as LoadStrategyConfig
+/// checks them).
+struct TickParams {
+  double cover_aggressiveness = 0.75;  ///< Cover's A argument, [0, 1]
+  double taker_distance_m = 0.5;       ///< our set piece: the taker waits this far behind the ball
+  double park_margin_m = 0.5;          ///< PARK: this far outside the side line
+};
+
 struct StrategyConfig {
   std::string file;                       ///< where it was read ("" for the built-in defaults)
   std::vector<std::string> plugin_paths;  ///< extra plugin folders, resolved to absolute paths
@@ -25,6 +34,7 @@ struct StrategyConfig {
   std::string game_tree;           ///< resolved paths ("" = not configured)
   std::string player_tree;
   std::string formations;
+  TickParams tick;
   /// Overrides for one plugin (empty when the config has none).
   const std::vector<ParamOverride>& OverridesFor(const std::string& plugin) const;
 };

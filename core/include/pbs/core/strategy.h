@@ -100,13 +100,6 @@ struct MapSnapshot {
   std::string player_state;  ///< the state whose weights made it
 };
 
-/// Tick behaviour that is not a plugin's parameter (from the strategy config's "tick" section).
-struct TickParams {
-  double cover_aggressiveness = 0.75;  ///< Cover's A argument
-  double taker_distance_m = 0.5;       ///< our set piece: the taker waits this far behind the ball
-  double park_margin_m = 0.5;          ///< PARK: this far outside the side line
-};
-
 class Strategy {
  public:
   /// Loads everything the config names: formulae, base maps, trees, formations, skills.
