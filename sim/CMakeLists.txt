@@ -14,6 +14,7 @@ add_library(pbs_sim STATIC
   src/robot_runner.cpp
   src/referee.cpp
   src/match.cpp
+  src/opponents.cpp
   src/sim_session.cpp
   $<TARGET_OBJECTS:pbs_sim_simbody>
 )

@@ -9,23 +9,24 @@
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/recorder.h"
 #include "pbs/sim/match.h"
+#include "pbs/sim/opponents.h"
 
 namespace pbs::app {
 
 namespace {
 
-/// "ball-chaser", "static", "pbs" (self-play with our config) or a strategy config file.
+/// A yardstick team's name (sim/include/pbs/sim/opponents.h), "pbs" (self-play with our config)
+/// or a strategy config file.
 sim::OpponentKind ParseOpponent(const std::string& v, std::string* config_path) {
-  if (v.empty() || v == "pbs") return sim::OpponentKind::kPbs;
-  if (v == "ball-chaser") return sim::OpponentKind::kBallChaser;
-  if (v == "static") return sim::OpponentKind::kStatic;
+  if (v.empty()) return sim::OpponentKind::kPbs;
+  if (const auto kind = sim::OpponentKindFromName(v)) return *kind;
   if (std::filesystem::exists(v)) {
     *config_path = v;
     return sim::OpponentKind::kPbs;
   }
   throw UsageError("--opponent: '" + v +
-                   "' is neither ball-chaser, static, pbs nor a strategy config file" +
-                   DidYouMean(v, {"ball-chaser", "static", "pbs"}));
+                   "' is neither ball-chaser, static, zone, press, pbs nor a strategy config file" +
+                   DidYouMean(v, sim::OpponentKindNames()));
 }
 
 }  // namespace
@@ -34,12 +35,13 @@ int RunMatch(const Args& args) {
   ArgParser p("pbs match",
               "Plays a headless simulated match (5 v 5, two halves, automatic referee) as fast "
               "as the machine allows, and prints the score and statistics.",
-              "[--config FILE] [--opponent pbs|ball-chaser|static|CONFIG] [--seed N] "
+              "[--config FILE] [--opponent pbs|ball-chaser|static|zone|press|CONFIG] [--seed N] "
               "[--duration SECONDS] [--half SECONDS] [--matches N] [--codec native|lar-text] "
               "[--log FILE] [--json]");
   p.Option("--config", "FILE", "our strategy config (default: the built-in one)")
       .Option("--opponent", "KIND",
-              "pbs (self-play, default), ball-chaser, static, or a strategy config file")
+              "pbs (self-play, default), ball-chaser, static, zone, press, or a strategy "
+              "config file")
       .Option("--seed", "N", "random seed (default 1); --matches plays seed, seed+1, ...")
       .Option("--duration", "SECONDS", "simulated time of the whole match (default 1200)")
       .Option("--half", "SECONDS", "one half (default: half the duration)")

@@ -17,6 +17,7 @@
 #include "pbs/core/recorder.h"
 #include "pbs/core/refbox/protocol.h"
 #include "pbs/core/strategy.h"
+#include "pbs/sim/opponents.h"
 #include "pbs/sim/perception.h"
 #include "pbs/sim/robot_runner.h"
 #include "pbs/sim/sim_session.h"
@@ -61,6 +62,10 @@ const char* ToString(OpponentKind kind) {
       return "ball-chaser";
     case OpponentKind::kStatic:
       return "static";
+    case OpponentKind::kZone:
+      return "zone";
+    case OpponentKind::kPress:
+      return "press";
   }
   return "?";
 }
@@ -90,6 +95,8 @@ struct Match::Impl {
     strategies[0] = std::make_unique<Strategy>(options.ours, ours_host);
     if (options.opponent == OpponentKind::kPbs)
       strategies[1] = std::make_unique<Strategy>(options.theirs, theirs_host);
+    else
+      yardstick = MakeOpponentTeam(options.opponent, options.seed);
     for (int id = 1; id <= kRobotsPerTeam; ++id) {
       sides.push_back(std::make_unique<link::RobotSide>(net_config, id, network));
       sides.back()->set_report_target(link.report_endpoint(id));
@@ -141,17 +148,29 @@ struct Match::Impl {
       if (s.ball.holder_team >= 0)
         stats.teams[static_cast<std::size_t>(s.ball.holder_team)].possession_s += step_s;
     }
-    if (!playing) pass.active = false;  // a stoppage ends a pass in flight
+    if (!playing) pass.active = kick.active = false;  // a stoppage ends a kick in flight
     if (pass.active && s.ball.holder_team >= 0) {
       if (s.ball.holder_team == pass.team && s.ball.holder_id == pass.receiver)
         ++stats.teams[static_cast<std::size_t>(pass.team)].passes_completed;
       pass.active = false;
+    }
+    if (kick.active && s.ball.holder_team >= 0) {
+      if (s.ball.holder_team != kick.team)
+        ++stats.teams[static_cast<std::size_t>(s.ball.holder_team)].interceptions;
+      kick.active = false;
+    }
+    if (s.last_goal.count != goals_seen) {
+      goals_seen = s.last_goal.count;
+      const int conceding = 1 - s.last_goal.scoring_team;
+      if (playing && s.ball.last_touch_team == conceding)
+        ++stats.teams[static_cast<std::size_t>(conceding)].own_goals;
     }
     for (int t = 0; t < kTeams; ++t)
       for (int id = 1; id <= kRobotsPerTeam; ++id) {
         if (!s.robot(t, id).kicked) continue;
         TeamStats& ts = stats.teams[static_cast<std::size_t>(t)];
         ++ts.kicks;
+        kick = {true, t, 0};
         const sdk::SkillCommand& c = runner.command(t, id);
         if (c.skill_id != sdk::kSkillKick) continue;
         if (c.args[2] != 0) {
@@ -265,7 +284,9 @@ struct Match::Impl {
         runner.SetCommand(1, c.robot_id, c.command);
       return;
     }
-    BaselineCommands(options.opponent, world.State(), world.config(), 1, referee.playing(), runner);
+    yardstick->Command(world.State(), world.config(), 1, referee.playing(), runner);
+    for (int id = 1; id <= kRobotsPerTeam; ++id)
+      receivers[1][static_cast<std::size_t>(id - 1)] = yardstick->PassReceiver(id);
   }
 
   void ApplyManualTheirs() {
@@ -348,6 +369,9 @@ struct Match::Impl {
   std::vector<RobotCommand> commands;
   std::vector<float> tick_us;
   PendingPass pass;
+  PendingPass kick;  // any kick in flight, for interceptions (receiver unused)
+  int goals_seen = 0;
+  std::unique_ptr<OpponentTeam> yardstick;  // team 1 when it is not a PBS
   MatchStats stats;
   int steps_per_tick = 8;
 };
@@ -416,7 +440,9 @@ Json MatchStatsToJson(const MatchStats& s, const MatchOptions& o) {
                      {"kicks", ts.kicks},
                      {"shots", ts.shots},
                      {"passes_tried", ts.passes_tried},
-                     {"passes_completed", ts.passes_completed}});
+                     {"passes_completed", ts.passes_completed},
+                     {"interceptions", ts.interceptions},
+                     {"own_goals", ts.own_goals}});
   }
   Json phases = Json::object(), leaves = Json::object();
   for (const auto& [k, v] : s.phase_s) phases[k] = v;
@@ -465,6 +491,8 @@ std::string FormatMatchStats(const MatchStats& s, const MatchOptions& o) {
   row("passes completed",
       [&](int t) { return s.teams[static_cast<std::size_t>(t)].passes_completed; });
   row("kicks", [&](int t) { return s.teams[static_cast<std::size_t>(t)].kicks; });
+  row("interceptions", [&](int t) { return s.teams[static_cast<std::size_t>(t)].interceptions; });
+  row("own goals", [&](int t) { return s.teams[static_cast<std::size_t>(t)].own_goals; });
   out << "  restarts: " << s.throw_ins << " throw-ins, " << s.corners << " corners, "
       << s.goal_kicks << " goal kicks, " << s.drop_balls << " dropped balls; in play "
       << s.in_play_s << " s\n";

@@ -1,13 +1,16 @@
 #include "pbs/sim/sim_session.h"
 
 #include "pbs/core/error.h"
+#include "pbs/sim/opponents.h"
 #include "pbs/sim/perception.h"
 
 namespace pbs::sim {
 
 void BaselineCommands(OpponentKind kind, const SimState& s, const SimConfig& config, int team,
                       bool playing, SimRobotRunner& runner) {
-  if (kind == OpponentKind::kPbs) throw Error("baseline: 'pbs' is a strategy, not a baseline");
+  if (kind != OpponentKind::kBallChaser && kind != OpponentKind::kStatic)
+    throw Error(std::string("baseline: '") + ToString(kind) +
+                "' is not a stateless baseline (MakeOpponentTeam, opponents.h)");
   const sdk::Vec2 ball = ToTeamFrame(team, s.ball.position.xy());
   const double goal_x = config.field.half_length();
   for (int id = 1; id <= kRobotsPerTeam; ++id) {
@@ -32,6 +35,7 @@ struct SimSession::Impl {
         referee(o.referee_config, world.config()) {
     if (o.opponent == OpponentKind::kPbs)
       throw Error("sim session: the opponent must be ball-chaser or static");
+    team = MakeOpponentTeam(o.opponent, o.seed);
   }
   static PerceptionConfig Noise(const SimSessionOptions& o) {
     PerceptionConfig p;
@@ -46,6 +50,7 @@ struct SimSession::Impl {
   std::vector<RefereeCall> calls;
   std::vector<SimReport> scratch;
   double next_opponent_s = 0;
+  std::unique_ptr<OpponentTeam> team;
 };
 
 SimSession::SimSession(const SimSessionOptions& options, SkillSet skills)
@@ -60,7 +65,7 @@ void SimSession::Advance(double duration_s, std::vector<RobotReport>& reports) {
     if (m.options.referee && !m.referee.finished()) m.referee.Update(m.world, m.calls);
     const bool playing = !m.options.referee || m.referee.playing();
     if (m.world.State().time_s >= m.next_opponent_s - 1e-9) {
-      BaselineCommands(m.options.opponent, m.world.State(), m.world.config(), 1, playing, m.runner);
+      m.team->Command(m.world.State(), m.world.config(), 1, playing, m.runner);
       m.next_opponent_s = m.world.State().time_s + 0.04;
     }
     m.scratch.clear();

@@ -51,8 +51,10 @@ enum class OpponentKind : std::uint8_t {
   kPbs,         ///< a second Strategy with MatchOptions::theirs
   kBallChaser,  ///< every robot Attacks the ball; the holder shoots at the goal
   kStatic,      ///< every robot Stops: it stands where the referee put it (kickoff formation)
+  kZone,        ///< a keeper and a 2-2 block that keeps its shape and passes (opponents.h)
+  kPress,       ///< a keeper, two robots on the ball, two in the passing lanes (opponents.h)
 };
-/// "pbs", "ball-chaser", "static".
+/// "pbs", "ball-chaser", "static", "zone", "press".
 const char* ToString(OpponentKind kind);
 
 /// The network config of a match's in-memory robot link (the loopback preset's robots and ports
@@ -84,6 +86,8 @@ struct TeamStats {
   int shots = 0;             ///< kicks under a Kick command with P/K = 1
   int passes_tried = 0;      ///< kicks under a Kick command with P/K = 0 (a pass)
   int passes_completed = 0;  ///< ... after which the intended receiver is the next holder
+  int interceptions = 0;  ///< kicks of the other team (pass, shot, clearance) it was next to hold
+  int own_goals = 0;      ///< goals it conceded that one of its own robots touched last
 };
 
 struct MatchStats {

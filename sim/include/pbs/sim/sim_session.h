@@ -19,13 +19,14 @@ namespace pbs::sim {
 
 /// The baselines' commands for `team` on the true state (they are yardsticks, not strategies):
 /// the ball chaser Attacks with everyone and shoots at the goal when holding; the static team
-/// Stops. With `playing` false (play stopped by the referee) both stand still. kPbs is refused.
+/// Stops. With `playing` false (play stopped by the referee) both stand still. kPbs is refused;
+/// the rule teams (zone, press) keep memory and are objects (opponents.h).
 void BaselineCommands(OpponentKind kind, const SimState& state, const SimConfig& config, int team,
                       bool playing, SimRobotRunner& runner);
 
 struct SimSessionOptions {
   std::uint32_t seed = 1;
-  OpponentKind opponent = OpponentKind::kBallChaser;  ///< kBallChaser or kStatic
+  OpponentKind opponent = OpponentKind::kBallChaser;  ///< any but kPbs
   bool referee = false;  ///< the automatic referee restarts play (its calls go to referee_calls)
   RefereeConfig referee_config;
   bool perception_noise = true;
