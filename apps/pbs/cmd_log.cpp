@@ -1,9 +1,11 @@
-// `pbs log SUBCOMMAND`: looking into match logs. `stats` prints the per-robot link statistics.
+// `pbs log SUBCOMMAND`: looking into match logs. `stats` prints the per-robot link statistics,
+// `analyse` the study of how the team played (pbs/core/log_analysis.h).
 #include <iostream>
 
 #include "commands.h"
 #include "pbs/core/cli.h"
 #include "pbs/core/error.h"
+#include "pbs/core/log_analysis.h"
 #include "pbs/core/log_stats.h"
 #include "pbs/core/recorder.h"
 
@@ -39,6 +41,41 @@ int RunLogStats(const Args& args) {
   return 0;
 }
 
+int RunLogAnalyse(const Args& args) {
+  ArgParser p("pbs log analyse",
+              "How the team played, from its match logs: goals with where and how the ball was "
+              "won or lost, possessions, passes, clearances, shots, loose balls, oscillation.",
+              "LOG... [--json] [--png FILE] [--kick-speed M_S] [--flip-ms MS]");
+  p.Switch("--json", "print JSON for machines")
+      .Option("--png", "FILE", "also draw where the goals came from (red conceded, blue scored)")
+      .Option("--kick-speed", "M_S",
+              "a ball leaving its holder this fast was kicked, slower it was lost (default 1.5)")
+      .Option("--flip-ms", "MS", "a skill changed back within this is a flip (default 80)")
+      .Positionals(1, 100000)
+      .Epilog(
+          "Several logs add up (a series of matches). Figures are what the base station's\n"
+          "decision records hold, per tick; definitions in docs/strategy-strength.md.");
+  if (!p.Parse(args)) return 0;
+  LogAnalysisOptions options;
+  options.kick_speed_m_s = p.Number("--kick-speed", options.kick_speed_m_s);
+  options.flip_window_s = p.Number("--flip-ms", options.flip_window_s * 1000) / 1000.0;
+  if (!(options.kick_speed_m_s > 0))
+    throw UsageError("pbs log analyse: --kick-speed expects a speed > 0 m/s");
+  if (!(options.flip_window_s > 0))
+    throw UsageError("pbs log analyse: --flip-ms expects a time > 0 ms");
+  LogAnalysis analysis;
+  for (const std::string& path : p.positionals()) {
+    LogReader reader(path);
+    AnalyseLog(reader, options, analysis);
+  }
+  if (p.Has("--png")) WriteGoalMapPng(analysis, p.Value("--png"));
+  if (p.Has("--json"))
+    std::cout << LogAnalysisToJson(analysis).dump(2) << "\n";
+  else
+    std::cout << FormatLogAnalysis(analysis);
+  return 0;
+}
+
 struct Sub {
   const char* name;
   const char* summary;
@@ -47,6 +84,7 @@ struct Sub {
 
 const Sub kSubs[] = {
     {"stats", "per-robot packets, rate, longest gap, gaps and loss of a log", RunLogStats},
+    {"analyse", "goals, possessions, passes, clearances and oscillation of logs", RunLogAnalyse},
 };
 
 }  // namespace
