@@ -148,7 +148,10 @@ struct Match::Impl {
       if (s.ball.holder_team >= 0)
         stats.teams[static_cast<std::size_t>(s.ball.holder_team)].possession_s += step_s;
     }
-    if (!playing) pass.active = kick.active = false;  // a stoppage ends a kick in flight
+    if (!playing) {
+      pass.active = kick.active = false;  // a stoppage ends a kick in flight
+      last_played = -1;
+    }
     if (pass.active && s.ball.holder_team >= 0) {
       if (s.ball.holder_team == pass.team && s.ball.holder_id == pass.receiver)
         ++stats.teams[static_cast<std::size_t>(pass.team)].passes_completed;
@@ -160,17 +163,21 @@ struct Match::Impl {
       kick.active = false;
     }
     if (s.last_goal.count != goals_seen) {
+      // An own goal: the conceding team held or kicked the ball last (a deflection or a save
+      // is a touch, not play); with neither since the restart, it touched it last.
       goals_seen = s.last_goal.count;
       const int conceding = 1 - s.last_goal.scoring_team;
-      if (playing && s.ball.last_touch_team == conceding)
-        ++stats.teams[static_cast<std::size_t>(conceding)].own_goals;
+      const int by = last_played >= 0 ? last_played : s.ball.last_touch_team;
+      if (playing && by == conceding) ++stats.teams[static_cast<std::size_t>(conceding)].own_goals;
     }
+    if (s.ball.holder_team >= 0) last_played = s.ball.holder_team;
     for (int t = 0; t < kTeams; ++t)
       for (int id = 1; id <= kRobotsPerTeam; ++id) {
         if (!s.robot(t, id).kicked) continue;
         TeamStats& ts = stats.teams[static_cast<std::size_t>(t)];
         ++ts.kicks;
         kick = {true, t, 0};
+        last_played = t;
         const sdk::SkillCommand& c = runner.command(t, id);
         if (c.skill_id != sdk::kSkillKick) continue;
         if (c.args[2] != 0) {
@@ -371,6 +378,7 @@ struct Match::Impl {
   PendingPass pass;
   PendingPass kick;  // any kick in flight, for interceptions (receiver unused)
   int goals_seen = 0;
+  int last_played = -1;  // the team that last held or kicked the ball in this stretch of play
   std::unique_ptr<OpponentTeam> yardstick;  // team 1 when it is not a PBS
   MatchStats stats;
   int steps_per_tick = 8;

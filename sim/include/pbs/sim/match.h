@@ -87,7 +87,7 @@ struct TeamStats {
   int passes_tried = 0;      ///< kicks under a Kick command with P/K = 0 (a pass)
   int passes_completed = 0;  ///< ... after which the intended receiver is the next holder
   int interceptions = 0;  ///< kicks of the other team (pass, shot, clearance) it was next to hold
-  int own_goals = 0;      ///< goals it conceded that one of its own robots touched last
+  int own_goals = 0;      ///< goals it conceded after holding or kicking the ball last
 };
 
 struct MatchStats {
