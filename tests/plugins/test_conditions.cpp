@@ -225,6 +225,44 @@ TEST(ConditionOurBall, ClosestMeansUnownedAndOursNearest) {
   EXPECT_FALSE(closest(s));
 }
 
+TEST(ConditionOurBall, ClosestWithAMarginAndAHoldDoesNotFlickerOnAContestedBall) {
+  Cond closest("our_ball", {Flag("closest", true), Ov("margin_m", 0.3), Ov("hold_s", 0.08)});
+  Scene s;
+  s.world.ball.position = {2, -3};                  // robot 3 at 1 m
+  s.world.opponents.push_back({{2, -4.2}, {}, 1});  // 1.2 m: nearer by 0.2 m, not by the margin
+  sdk::NodeMemory m;
+  EXPECT_FALSE(closest(s, -1, m));
+  s.world.opponents[0].position = {2, -4.4};  // by 0.4 m: taken once it held 0.08 s
+  EXPECT_FALSE(closest(s, -1, m));
+  s.time_s += 0.04;
+  EXPECT_FALSE(closest(s, -1, m));
+  s.time_s += 0.04;
+  EXPECT_TRUE(closest(s, -1, m));
+  s.time_s += 0.04;
+  s.world.opponents[0].position = {2, -3.9};  // theirs nearer by 0.1 m: within the margin
+  EXPECT_TRUE(closest(s, -1, m));
+  s.time_s += 0.04;
+  s.world.ball.owner = sdk::BallOwner::kOpponent;  // an ownership seen for one tick
+  EXPECT_TRUE(closest(s, -1, m));
+  s.time_s += 0.04;
+  s.world.ball.owner = sdk::BallOwner::kNone;
+  EXPECT_TRUE(closest(s, -1, m));
+  s.world.opponents[0].position = {2, -3.6};  // theirs nearer by 0.4 m, for good
+  for (int k = 0; k < 2; ++k) {
+    s.time_s += 0.04;
+    EXPECT_TRUE(closest(s, -1, m)) << k;
+  }
+  s.time_s += 0.04;
+  EXPECT_FALSE(closest(s, -1, m));
+  // The defaults are the seed's definition: strictly nearer, at once.
+  Cond strict("our_ball", {Flag("closest", true)});
+  sdk::NodeMemory sm;
+  s.world.opponents[0].position = {2, -4.01};
+  EXPECT_TRUE(strict(s, -1, sm));
+  s.world.opponents[0].position = {2, -3.99};
+  EXPECT_FALSE(strict(s, -1, sm));
+}
+
 TEST(ConditionTransition, WindowAfterTheKickThenHeading) {
   Cond transition("transition");
   Scene s;
