@@ -13,12 +13,11 @@
 namespace pbs {
 
 /// Tick behaviour that is not a plugin's parameter: the strategy config's "tick" section, e.g.
-/// `"tick": {"cover_aggressiveness": 0.6}` (every key optional, ranges as LoadStrategyConfig
-/// checks them).
+/// `"tick": {"park_margin_m": 0.8}` (every key optional, ranges as LoadStrategyConfig checks
+/// them). Cover's aggressiveness is the Cover plugin's parameter ("plugins" section).
 struct TickParams {
-  double cover_aggressiveness = 0.75;  ///< Cover's A argument, [0, 1]
-  double taker_distance_m = 0.5;       ///< our set piece: the taker waits this far behind the ball
-  double park_margin_m = 0.5;          ///< PARK: this far outside the side line
+  double taker_distance_m = 0.5;  ///< our set piece: the taker waits this far behind the ball
+  double park_margin_m = 0.5;     ///< PARK: this far outside the side line
 };
 
 struct StrategyConfig {
