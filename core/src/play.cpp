@@ -191,6 +191,11 @@ const sdk::PlaySummary& PlayGenerator::Generate(const sdk::World& world, const s
     }
     SetEdge(i, n, goal_->Probability(Query(i, n), goal_params, nullptr));
   }
+  if (!goalkeeper_receives_)
+    for (int j = 0; j < n; ++j)
+      if (world.team[static_cast<std::size_t>(j)].goalkeeper)
+        for (int i = 0; i < n; ++i)
+          if (i != j) SetEdge(i, j, 0);
 
   summary_.holder =
       world.ball.owner == sdk::BallOwner::kOurs ? world.IndexOf(world.ball.owner_id) : -1;

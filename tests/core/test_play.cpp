@@ -315,7 +315,7 @@ TEST(PlayGenerator, LoneRobotShootsAndItsAlternativeIsTheSameShot) {
   EXPECT_DOUBLE_EQ(play.alternative_weight, kMaxEdgeWeight);
 }
 
-TEST(PlayGenerator, PassesThroughTheGoalkeeperWhenThatIsTheBestPlay) {
+TEST(PlayGenerator, NoPassToTheGoalkeeperUnlessItReceives) {
   PlayGenerator generator(DefaultFormulas());
   // Robot 2 deep in our half, its direct passes forward blocked, the keeper free 5 m away.
   const sdk::World w = Situation({{-8, 4}, {-8, -1}, {-3, -1}, {1, -1}, {6, 0}},
@@ -323,9 +323,15 @@ TEST(PlayGenerator, PassesThroughTheGoalkeeperWhenThatIsTheBestPlay) {
   const sdk::PlaySummary& play = generator.Generate(w, sdk::Field{});
   ASSERT_TRUE(play.has_play());
   EXPECT_EQ(play.path.front(), 1);
-  const Best best = Exhaustive(play.edge_weight, 6, 1, 5);
-  EXPECT_EQ(ToNodes(play.path, 5), best.path);
-  EXPECT_EQ(play.path[1], 0) << "the goalkeeper is a pass target like any robot";
+  EXPECT_NE(play.path[1], 0) << "the goalkeeper only Defends: nobody passes to it";
+  for (int i = 1; i < 5; ++i) EXPECT_EQ(play.Edge(i, 0), 0) << i;
+  EXPECT_GT(play.Edge(0, 1), 0) << "the goalkeeper still passes";
+  EXPECT_EQ(ToNodes(play.path, 5), Exhaustive(play.edge_weight, 6, 1, 5).path);
+  // A keeper that receives is a pass target like any robot: here the best play goes through it.
+  generator.set_goalkeeper_receives(true);
+  const sdk::PlaySummary& through = generator.Generate(w, sdk::Field{});
+  EXPECT_EQ(ToNodes(through.path, 5), Exhaustive(through.edge_weight, 6, 1, 5).path);
+  EXPECT_EQ(through.path[1], 0);
 }
 
 TEST(PlayGenerator, BigTeamsAndCrowdsWork) {

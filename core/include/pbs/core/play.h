@@ -82,8 +82,13 @@ class PlayGenerator {
 
   /// The play for `world`: the holder is our robot named by world.ball (owner kOurs); without
   /// one the summary has no path (has_play() is false) but the edges are still filled. Every
-  /// robot of world.team is a node, the goalkeeper included. The result lives until the next call.
+  /// robot of world.team is a node, the goalkeeper included; but unless
+  /// set_goalkeeper_receives(true) no pass goes to a goalkeeper (its incoming edges have
+  /// probability 0: the tick gives it Defend, so it never receives). The result lives until the
+  /// next call.
   const sdk::PlaySummary& Generate(const sdk::World& world, const sdk::Field& field);
+  /// Whether a goalkeeper is a pass target (default false).
+  void set_goalkeeper_receives(bool receives) { goalkeeper_receives_ = receives; }
 
   const sdk::PlaySummary& summary() const { return summary_; }
   const PlayFormulas& formulas() const { return formulas_; }
@@ -103,6 +108,7 @@ class PlayGenerator {
   const sdk::Formula* pass_ = nullptr;
   const sdk::Formula* goal_ = nullptr;
   bool pass_symmetric_ = false;
+  bool goalkeeper_receives_ = false;
   sdk::Field field_;
   std::vector<sdk::Vec2> team_;
   std::vector<sdk::Vec2> opponents_;
