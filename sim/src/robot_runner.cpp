@@ -64,8 +64,21 @@ void SimRobotRunner::SetCommand(int team, int id, const sdk::SkillCommand& comma
   }
   Robot& r = robots_[Index(team, id)];
   if (command.skill_id != r.command.skill_id) {
-    r.memory = sdk::SkillMemory{};
-    r.memory.started_s = world_.State().time_s;
+    // The skill being left keeps its memory for a moment: a skill that comes back within
+    // kMemoryKeep_s (a decision that flickered for a tick or two) carries on where it was (Kick's
+    // move and its timer, say) instead of starting over.
+    const double now = world_.State().time_s;
+    const bool back = r.left_skill == command.skill_id && now - r.left_at_s <= kMemoryKeep_s;
+    const sdk::SkillMemory left = r.memory;
+    if (back) {
+      r.memory = r.left_memory;
+    } else {
+      r.memory = sdk::SkillMemory{};
+      r.memory.started_s = now;
+    }
+    r.left_skill = r.command.skill_id;
+    r.left_memory = left;
+    r.left_at_s = now;
   }
   r.command = command;
   r.skill = skill;

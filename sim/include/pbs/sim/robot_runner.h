@@ -30,6 +30,8 @@ namespace pbs::sim {
 
 /// The skills of each team's robots.
 using TeamSkills = std::array<std::shared_ptr<const SkillRegistry>, kTeams>;
+/// How long a robot keeps the memory of the skill it left (SimRobotRunner::SetCommand).
+inline constexpr double kMemoryKeep_s = 0.3;
 
 /// Every skill plugin of `host`, with `config`'s parameter overrides (SkillRegistry::Load).
 /// Throws pbs::Error when none has the halt role (a robot starts on Stop, skill 0).
@@ -44,8 +46,10 @@ class SimRobotRunner {
                  std::shared_ptr<const SkillRegistry> skills);
   SimRobotRunner(SimWorld& world, Perception& perception, TeamSkills skills);
 
-  /// The base station's command for one robot (team frame). A new skill id starts the skill
-  /// afresh (its memory is reset); the same id with new arguments keeps the memory.
+  /// The base station's command for one robot (team frame). The same id with new arguments
+  /// keeps the skill's memory; a new skill id starts the skill afresh, unless it is the skill
+  /// the robot left at most kMemoryKeep_s ago: then its memory is taken up again (a decision
+  /// that flickers for a tick does not restart a Kick's move and timer).
   /// Throws pbs::Error for an unknown robot or a wire id no skill of its team declares.
   void SetCommand(int team, int id, const sdk::SkillCommand& command);
   const sdk::SkillCommand& command(int team, int id) const {
@@ -69,6 +73,9 @@ class SimRobotRunner {
     sdk::SkillCommand command;
     const LoadedSkill* skill = nullptr;  ///< the plugin of command.skill_id
     sdk::SkillMemory memory;
+    int left_skill = -1;           ///< the skill it ran before this one, or -1
+    sdk::SkillMemory left_memory;  ///< that skill's memory when it was left
+    double left_at_s = 0;          ///< when it was left
     sdk::Actuation actuation;
     std::vector<sdk::Vec2> obstacles;
   };
