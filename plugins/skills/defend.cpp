@@ -1,23 +1,28 @@
-// Defend (skill 6, seed 7.3): the goalkeeper's only skill. It stands on an arc of radius
+// Defend (skill 6, seed 7.3): the goalkeeper's skill. It stands on an arc of radius
 // `arc_radius_m` around our goal's centre, on the line from there to the ball (so it covers the
 // goal from the ball); when the ball heads for the goal mouth it runs to where the ball will
-// cross its line, flat out; a loose ball close to the goal and to the keeper is cleared (it goes
-// for it and kicks it away once it faces the field). (B_x, B_y) is the fused ball, used when it
-// does not see it.
+// cross its line, flat out; a loose ball close to the goal and to the keeper is taken (it goes
+// for it with the dribbler on) — but not one an opponent holds (P = 1, from the base station)
+// or that another robot is nearer to. (B_x, B_y) is the fused ball, used when it does not see
+// it. Holding the ball, the keeper turns to face straight out of the goal and keeps it: the base
+// station then gives it Kick (a pass or a clearance along a clear lane); only a keeper left with
+// the ball for `hold_s` kicks it away itself, facing out, never across its own goal mouth.
 #include "motion.h"
 
 namespace pbs::skills {
 
 class Defend : public sdk::Skill {
  public:
-  enum Param { kArcRadius, kSpeed, kClearRadius };
+  enum Param { kArcRadius, kSpeed, kClearRadius, kHold };
   std::vector<sdk::ParamDecl> Parameters() const override {
     return {sdk::Number("arc_radius_m", 0.6, 0.3, 2, "m",
                         "distance of the keeper from the goal's centre"),
             sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "top speed"),
             sdk::Number("clear_radius_m", 2.5, 0, 6, "m",
-                        "a loose ball this near the goal's centre and near the keeper is cleared "
-                        "(0: never)")};
+                        "a loose ball this near the goal's centre and near the keeper is taken "
+                        "(0: never)"),
+            sdk::Number("hold_s", 1.0, 0, 10, "s",
+                        "holding the ball this long under Defend, the keeper kicks it out")};
   }
   sdk::SkillDecl Declare() const override {
     sdk::SkillMark ring;
@@ -29,16 +34,18 @@ class Defend : public sdk::Skill {
             "Defend",
             sdk::SkillRole::kGoalkeeper,
             {sdk::ArgX("B_x", "the fused ball, used when the keeper does not see it"),
-             sdk::ArgY("B_y", "the fused ball, used when the keeper does not see it")},
+             sdk::ArgY("B_y", "the fused ball, used when the keeper does not see it"),
+             sdk::ArgFlag("P", "1: an opponent holds the ball (the keeper does not go for it)")},
             {ring}};
   }
   void Arguments(const sdk::SkillContext& ctx, const sdk::Params&, sdk::SkillCommand& cmd,
                  sdk::BallIntent&) const override {
     const sdk::Vec2 b = ctx.world->ball.position;
-    cmd.args = {b.x, b.y, 0, 0, 0, 0, 0};
+    const double theirs = ctx.world->ball.owner == sdk::BallOwner::kOpponent ? 1 : 0;
+    cmd.args = {b.x, b.y, theirs, 0, 0, 0, 0};
   }
   void Step(const sdk::RobotView& me, const sdk::SkillCommand& cmd, const sdk::Params& p,
-            sdk::SkillMemory&, sdk::Actuation& out) const override {
+            sdk::SkillMemory& mem, sdk::Actuation& out) const override {
     out = sdk::Actuation{};
     const sdk::Field field = me.field ? *me.field : sdk::Field{};
     const sdk::Vec2 ball = me.sees_ball ? me.ball : sdk::Vec2{cmd.args[0], cmd.args[1]};
@@ -68,13 +75,24 @@ class Defend : public sdk::Skill {
     const sdk::Vec2 face =
         me.pose.position() + sdk::Vec2{std::cos(me.pose.theta), std::sin(me.pose.theta)};
     if (me.holds_ball) {
+      if (mem.phase != 2) {
+        mem.phase = 2;
+        mem.started_s = me.time_s;
+      }
       out.dribble = true;
-      if (face.x > me.pose.x + 0.2) out.kick_strength = 1;  // facing the field: kick it away
       out.angular_velocity_rad_s = TurnTo(me, 0);
+      if (me.time_s - mem.started_s >= p[kHold] && face.x > me.pose.x + 0.85) {
+        out.kick_strength = 1;  // nobody told it what to do with the ball: out, straight
+        out.dribble = false;
+      }
       return;
     }
-    if (me.sees_ball && ball.x > min_x && Distance(ball, goal) < p[kClearRadius] &&
-        Distance(ball, me.pose.position()) < 1.2) {
+    mem.phase = 0;
+    const double mine = Distance(ball, me.pose.position());
+    bool nearest = true;
+    for (const sdk::Vec2& o : me.obstacles) nearest = nearest && Distance(o, ball) > mine;
+    if (me.sees_ball && cmd.args[2] == 0 && nearest && ball.x > min_x &&
+        Distance(ball, goal) < p[kClearRadius] && mine < 1.2) {
       const sdk::Vec2 to_ball = ball - me.pose.position();
       const double n = to_ball.Norm();
       if (n > 1e-6) out.velocity_m_s = to_ball * (p[kSpeed] / n);

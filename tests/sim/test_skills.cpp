@@ -259,6 +259,61 @@ TEST_F(Skills, ANewSkillIdResetsTheMemoryTheSameIdKeepsIt) {
   EXPECT_EQ(robots.memory(0, 2).phase, 0);
 }
 
+TEST_F(Skills, ASkillLeftForAMomentTakesUpItsMemoryAgain) {
+  Hold(*this, {-4, 0, 0});
+  Command(0, 2, sdk::kSkillKick, {11, 0, 1, 2, 0, 0, 0});
+  robots.Advance(0.5);
+  const sdk::SkillMemory kick = robots.memory(0, 2);
+  ASSERT_EQ(kick.phase, 1);
+  // One tick of Move, then Kick again: the same move and timer, not a fresh start.
+  Command(0, 2, sdk::kSkillMove, {0, 0, 0, 0, 0, 0, 0});
+  robots.Advance(0.05);
+  Command(0, 2, sdk::kSkillKick, {11, 0, 1, 2, 0, 0, 0});
+  EXPECT_EQ(robots.memory(0, 2).phase, 1);
+  EXPECT_DOUBLE_EQ(robots.memory(0, 2).started_s, kick.started_s);
+  EXPECT_DOUBLE_EQ(robots.memory(0, 2).point.x, kick.point.x);
+  // Left for longer than kMemoryKeep_s, it starts afresh.
+  Command(0, 2, sdk::kSkillMove, {0, 0, 0, 0, 0, 0, 0});
+  robots.Advance(kMemoryKeep_s + 0.1);
+  Command(0, 2, sdk::kSkillKick, {11, 0, 1, 2, 0, 0, 0});
+  EXPECT_EQ(robots.memory(0, 2).phase, 0);
+  EXPECT_GT(robots.memory(0, 2).started_s, kick.started_s);
+}
+
+TEST_F(Skills, AClearanceGoesStraightAtItsPointAtFullStrength) {
+  Hold(*this, {-8, 0, kPi / 2});
+  Command(0, 2, sdk::kSkillKick, {4, 5, 1, 0, 0, 0, 1});  // A7: a clearance to (4, 5)
+  ASSERT_GT(RunUntil(3.0, [&] { return S().robot(0, 2).kicked; }), 0);
+  robots.Advance(0.05);
+  const sdk::Vec2 v{S().ball.velocity.x, S().ball.velocity.y};
+  EXPECT_GT(v.Norm(), 6.0);
+  const sdk::Vec2 to = sdk::Vec2{4, 5} - sdk::Vec2{-8, 0};
+  EXPECT_LT(std::abs(sdk::WrapAngle(std::atan2(v.y, v.x) - std::atan2(to.y, to.x))), 0.15);
+}
+
+TEST_F(Skills, DefendLeavesABallAnOpponentHolds) {
+  world.PlaceRobot(0, 1, {-10.4, 0, 0});
+  world.PlaceBall({-9.6, 0.4, 0});
+  Command(0, 1, sdk::kSkillDefend, {-9.6, 0.4, 1, 0, 0, 0, 0});  // P = 1: theirs
+  RunUntil(1.0, [] { return false; });
+  EXPECT_FALSE(S().robot(0, 1).holds_ball);
+  Command(0, 1, sdk::kSkillDefend, {-9.6, 0.4, 0, 0, 0, 0, 0});  // loose: it takes it
+  EXPECT_GT(RunUntil(2.0, [&] { return S().robot(0, 1).holds_ball; }), 0);
+}
+
+TEST_F(Skills, DefendHoldingTheBallNeverKicksAcrossItsGoalMouth) {
+  world.PlaceRobot(0, 1, {-10.4, 0.3, kPi / 2});  // facing along the goal line
+  world.PlaceBall({-10.4, 0.7, 0});
+  Command(0, 1, sdk::kSkillDefend, {-10.4, 0.7, 0, 0, 0, 0, 0});
+  double kicked_heading = 99;
+  RunUntil(4.0, [&] {
+    if (S().robot(0, 1).kicked) kicked_heading = S().robot(0, 1).pose.theta;
+    return S().robot(0, 1).kicked;
+  });
+  ASSERT_NE(kicked_heading, 99) << "left with the ball, the keeper kicks it out itself";
+  EXPECT_LT(std::abs(sdk::WrapAngle(kicked_heading)), 0.6) << "straight out of the goal";
+}
+
 TEST_F(Skills, BadCommandsAreRefused) {
   EXPECT_THROW_MSG(robots.SetCommand(0, 2, {9, {}}), Error,
                    "robot 2 of team 0: no skill with id 9");
