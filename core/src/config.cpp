@@ -96,6 +96,8 @@ StrategyConfig LoadStrategyConfig(const std::string& path) {
     JsonObject to(*t, path, "/tick");
     c.tick.taker_distance_m = to.Number("taker_distance_m", c.tick.taker_distance_m, 0.0, 3.0);
     c.tick.park_margin_m = to.Number("park_margin_m", c.tick.park_margin_m, 0.0, 1.0);
+    c.tick.goalkeeper_receives = to.Bool("goalkeeper_receives", c.tick.goalkeeper_receives);
+    c.tick.attacker_margin_m = to.Number("attacker_margin_m", c.tick.attacker_margin_m, 0.0, 5.0);
     to.Finish();
   }
   o.Finish();

@@ -47,6 +47,7 @@ struct Strategy::Impl {
 Strategy::Strategy(const StrategyConfig& config, PluginHost& host)
     : config_(config), host_(host), tick_(config.tick), impl_(std::make_unique<Impl>()) {
   play_ = std::make_unique<PlayGenerator>(CreatePlayFormulas(host, config));
+  play_->set_goalkeeper_receives(tick_.goalkeeper_receives);
   maps_ = std::make_unique<HeatMapEngine>(config.field, config.cell_m, config.target_tolerance);
   LoadBaseMaps(host, config, *maps_);
   skills_ = SkillRegistry::Load(host, config_);

@@ -159,21 +159,49 @@ void ListSkills(Context& c) {
     return c.work.listed[static_cast<std::size_t>(role)];
   };
   const int keeper_skill = c.FirstOf(SkillRole::kGoalkeeper);
+  const int holder_skill = c.FirstOf(SkillRole::kBallHolder);
   for (int i = 0; i < c.team_size(); ++i)
     if (!c.field_robot(i)) {
       const int listed_skill = TakeFirst(listed(SkillRole::kGoalkeeper));
       c.slot(i).skill = listed_skill >= 0 ? listed_skill : keeper_skill;
+      // A goalkeeper holding the ball distributes it: the ball holder's skill (a pass along the
+      // play, or Kick's clearance along a clear lane out of our half).
+      if (i == c.decision.play.holder && holder_skill >= 0) c.slot(i).skill = holder_skill;
     }
   listed(SkillRole::kGoalkeeper).clear();
   listed(SkillRole::kHalt).clear();
   listed(SkillRole::kManual).clear();
+  // A ball that is not ours is contested: when the leaf lists nobody to go for it or receive it,
+  // a marker (else a free robot) goes for it instead (7.10.2 for the opponent's ball; a loose
+  // ball nearer an opponent too).
   const int chaser = c.FirstOf(SkillRole::kNearestBall);
-  if (c.world().ball.owner == sdk::BallOwner::kOpponent &&
-      listed(SkillRole::kNearestBall).empty() && !listed(SkillRole::kMarker).empty() &&
+  const sdk::Ball& ball = c.world().ball;
+  if (ball.known && ball.owner != sdk::BallOwner::kOurs &&
+      listed(SkillRole::kNearestBall).empty() && listed(SkillRole::kReceiver).empty() &&
       chaser >= 0) {
-    listed(SkillRole::kMarker).pop_back();
-    listed(SkillRole::kNearestBall).push_back(chaser);
+    for (const SkillRole from : {SkillRole::kMarker, SkillRole::kAnyRobot})
+      if (!listed(from).empty()) {
+        listed(from).pop_back();
+        listed(SkillRole::kNearestBall).push_back(chaser);
+        break;
+      }
   }
+}
+
+/// Our holder in our own third, with no ball holder's skill listed, takes it anyway (and one
+/// free robot's skill fewer goes out): a dribble there under Move is a tackle waiting to happen.
+void KickOutOfOwnThird(Context& c) {
+  auto listed = [&](SkillRole role) -> std::vector<int>& {
+    return c.work.listed[static_cast<std::size_t>(role)];
+  };
+  const int holder = c.decision.play.holder;
+  const int holder_skill = c.FirstOf(SkillRole::kBallHolder);
+  if (holder < 0 || !c.field_robot(holder) || c.slot(holder).skill >= 0 || holder_skill < 0 ||
+      !listed(SkillRole::kBallHolder).empty() ||
+      c.robot(holder).pose.x >= -c.field.half_length() / 3)
+    return;
+  listed(SkillRole::kBallHolder).push_back(holder_skill);
+  if (!listed(SkillRole::kAnyRobot).empty()) listed(SkillRole::kAnyRobot).pop_back();
 }
 
 /// The ball roles: the holder's skill, the receiver's (a pass along the play needs one, even when
@@ -205,11 +233,21 @@ void AssignBallRoles(Context& c, const sdk::BallHistory& history) {
     if (receiver >= 0 && c.field_robot(receiver) && c.slot(receiver).skill < 0)
       c.slot(receiver).skill = TakeFirst(listed(SkillRole::kReceiver));
   }
+  // The first robot for the ball keeps that role unless another is attacker_margin_m nearer.
+  const sdk::Vec2 ball = c.world().ball.position;
+  int first = -1;
   for (const int id : listed(SkillRole::kNearestBall)) {
-    const int a = c.NearestFree(c.world().ball.position);
+    int a = c.NearestFree(ball);
     if (a < 0) break;
+    const int last = c.world().IndexOf(c.memory.ball_chaser_id);
+    if (first < 0 && last >= 0 && last != a && c.field_robot(last) && c.slot(last).skill < 0 &&
+        sdk::Distance(c.robot(last).pose.position(), ball) <
+            sdk::Distance(c.robot(a).pose.position(), ball) + c.params.attacker_margin_m)
+      a = last;
+    if (first < 0) first = a;
     c.slot(a).skill = id;
   }
+  c.memory.ball_chaser_id = first >= 0 ? c.robot(first).id : -1;
 }
 
 /// Markers: the most dangerous opponents (nearest our goal, not the one pressed for the ball)
@@ -310,6 +348,7 @@ void ApplyRefbox(Context& c) {
 
 void AssignRoles(Context& c, const sdk::BallHistory& history) {
   ListSkills(c);
+  KickOutOfOwnThird(c);
   AssignBallRoles(c, history);
   AssignMarkers(c);
   AssignRemaining(c);

@@ -240,9 +240,12 @@ TEST_F(StrategyTest, ParkSendsEveryoneOffTheSideLine) {
 
 TEST_F(StrategyTest, TheConfigsTickSectionReachesTheTick) {
   const std::string file = (test::FreshDir("pbs_tick_section", "d") / "strategy.json").string();
-  std::ofstream(file) << R"({"tick": {"park_margin_m": 0.8}})";
+  std::ofstream(file)
+      << R"({"tick": {"park_margin_m": 0.8, "goalkeeper_receives": true, "attacker_margin_m": 1}})";
   const StrategyConfig c = LoadStrategyConfig(file);
   EXPECT_DOUBLE_EQ(c.tick.park_margin_m, 0.8);
+  EXPECT_TRUE(c.tick.goalkeeper_receives);
+  EXPECT_DOUBLE_EQ(c.tick.attacker_margin_m, 1.0);
   EXPECT_DOUBLE_EQ(c.tick.taker_distance_m, TickParams{}.taker_distance_m);
   Strategy s(c, host_);
   sdk::World w = World(kOffence);

@@ -148,6 +148,71 @@ TEST_F(TickStages, WhenTheOpponentHoldsTheBallAMarkerGoesForIt) {
   EXPECT_EQ(marked.count(0), 0u);  // not the one pressed for the ball
 }
 
+TEST_F(TickStages, OurGoalkeeperHoldingTheBallDistributesIt) {
+  world_.ball.owner = sdk::BallOwner::kOurs;
+  world_.ball.owner_id = 1;
+  world_.ball.position = {-10.0, 0.0};
+  tick::Context c = Start({"Defend", "Kick", "Move", "Move", "Move"});
+  decision_.play.holder = 0;
+  decision_.play.path = {0, 2, sdk::kGoalNode};
+  tick::AssignRoles(c, {});
+  EXPECT_EQ(SkillOf(c, 0), "Kick");
+  EXPECT_EQ(SkillOf(c, 2), "Receive") << "the pass has a receiver";
+  for (int i : {1, 3, 4}) EXPECT_NE(SkillOf(c, i), "Kick") << i;
+}
+
+TEST_F(TickStages, ALooseBallIsContestedWhenTheLeafListsNobodyForIt) {
+  world_.ball.owner = sdk::BallOwner::kNone;
+  tick::Context c = Start({"Defend", "Move", "Move", "Move", "Move"});
+  tick::AssignRoles(c, {});
+  EXPECT_EQ(SkillOf(c, 1), "Attack");  // nearest the ball at (-2.7, 1)
+  for (int i : {2, 3, 4}) EXPECT_EQ(SkillOf(c, i), "Move") << i;
+  // Nobody is sent when someone already receives it.
+  world_.ball.owner = sdk::BallOwner::kNone;
+  c = Start({"Defend", "Receive", "Move", "Move", "Move"});
+  tick::AssignRoles(c, {});
+  for (int i = 1; i < 5; ++i) EXPECT_NE(SkillOf(c, i), "Attack") << i;
+}
+
+TEST_F(TickStages, TheRobotGoingForTheBallKeepsItWithinTheMargin) {
+  world_.ball.owner = sdk::BallOwner::kOpponent;
+  world_.ball.position = {-1.0, 1.0};
+  // Robot 2 (index 1) 2.0 m from the ball, robot 3 (index 2) 2.2 m: last tick robot 3 went.
+  world_.team[2].pose = {-1.0, 3.2, 0};
+  memory_.ball_chaser_id = 3;
+  params_.attacker_margin_m = 0.5;
+  tick::Context c = Start({"Defend", "Attack", "Cover", "Cover", "Cover"});
+  tick::AssignRoles(c, {});
+  EXPECT_EQ(SkillOf(c, 2), "Attack");
+  EXPECT_EQ(memory_.ball_chaser_id, 3);
+  // Without the margin the nearer robot takes over.
+  params_.attacker_margin_m = 0;
+  c = Start({"Defend", "Attack", "Cover", "Cover", "Cover"});
+  tick::AssignRoles(c, {});
+  EXPECT_EQ(SkillOf(c, 1), "Attack");
+  EXPECT_EQ(memory_.ball_chaser_id, 2);
+}
+
+TEST_F(TickStages, OurHolderInOurOwnThirdKicksEvenWhenTheLeafListsOnlyMove) {
+  world_.ball.owner = sdk::BallOwner::kOurs;
+  world_.ball.owner_id = 2;
+  world_.team[1].pose = {-8.0, 1.0, 0};
+  world_.ball.position = {-7.7, 1.0};
+  tick::Context c = Start({"Defend", "Move", "Move", "Move", "Move"});
+  decision_.play.holder = 1;
+  decision_.play.path = {1, sdk::kGoalNode};
+  tick::AssignRoles(c, {});
+  EXPECT_EQ(SkillOf(c, 1), "Kick");
+  // Upfield it may keep the ball under Move.
+  world_.team[1].pose = {2.0, 1.0, 0};
+  world_.ball.position = {2.3, 1.0};
+  c = Start({"Defend", "Move", "Move", "Move", "Move"});
+  decision_.play.holder = 1;
+  decision_.play.path = {1, sdk::kGoalNode};
+  tick::AssignRoles(c, {});
+  EXPECT_EQ(SkillOf(c, 1), "Move");
+}
+
 TEST_F(TickStages, RefboxSituationsOverrideTheRoles) {
   game_.Apply(sdk::RefboxCommand::kThrowin, sdk::TeamSide::kTheirs, 0);
   tick::Context c = Start({"Defend", "Attack", "Cover", "Wave"});

@@ -18,6 +18,12 @@ namespace pbs {
 struct TickParams {
   double taker_distance_m = 0.5;  ///< our set piece: the taker waits this far behind the ball
   double park_margin_m = 0.5;     ///< PARK: this far outside the side line
+  /// Whether our goalkeeper is a pass target (it Defends unless it holds the ball: by default
+  /// nobody passes to it).
+  bool goalkeeper_receives = false;
+  /// The robot going for the ball keeps that role unless another field robot is this much
+  /// nearer the ball (two about as near would otherwise swap roles every tick).
+  double attacker_margin_m = 0.5;
 };
 
 struct StrategyConfig {

@@ -41,6 +41,7 @@ struct Memory {
   /// as ConditionContext::covering).
   std::vector<int> marking;
   int first_touch_id = -1;  ///< the robot making the first touch of our restart, or -1
+  int ball_chaser_id = -1;  ///< last tick's first nearest-ball robot (its hysteresis), or -1
   bool restart_unplayed = false;
   int restart_first_owner = -1;
 };
