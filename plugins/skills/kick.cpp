@@ -28,7 +28,8 @@ class Kick : public sdk::Skill {
     kMaxMoveTime,
     kPressRadius,
     kClearBelow,
-    kClearLane
+    kClearLane,
+    kClearAim
   };
   std::vector<sdk::ParamDecl> Parameters() const override {
     return {sdk::Number("max_move_m", 3.0, 0, 3, "m", "longest move with the ball (MSL: 3 m)"),
@@ -48,7 +49,9 @@ class Kick : public sdk::Skill {
             sdk::Number("clear_below", 0.3, 0, 1, "1",
                         "keeper or own third: clear when the play's next action is less likely"),
             sdk::Number("clear_lane_m", 1.0, 0, 5, "m",
-                        "a clearance lane this free of opponents is kicked flat, else lobbed")};
+                        "a clearance lane this free of opponents is kicked flat, else lobbed"),
+            sdk::Number("clear_aim_tolerance_rad", 0.35, 0.005, 1, "rad",
+                        "aim error accepted before a clearance (it need not be precise)")};
   }
   sdk::SkillDecl Declare() const override {
     constexpr std::uint32_t kColour = 0x28aaff;
@@ -93,9 +96,9 @@ class Kick : public sdk::Skill {
     for (const auto& o : ctx.world->opponents)
       nearest = std::min(nearest, sdk::Distance(o.position, here));
     const bool pressed = nearest < p[kPressRadius];
-    if ((me.goalkeeper || own_third) && next_probability < p[kClearBelow]) {
+    if ((me.goalkeeper || own_third) && (pressed || next_probability < p[kClearBelow])) {
       double clearance = 0;
-      target = ClearanceTarget(*ctx.world, *ctx.field, here, &clearance);
+      target = ClearanceTarget(*ctx.world, *ctx.field, me.pose, &clearance);
       cmd.args = {target.x, target.y, 1, 0, 0, clearance < p[kClearLane] ? 1.0 : 0.0, 1};
       intent = sdk::BallIntent{};
       intent.kind = sdk::BallIntent::Kind::kPoint;
@@ -134,7 +137,8 @@ class Kick : public sdk::Skill {
       out.velocity_m_s = DriveTo(me, mem.point, p[kSpeed]);
       return;
     }
-    if (std::abs(sdk::WrapAngle(aim - me.pose.theta)) > p[kAimTolerance]) return;
+    if (std::abs(sdk::WrapAngle(aim - me.pose.theta)) > (clear ? p[kClearAim] : p[kAimTolerance]))
+      return;
     const double dist = sdk::Distance(me.pose.position(), target);
     if (shot || clear) {
       out.kick_strength = 1.0;
@@ -150,10 +154,12 @@ class Kick : public sdk::Skill {
   }
 
  private:
-  /// The point out of our half (x = 0.5 or 4 m, across the field's width) whose lane from
-  /// `from` keeps farthest from every opponent; `clearance` gets that distance (capped at 5 m).
-  static sdk::Vec2 ClearanceTarget(const sdk::World& w, const sdk::Field& f, sdk::Vec2 from,
+  /// The point out of our half (x = 0.5 or 4 m, across the field's width) whose lane from the
+  /// holder at `pose` keeps farthest from every opponent (up to 2 m), with the least turning;
+  /// `clearance` gets that lane's distance from the nearest opponent (capped at 5 m).
+  static sdk::Vec2 ClearanceTarget(const sdk::World& w, const sdk::Field& f, sdk::Pose pose,
                                    double* clearance) {
+    const sdk::Vec2 from = pose.position();
     sdk::Vec2 best{4, 0};
     double best_score = -1e9;
     *clearance = 0;
@@ -171,8 +177,10 @@ class Kick : public sdk::Skill {
           if (along <= 0 || along > len) continue;
           lane = std::min(lane, std::abs(u.Cross(o.position - from)));
         }
-        // Wide lanes first; between equal lanes the wing (away from the middle) is safer.
-        const double score = lane + 0.05 * std::abs(ty);
+        // Wide lanes first, then little turning (a holder turning is a holder tackled); between
+        // equal lanes the wing (away from the middle) is safer.
+        const double turn = std::abs(sdk::WrapAngle(std::atan2(d.y, d.x) - pose.theta));
+        const double score = std::min(lane, 2.0) - 0.5 * turn + 0.05 * std::abs(ty);
         if (score > best_score) {
           best_score = score;
           best = t;
