@@ -7,9 +7,10 @@
 // (an arc over robots in the way; a PBS addition to Table 4, 0 by default). A7 = 1 is a
 // clearance (a PBS addition): full strength straight at (T_x, T_y), no aiming in a goal. The
 // base station clears instead of passing or shooting when the holder is our goalkeeper or in
-// our own third and the play's next action is less likely than `clear_below`: it kicks along
-// the lane out of our half that keeps farthest from every opponent, and lobs when even that
-// lane passes within `clear_lane_m` of one. A shot aims at the open side of the goal: the post,
+// our own third and is pressed or the play's next action is less likely than `clear_below`: it
+// kicks along the lane out of our half that keeps farthest from every opponent with the least
+// turning, lobbed when even that lane passes within `clear_lane_m` of one, once it faces within
+// `clear_aim_tolerance_rad` of it. A shot aims at the open side of the goal: the post,
 // centre or other post with the widest berth from the robots it sees.
 #include "motion.h"
 

@@ -228,13 +228,46 @@ TEST_F(Skills, DefendClearsALooseBallNearTheGoalAndKicksItAwayFacingTheField) {
   v.ball = {-6, 0.5};  // far out: stays on its arc
   out = Step("defend", v, {6, {-6, 0.5, 0, 0, 0, 0, 0}});
   EXPECT_FALSE(out.dribble);
-  v.holds_ball = true;  // holding it, facing the field: kicks
-  out = Step("defend", v, {6, {-9.6, 0.5, 0, 0, 0, 0, 0}});
-  EXPECT_DOUBLE_EQ(out.kick_strength, 1.0);
-  v.pose.theta = 3.0;  // facing its own goal: turns first, no kick
-  out = Step("defend", v, {6, {-9.6, 0.5, 0, 0, 0, 0, 0}});
+  // Holding it, facing the field, it keeps it for the base station to distribute (Kick); left
+  // with it for hold_s it kicks it out itself.
+  sdk::SkillMemory mem;
+  v.holds_ball = true;
+  out = Step("defend", v, {6, {-9.6, 0.5, 0, 0, 0, 0, 0}}, &mem);
   EXPECT_DOUBLE_EQ(out.kick_strength, 0);
-  EXPECT_NE(out.angular_velocity_rad_s, 0);
+  EXPECT_TRUE(out.dribble);
+  v.time_s = 1.1;
+  out = Step("defend", v, {6, {-9.6, 0.5, 0, 0, 0, 0, 0}}, &mem);
+  EXPECT_DOUBLE_EQ(out.kick_strength, 1.0);
+  v.pose.theta = 1.2;  // facing along its goal line: turns first, never kicks across it
+  out = Step("defend", v, {6, {-9.6, 0.5, 0, 0, 0, 0, 0}}, &mem);
+  EXPECT_DOUBLE_EQ(out.kick_strength, 0);
+  EXPECT_LT(out.angular_velocity_rad_s, 0);
+  // A ball an opponent holds (P = 1) is not gone for.
+  v.holds_ball = false;
+  v.pose.theta = 0;
+  out = Step("defend", v, {6, {-9.6, 0.5, 1, 0, 0, 0, 0}});
+  EXPECT_FALSE(out.dribble);
+}
+
+TEST_F(Skills, KickClearsWhenPressedInOurOwnThirdAndNeverMovesThere) {
+  world_.team[1].pose = {-8, 1, 0};            // robot 2, the holder, in our own third
+  world_.opponents[0].position = {-7.4, 1.3};  // pressing it
+  ctx_.has_target = true;
+  ctx_.target = {-6, 2};
+  auto cmd = Args("kick", 1);
+  EXPECT_DOUBLE_EQ(cmd.args[6], 1) << "a clearance";
+  EXPECT_DOUBLE_EQ(cmd.args[3], 0) << "no move with the ball";
+  EXPECT_DOUBLE_EQ(cmd.args[4], 0);
+  EXPECT_GE(cmd.args[0], 0.5) << "out of our half";
+  EXPECT_EQ(intent_.kind, sdk::BallIntent::Kind::kPoint);
+  // Not pressed, the play's pass goes on, still without a move in our own third.
+  world_.opponents[0].position = {1, -1};
+  play_.edge_probability.assign(16, 0.9);
+  cmd = Args("kick", 1);
+  EXPECT_DOUBLE_EQ(cmd.args[6], 0);
+  EXPECT_DOUBLE_EQ(cmd.args[2], 0) << "the pass";
+  EXPECT_DOUBLE_EQ(cmd.args[3], 0);
+  EXPECT_EQ(intent_.kind, sdk::BallIntent::Kind::kPass);
 }
 
 TEST_F(Skills, ControlFollowsDisplacementAndKicks) {
