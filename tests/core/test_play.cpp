@@ -243,6 +243,10 @@ TEST(PlayGenerator, AsymmetricPassFormulaIsScoredInBothDirections) {
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 6; ++j) {
         if (i == j) continue;
+        if (world.team[static_cast<std::size_t>(j)].goalkeeper) {
+          EXPECT_EQ(play.Edge(i, j), 0) << "nobody passes to a goalkeeper";
+          continue;
+        }
         const bool forward = world.team[static_cast<std::size_t>(j)].pose.x >
                              world.team[static_cast<std::size_t>(i)].pose.x;
         EXPECT_EQ(play.Edge(i, j), forward ? 0.9 : 0.01);
@@ -251,7 +255,9 @@ TEST(PlayGenerator, AsymmetricPassFormulaIsScoredInBothDirections) {
     const Best best = Exhaustive(play.edge_weight, 7, play.holder, 6);
     EXPECT_EQ(ToNodes(play.path, 6), best.path);
   }
-  // The decision lists each pair once, with the reverse direction alongside.
+  // The decision lists each pair once, with the reverse direction alongside (robot 1 keeps goal:
+  // here it receives too).
+  generator.set_goalkeeper_receives(true);
   const sdk::World world = Situation({{0, 0}, {5, 0}}, {}, 1);
   generator.Generate(world, sdk::Field{});
   const Json edges = EdgesToJson(generator, world, false);

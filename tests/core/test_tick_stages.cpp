@@ -169,7 +169,7 @@ TEST_F(TickStages, ALooseBallIsContestedWhenTheLeafListsNobodyForIt) {
   for (int i : {2, 3, 4}) EXPECT_EQ(SkillOf(c, i), "Move") << i;
   // Nobody is sent when someone already receives it.
   world_.ball.owner = sdk::BallOwner::kNone;
-  c = Start({"Defend", "Receive", "Move", "Move", "Move"});
+  Start({"Defend", "Receive", "Move", "Move", "Move"});
   tick::AssignRoles(c, {});
   for (int i = 1; i < 5; ++i) EXPECT_NE(SkillOf(c, i), "Attack") << i;
 }
@@ -187,7 +187,7 @@ TEST_F(TickStages, TheRobotGoingForTheBallKeepsItWithinTheMargin) {
   EXPECT_EQ(memory_.ball_chaser_id, 3);
   // Without the margin the nearer robot takes over.
   params_.attacker_margin_m = 0;
-  c = Start({"Defend", "Attack", "Cover", "Cover", "Cover"});
+  Start({"Defend", "Attack", "Cover", "Cover", "Cover"});
   tick::AssignRoles(c, {});
   EXPECT_EQ(SkillOf(c, 1), "Attack");
   EXPECT_EQ(memory_.ball_chaser_id, 2);
@@ -206,7 +206,7 @@ TEST_F(TickStages, OurHolderInOurOwnThirdKicksEvenWhenTheLeafListsOnlyMove) {
   // Upfield it may keep the ball under Move.
   world_.team[1].pose = {2.0, 1.0, 0};
   world_.ball.position = {2.3, 1.0};
-  c = Start({"Defend", "Move", "Move", "Move", "Move"});
+  Start({"Defend", "Move", "Move", "Move", "Move"});
   decision_.play.holder = 1;
   decision_.play.path = {1, sdk::kGoalNode};
   tick::AssignRoles(c, {});

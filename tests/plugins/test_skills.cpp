@@ -78,7 +78,7 @@ TEST_F(Skills, IdsAndNamesAreThoseOfTable4AndEachHasItsRole) {
   const sdk::SkillDecl kick = host_.Create<sdk::Skill>("kick")->Declare();
   std::vector<std::string> args;
   for (const auto& a : kick.args) args.push_back(a.name);
-  EXPECT_EQ(args, (std::vector<std::string>{"T_x", "T_y", "P/K", "D_x", "D_y", "A6"}));
+  EXPECT_EQ(args, (std::vector<std::string>{"T_x", "T_y", "P/K", "D_x", "D_y", "A6", "A7"}));
   EXPECT_EQ(kick.args[0].kind, sdk::SkillArgKind::kPointX);
   EXPECT_EQ(kick.args[2].kind, sdk::SkillArgKind::kFlag);
   EXPECT_EQ(kick.args[3].unit, "m");
