@@ -168,6 +168,7 @@ TEST_P(PlayRandom, BestAndAlternativeEqualExhaustiveSearch) {
   const int situations = team <= 8 ? 60 : (team == 9 ? 12 : (team == 10 ? 4 : 2));
   std::mt19937 rng(static_cast<unsigned>(1000 + team));
   PlayGenerator generator(DefaultFormulas());
+  generator.set_goalkeeper_receives(true);  // every pair both ways (the search, not the rule)
   int alternatives_checked = 0;
   for (int s = 0; s < situations; ++s) {
     const int opponents = std::uniform_int_distribution<int>(0, 12)(rng);
