@@ -1,6 +1,7 @@
 // The strategy tick end to end, with the real built-in plugins (linked statically), the shipped
 // trees, formations and maps.
 #include <cmath>
+#include <fstream>
 #include <random>
 #include <set>
 
@@ -235,6 +236,31 @@ TEST_F(StrategyTest, ParkSendsEveryoneOffTheSideLine) {
     xs.insert(r.command.args[0]);
   }
   EXPECT_EQ(xs.size(), d.robots.size());
+}
+
+TEST_F(StrategyTest, TheConfigsTickSectionReachesTheTick) {
+  const std::string file = (test::FreshDir("pbs_tick_section", "d") / "strategy.json").string();
+  std::ofstream(file)
+      << R"({"tick": {"park_margin_m": 0.8, "goalkeeper_receives": true, "attacker_margin_m": 1}})";
+  const StrategyConfig c = LoadStrategyConfig(file);
+  EXPECT_DOUBLE_EQ(c.tick.park_margin_m, 0.8);
+  EXPECT_TRUE(c.tick.goalkeeper_receives);
+  EXPECT_DOUBLE_EQ(c.tick.attacker_margin_m, 1.0);
+  EXPECT_DOUBLE_EQ(c.tick.taker_distance_m, TickParams{}.taker_distance_m);
+  Strategy s(c, host_);
+  sdk::World w = World(kOffence);
+  w.game.command = RefboxCommand::kPark;
+  for (const auto& r : s.Decide(w).robots)
+    EXPECT_DOUBLE_EQ(r.command.args[1], -config_.field.half_width() - 0.8) << r.id;
+}
+
+TEST_F(StrategyTest, TheTickSectionRefusesUnknownKeysAndValuesOutOfRange) {
+  const std::string file = (test::FreshDir("pbs_tick_section", "d") / "strategy.json").string();
+  std::ofstream(file) << R"({"tick": {"park_margn_m": 0.3}})";
+  EXPECT_THROW_MSG(LoadStrategyConfig(file), Error,
+                   "/tick/park_margn_m.*did you mean 'park_margin_m'");
+  std::ofstream(file) << R"({"tick": {"park_margin_m": 1.5}})";
+  EXPECT_THROW_MSG(LoadStrategyConfig(file), Error, "/tick/park_margin_m");
 }
 
 TEST_F(StrategyTest, GoalCountsTheScore) {

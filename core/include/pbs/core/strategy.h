@@ -111,12 +111,6 @@ struct MapSnapshot {
   std::string player_state;  ///< the state whose weights made it
 };
 
-/// Tick behaviour that is not a plugin's parameter.
-struct TickParams {
-  double taker_distance_m = 0.5;  ///< our set piece: the taker waits this far behind the ball
-  double park_margin_m = 0.5;     ///< PARK: this far outside the side line
-};
-
 class Strategy {
  public:
   /// Loads everything the config names: formulae, base maps, skills (every skill plugin of
