@@ -4,57 +4,305 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <limits>
+#include <memory>
 #include <sstream>
+#include <type_traits>
 
 #include "pbs/core/error.h"
 
 namespace pbs {
 
-std::string ReadTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+namespace {
 
-Json ParseJson(const std::string& text, const std::string& file) {
-  try {
-    return Json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is 1-based and points at the last character the parser read, the end of the token
-    // it could not use; report the token's first character, where a person looks.
-    std::size_t pos = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    if (pos < text.size() && text[pos] == '"' && pos > 0) {
-      std::size_t q = pos - 1;
-      while (q > 0 && !(text[q] == '"' && text[q - 1] != '\\')) --q;
-      pos = q;
+// Builds the document from nlohmann's SAX events (the parser itself is iterative), refusing
+// what the DOM parser would take silently: a key twice in one object (the last would win), and
+// nesting or sizes beyond the limits.
+template <class J>
+class StrictBuilder {
+ public:
+  using number_integer_t = typename J::number_integer_t;
+  using number_unsigned_t = typename J::number_unsigned_t;
+  using number_float_t = typename J::number_float_t;
+  using string_t = typename J::string_t;
+  using binary_t = typename J::binary_t;
+
+  StrictBuilder(J& root, const JsonLimits& limits) : root_(root), limits_(limits) {}
+
+  bool null() { return Put(J(nullptr)) != nullptr; }
+  bool boolean(bool v) { return Put(J(v)) != nullptr; }
+  bool number_integer(number_integer_t v) { return Put(J(v)) != nullptr; }
+  bool number_unsigned(number_unsigned_t v) { return Put(J(v)) != nullptr; }
+  bool number_float(number_float_t v, const string_t&) { return Put(J(v)) != nullptr; }
+  bool string(string_t& v) { return Put(J(std::move(v))) != nullptr; }
+  bool binary(binary_t& v) { return Put(J::binary(std::move(v))) != nullptr; }
+
+  bool start_object(std::size_t) { return Open(J::object()); }
+  bool start_array(std::size_t) { return Open(J::array()); }
+  bool end_object() { return Close(); }
+  bool end_array() { return Close(); }
+
+  bool key(string_t& k) {
+    Level& top = stack_.back();
+    auto& object = top.value->template get_ref<typename J::object_t&>();
+    // Small objects are searched; large ones get a set, so a hostile object of many keys costs
+    // n log n, not n squared.
+    bool seen = false;
+    if (top.keys) {
+      seen = !top.keys->insert(k).second;
     } else {
-      auto word = [](char ch) {
-        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '+';
-      };
-      while (pos > 0 && pos < text.size() && word(text[pos]) && word(text[pos - 1])) --pos;
-    }
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i < pos; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
+      for (const auto& kv : object)
+        if (kv.first == k) seen = true;
+      if (!seen && object.size() >= 32) {
+        top.keys = std::make_unique<std::set<std::string>>();
+        for (const auto& kv : object) top.keys->insert(kv.first);
+        top.keys->insert(k);
       }
     }
-    // nlohmann's text is "[json.exception.parse_error.101] parse error at line 1, column 2:
-    // syntax error while parsing value - invalid literal; last read: 'x'"; keep the reason.
-    std::string why = e.what();
-    if (auto pos = why.find("syntax error while parsing "); pos != std::string::npos)
-      why = why.substr(pos + std::strlen("syntax error while "));
-    else if (auto colon = why.find(": "); colon != std::string::npos)
-      why = why.substr(colon + 2);
-    throw Error(file + ":" + std::to_string(line) + ":" + std::to_string(col) +
-                ": not valid JSON: " + why);
+    top.key = k;
+    if (seen) {
+      error_.kind = JsonParseError::Kind::kDuplicateKey;
+      error_.pointer = Pointer();
+      error_.message = "duplicate key '" + top.key + "' (a key may appear once in an object)";
+      failed_ = true;
+      return false;
+    }
+    return true;
   }
+
+  bool parse_error(std::size_t position, const std::string& token,
+                   const nlohmann::json::exception& e) {
+    failed_ = true;
+    error_.byte = position;
+    std::string why = e.what();
+    if (e.id == 406) {  // number overflow: the lexer read it, strtod made it infinite
+      error_.kind = JsonParseError::Kind::kNumber;
+      error_.message = "number " + token +
+                       " is out of range (a double holds magnitudes up to "
+                       "about 1.8e308)";
+    } else {
+      // nlohmann's text is "[json.exception.parse_error.101] parse error at line 1, column 2:
+      // syntax error while parsing value - invalid literal; last read: 'x'"; keep the reason.
+      if (auto pos = why.find("syntax error while parsing "); pos != std::string::npos)
+        why = why.substr(pos + std::strlen("syntax error while "));
+      else if (auto colon = why.find(": "); colon != std::string::npos)
+        why = why.substr(colon + 2);
+      error_.message = why;
+    }
+    return false;
+  }
+
+  bool failed() const { return failed_; }
+  JsonParseError& error() { return error_; }
+
+ private:
+  struct Level {
+    J* value;
+    std::string key;                              // the object's current key
+    std::unique_ptr<std::set<std::string>> keys;  // every key so far, once the object is large
+  };
+
+  J* Put(J&& v) {
+    if (++values_ > limits_.max_values) {
+      error_.kind = JsonParseError::Kind::kTooLarge;
+      error_.message = "more than " + std::to_string(limits_.max_values) +
+                       " values (the limit for a document PBS reads)";
+      failed_ = true;
+      return nullptr;
+    }
+    if (stack_.empty()) {
+      root_ = std::move(v);
+      return &root_;
+    }
+    Level& top = stack_.back();
+    if (top.value->is_array()) {
+      auto& array = top.value->template get_ref<typename J::array_t&>();
+      array.push_back(std::move(v));
+      return &array.back();
+    }
+    auto& object = top.value->template get_ref<typename J::object_t&>();
+    // Keys are known to be new (key() refused repeats): append without the map's own search.
+    if constexpr (std::is_same_v<J, Json>) {
+      auto& items = static_cast<typename J::object_t::Container&>(object);
+      items.emplace_back(top.key, std::move(v));
+      return &items.back().second;
+    } else {
+      return &object.emplace(top.key, std::move(v)).first->second;
+    }
+  }
+
+  bool Open(J&& v) {
+    if (static_cast<int>(stack_.size()) >= limits_.max_depth) {
+      error_.kind = JsonParseError::Kind::kDepth;
+      error_.message = "arrays and objects nested deeper than " +
+                       std::to_string(limits_.max_depth) +
+                       " levels (the limit for a document "
+                       "PBS reads)";
+      failed_ = true;
+      return false;
+    }
+    J* p = Put(std::move(v));
+    if (!p) return false;
+    stack_.push_back(Level{p, {}, nullptr});
+    return true;
+  }
+
+  bool Close() {
+    stack_.pop_back();
+    return true;
+  }
+
+  std::string Pointer() const {
+    // Each level's child is its newest element (an array's last, an object's current key).
+    std::string p;
+    for (const Level& l : stack_)
+      p = l.value->is_array() ? JoinPointer(p, l.value->size() - 1) : JoinPointer(p, l.key);
+    return p;
+  }
+
+  J& root_;
+  JsonLimits limits_;
+  std::vector<Level> stack_;
+  std::size_t values_ = 0;
+  bool failed_ = false;
+  JsonParseError error_;
+};
+
+// Where the document first goes deeper than `depth`: the offset of that bracket.
+std::size_t OffsetDeeperThan(std::string_view text, int depth) {
+  int d = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++d > depth) return i;
+    } else if (c == ']' || c == '}') {
+      --d;
+    }
+  }
+  return text.size();
+}
+
+// The first character of the token ending at `pos` (nlohmann points at its last character),
+// where a person looks.
+std::size_t TokenStart(std::string_view text, std::size_t pos) {
+  pos = std::min(pos, text.size());
+  if (pos < text.size() && text[pos] == '"' && pos > 0) {
+    std::size_t q = pos - 1;
+    while (q > 0 && !(text[q] == '"' && text[q - 1] != '\\')) --q;
+    return q;
+  }
+  auto word = [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '+';
+  };
+  while (pos > 0 && pos < text.size() && word(text[pos]) && word(text[pos - 1])) --pos;
+  return pos;
+}
+
+template <class J>
+bool TryParse(std::string_view text, J& out, JsonParseError* error, const JsonLimits& limits) {
+  J root;
+  StrictBuilder<J> builder(root, limits);
+  const bool ok = J::sax_parse(text.begin(), text.end(), &builder) && !builder.failed();
+  if (ok) {
+    out = std::move(root);
+    return true;
+  }
+  if (!error) return false;
+  JsonParseError& e = builder.error();
+  switch (e.kind) {
+    case JsonParseError::Kind::kSyntax:
+    case JsonParseError::Kind::kNumber:
+      // e.byte is 1-based, at the last character the parser read.
+      e.byte = TokenStart(text, e.byte == 0 ? 0 : e.byte - 1);
+      break;
+    case JsonParseError::Kind::kDepth:
+      e.byte = OffsetDeeperThan(text, limits.max_depth);
+      break;
+    case JsonParseError::Kind::kDuplicateKey:
+    case JsonParseError::Kind::kTooLarge:
+      e.byte = 0;
+      break;
+  }
+  e.line = 1;
+  e.column = 1;
+  for (std::size_t i = 0; i < e.byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++e.line;
+      e.column = 1;
+    } else {
+      ++e.column;
+    }
+  }
+  *error = std::move(e);
+  return false;
+}
+
+}  // namespace
+
+std::string JsonParseError::Describe(const std::string& file) const {
+  switch (kind) {
+    case Kind::kDuplicateKey:
+      return file + ": " + pointer + ": " + message;
+    case Kind::kTooLarge:
+      return file + ": " + message;
+    case Kind::kDepth:
+      return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message;
+    case Kind::kSyntax:
+    case Kind::kNumber:
+      break;
+  }
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column) +
+         ": not valid JSON: " + message;
+}
+
+bool TryParseJson(std::string_view text, Json& out, JsonParseError* error,
+                  const JsonLimits& limits) {
+  return TryParse(text, out, error, limits);
+}
+
+bool TryParseJson(std::string_view text, nlohmann::json& out, JsonParseError* error,
+                  const JsonLimits& limits) {
+  return TryParse(text, out, error, limits);
+}
+
+std::string ReadStream(std::istream& in, const std::string& name, std::size_t max_bytes) {
+  std::string out;
+  char buf[1 << 16];
+  while (in) {
+    in.read(buf, sizeof buf);
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (out.size() + got > max_bytes)
+      throw Error(name + ": more than " + std::to_string(max_bytes >> 20) +
+                  " MiB; refusing to read further (the limit for a file PBS reads)");
+    out.append(buf, got);
+  }
+  if (in.bad()) throw Error(name + ": cannot read: " + std::strerror(errno));
+  return out;
+}
+
+std::string ReadTextFile(const std::string& path, std::size_t max_bytes) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a folder, expected a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open: " + std::strerror(errno));
+  return ReadStream(in, path, max_bytes);
+}
+
+Json ParseJson(std::string_view text, const std::string& file, const JsonLimits& limits) {
+  Json out;
+  JsonParseError e;
+  if (!TryParseJson(text, out, &e, limits)) throw Error(e.Describe(file));
+  return out;
 }
 
 Json LoadJsonFile(const std::string& path) {
@@ -168,7 +416,11 @@ int JsonObject::Integer(const std::string& key) const {
   if (!v.is_number_integer() && !(v.is_number() && std::floor(v.get<double>()) == v.get<double>()))
     Fail(key, "expected an integer, got " +
                   (v.is_number() ? FormatNumber(v.get<double>()) : JsonTypeName(v)));
-  return static_cast<int>(v.get<double>());
+  // Converting a double beyond int's range is undefined: refuse it before the cast.
+  const double d = v.get<double>();
+  if (!(d >= std::numeric_limits<int>::min() && d <= std::numeric_limits<int>::max()))
+    Fail(key, v.dump() + " is out of range of an integer");
+  return static_cast<int>(d);
 }
 
 int JsonObject::Integer(const std::string& key, int fallback, int min, int max) const {

@@ -92,11 +92,18 @@ std::optional<RefboxEvent> Parser::Reject(const std::string& why) {
 }
 
 std::optional<RefboxEvent> Parser::Parse(const std::string& text) {
-  Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) {
+  // Strict: a key twice ({"command": "STOP", "command": "START"}) is refused, not "last wins",
+  // and nesting is bounded like every document PBS reads.
+  Json j;
+  JsonParseError error;
+  if (!TryParseJson(text, j, &error)) {
+    if (error.kind == JsonParseError::Kind::kDuplicateKey)
+      return Reject(error.pointer + ": " + error.message);
     std::string shown = text.substr(0, 40);
     for (char& c : shown)
       if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+    if (error.kind == JsonParseError::Kind::kDepth || error.kind == JsonParseError::Kind::kTooLarge)
+      return Reject(error.message);
     return Reject("not JSON: '" + shown + (text.size() > 40 ? "...'" : "'"));
   }
   if (!j.is_object()) return Reject("expected a JSON object, got " + JsonTypeName(j));

@@ -177,8 +177,12 @@ std::string BuildWorldStateMessage(const WorldStateInput& in, double age_ms) {
 }
 
 std::string ValidateWorldState(std::string_view text) {
-  const Json j = Json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) return "not JSON";
+  Json j;
+  JsonParseError error;
+  if (!TryParseJson(text, j, &error))
+    return error.kind == JsonParseError::Kind::kSyntax ? std::string("not JSON")
+           : error.pointer.empty()                     ? error.message
+                                                       : error.pointer + ": " + error.message;
   if (!j.is_object()) return "expected a JSON object, got " + JsonTypeName(j);
   if (std::string why = CheckString(j, "", "type"); !why.empty()) return why;
   if (j["type"] != "worldstate")

@@ -1,13 +1,18 @@
 // Strict JSON reading for every file PBS loads (manifests, configs, trees, situations, network
-// presets). Errors name the file, the line and column where the parser knows them, the JSON
-// pointer and what was expected, with a near-miss suggestion for unknown keys.
+// presets, a log's header and decision records, RefBox messages). Errors name the file, the line
+// and column where the parser knows them, the JSON pointer and what was expected, with a
+// near-miss suggestion for unknown keys. Parsing is bounded (depth, values, file size) and
+// refuses duplicate keys and numbers beyond a double, so hostile input is an error, not a crash.
 // Not for writing JSON: use nlohmann's dump() directly.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
+#include <iosfwd>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace pbs {
@@ -15,12 +20,48 @@ namespace pbs {
 /// Key order is kept so files written back (tuned weights) read as they were written.
 using Json = nlohmann::ordered_json;
 
-/// Parses `text`; on a syntax error throws pbs::Error "FILE:LINE:COL: not valid JSON: WHY".
-Json ParseJson(const std::string& text, const std::string& file);
+/// What a document read from outside may hold. nlohmann::json copies, compares and prints
+/// recursively, so a deeper document would exhaust the stack; more values would exhaust memory.
+struct JsonLimits {
+  int max_depth = 128;                ///< arrays and objects inside each other
+  std::size_t max_values = 1u << 22;  ///< values of every kind in the document
+};
+
+/// The most a JSON file (config, tree, manifest, situation, ...) may weigh when read.
+inline constexpr std::size_t kMaxJsonFileBytes = 16u << 20;
+
+/// Why a text was refused, and where.
+struct JsonParseError {
+  enum class Kind : std::uint8_t { kSyntax, kNumber, kDepth, kDuplicateKey, kTooLarge };
+  Kind kind = Kind::kSyntax;
+  std::size_t byte = 0;  ///< 0-based offset of the problem (unknown for kDuplicateKey: 0)
+  std::size_t line = 1, column = 1;
+  std::string pointer;  ///< JSON pointer of a duplicate key ("" otherwise)
+  std::string message;  ///< "duplicate key 'x'", "syntax error ...", without the place
+  /// The one line PBS prints: "FILE:LINE:COL: not valid JSON: WHY" (the place), or for a
+  /// duplicate key "FILE: POINTER: duplicate key 'x' ...".
+  std::string Describe(const std::string& file) const;
+};
+
+/// Parses `text` strictly: RFC 8259 JSON, every key once per object, numbers a double can hold,
+/// within `limits`. Returns false (and fills `error` when given) instead of throwing.
+bool TryParseJson(std::string_view text, Json& out, JsonParseError* error = nullptr,
+                  const JsonLimits& limits = {});
+/// The same into nlohmann::json (keys sorted), for comparing documents.
+bool TryParseJson(std::string_view text, nlohmann::json& out, JsonParseError* error = nullptr,
+                  const JsonLimits& limits = {});
+
+/// Parses `text` strictly (TryParseJson); throws pbs::Error with JsonParseError::Describe(file):
+/// "FILE:LINE:COL: not valid JSON: WHY".
+Json ParseJson(std::string_view text, const std::string& file, const JsonLimits& limits = {});
 /// Reads and parses a file; a missing file is "FILE: cannot open: REASON".
 Json LoadJsonFile(const std::string& path);
-/// Whole contents of a file, or throws pbs::Error naming it.
-std::string ReadTextFile(const std::string& path);
+/// Whole contents of a file, or throws pbs::Error naming it: it cannot be opened, it is a
+/// folder, or it holds more than `max_bytes` (what is read is bounded, so /dev/zero is refused).
+std::string ReadTextFile(const std::string& path, std::size_t max_bytes = kMaxJsonFileBytes);
+/// Everything `in` holds up to `max_bytes`; more is an error naming `name`.
+std::string ReadStream(std::istream& in, const std::string& name,
+                       std::size_t max_bytes = kMaxJsonFileBytes);
 
 /// "object", "array", "string", "number", "boolean" or "null".
 std::string JsonTypeName(const Json& value);
