@@ -6,6 +6,7 @@
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
 #include "pbs/core/plugin_host.h"
+#include "pbs/core/strategy.h"
 
 namespace pbs::app {
 
@@ -18,12 +19,17 @@ int RunPlugins(const Args& args) {
       .Option("--kind", "KIND", "only base_map, formula, condition, skill or backend")
       .Epilog(
           "Plugins are looked for in <pbs>/../lib/pbs/plugins, in each folder of\n"
-          "PBS_PLUGIN_PATH (':'-separated) and in the config's plugin_paths.");
+          "PBS_PLUGIN_PATH (':'-separated) and in the config's plugin_paths.\n"
+          "With --config the whole config is checked as `pbs station` loads it: its formulae,\n"
+          "base maps, trees and formations.");
   if (!p.Parse(args)) return 0;
   const StrategyConfig config = LoadStrategyConfigOrDefault(p.Value("--config"));
   PluginHost host;
   PreparePluginHost(host, config);
   host.LoadAll();
+  // A config is checked whole, as `pbs station` would load it: its formulae, base maps, trees,
+  // formations and skills (the first problem is the error, naming the file and the key).
+  if (p.Has("--config")) Strategy check(config, host);
   const std::string kind = p.Value("--kind");
   if (!kind.empty() && kind != "base_map" && kind != "formula" && kind != "condition" &&
       kind != "skill" && kind != "backend")
@@ -81,6 +87,8 @@ int RunPlugins(const Args& args) {
     }
   }
   if (out.empty()) std::cout << "no plugins found\n";
+  if (p.Has("--config"))
+    std::cout << config.file << ": its formulae, base maps, trees and formations load\n";
   return 0;
 }
 

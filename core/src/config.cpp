@@ -18,6 +18,24 @@ std::string Resolve(const std::string& base_dir, const std::string& path) {
   return p.lexically_normal().string();
 }
 
+// A path the config names must be there when the config is read: the error names the key that
+// points to it, not only the file that is missing later.
+std::string ResolveExisting(const std::string& config, const std::string& pointer,
+                            const std::string& base_dir, const std::string& path, bool folder) {
+  const std::string resolved = Resolve(base_dir, path);
+  std::error_code ec;
+  const fs::file_status st = fs::status(resolved, ec);
+  if (!fs::exists(st))
+    JsonFail(config, pointer,
+             std::string("no ") + (folder ? "folder" : "file") + " '" + resolved + "'" +
+                 (path == resolved ? "" : " ('" + path + "' is relative to the config's folder)"));
+  if (folder && !fs::is_directory(st))
+    JsonFail(config, pointer, "'" + resolved + "' is a file, expected a folder of plugins");
+  if (!folder && fs::is_directory(st))
+    JsonFail(config, pointer, "'" + resolved + "' is a folder, expected a file");
+  return resolved;
+}
+
 }  // namespace
 
 const std::vector<ParamOverride>& StrategyConfig::OverridesFor(const std::string& plugin) const {
@@ -41,7 +59,8 @@ StrategyConfig LoadStrategyConfig(const std::string& path) {
       if (!p.is_string())
         JsonFail(path, JoinPointer("/plugin_paths", i),
                  "expected a folder name, got " + JsonTypeName(p));
-      c.plugin_paths.push_back(Resolve(base, p.get<std::string>()));
+      c.plugin_paths.push_back(ResolveExisting(path, JoinPointer("/plugin_paths", i), base,
+                                               p.get<std::string>(), /*folder=*/true));
     }
   }
   if (const Json* f = o.Find("formulas")) {
@@ -87,11 +106,14 @@ StrategyConfig LoadStrategyConfig(const std::string& path) {
   }
   if (const Json* t = o.Find("trees")) {
     JsonObject to(*t, path, "/trees");
-    if (to.Has("game")) c.game_tree = Resolve(base, to.String("game"));
-    if (to.Has("player")) c.player_tree = Resolve(base, to.String("player"));
+    if (to.Has("game"))
+      c.game_tree = ResolveExisting(path, "/trees/game", base, to.String("game"), false);
+    if (to.Has("player"))
+      c.player_tree = ResolveExisting(path, "/trees/player", base, to.String("player"), false);
     to.Finish();
   }
-  if (o.Has("formations")) c.formations = Resolve(base, o.String("formations"));
+  if (o.Has("formations"))
+    c.formations = ResolveExisting(path, "/formations", base, o.String("formations"), false);
   o.Finish();
   return c;
 }

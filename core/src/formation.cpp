@@ -12,6 +12,9 @@ Formations LoadFormations(const std::string& path, const sdk::Field& field) {
   JsonObject o(doc, path, "");
   Formations f;
   JsonObject all = o.Object("formations");
+  if (all.Keys().size() > kMaxFormations)
+    o.Fail("formations", std::to_string(all.Keys().size()) + " formations are more than the " +
+                             std::to_string(kMaxFormations) + " a file may hold");
   for (const auto& name : all.Keys()) {
     JsonObject fo = all.Object(name);
     Formation formation;
@@ -19,6 +22,12 @@ Formations LoadFormations(const std::string& path, const sdk::Field& field) {
     formation.description = fo.String("description", "");
     const Json& zones = fo.Get("zones");
     if (!zones.is_array() || zones.empty()) fo.Fail("zones", "expected a non-empty array of zones");
+    // Zones go to field robots one each, by the Hungarian algorithm (cubic in the zones) every
+    // tick: more zones than a team has robots would only cost time.
+    if (zones.size() > kMaxZones)
+      fo.Fail("zones", std::to_string(zones.size()) + " zones are more than the " +
+                           std::to_string(kMaxZones) +
+                           " a formation may have (one per field robot)");
     for (std::size_t i = 0; i < zones.size(); ++i) {
       JsonObject z(zones[i], path, JoinPointer(fo.PointerTo("zones"), i));
       Zone zone;

@@ -177,7 +177,16 @@ void PluginHost::ScanDir(const std::string& dir, bool must_exist) {
 }
 
 void PluginHost::ScanDefaultDirs() {
-  for (const auto& d : DefaultPluginDirs()) ScanDir(d);
+  const std::vector<std::string> dirs = DefaultPluginDirs();
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    // The first is the executable's own folder; the others were asked for in PBS_PLUGIN_PATH,
+    // where a folder that is not there is most often a typo.
+    std::error_code ec;
+    if (i > 0 && !fs::is_directory(dirs[i], ec))
+      throw Error("PBS_PLUGIN_PATH: no folder '" + dirs[i] +
+                  "' (it holds ':'-separated plugin folders; fix it or unset it)");
+    ScanDir(dirs[i]);
+  }
 }
 
 void PluginHost::AddStaticPlugins() {

@@ -14,6 +14,8 @@ namespace {
 
 std::atomic<std::uint64_t> next_serial{1};
 
+constexpr std::size_t kMaxTreeDepth = 64;
+
 const std::vector<std::string> kNodeKeys = {"condition", "params", "description", "cases",
                                             "otherwise", "skills", "skill",       "weights"};
 
@@ -161,6 +163,11 @@ class TreeBuilder {
                 std::vector<std::string>& path, std::vector<int>& nodes, bool root = false) {
     if (!v.is_object())
       JsonFail(t_.file_, pointer, "expected a node (an object), got " + JsonTypeName(v));
+    // The parser recurses once per level and every leaf keeps its path: bound both.
+    if (path.size() > kMaxTreeDepth)
+      JsonFail(t_.file_, pointer,
+               "the tree is deeper than " + std::to_string(kMaxTreeDepth) +
+                   " levels (the seed's trees have 5; a deeper one is not a decision tree)");
     JsonObject o(v, t_.file_, pointer);
     if (root) {
       if (o.Has("$schema")) o.String("$schema");

@@ -56,11 +56,24 @@ std::vector<std::string> CommandNames() {
   return names;
 }
 
-std::vector<Json> ArrayAt(const JsonObject& o, const std::string& key) {
+// What a situation may hold: a team fields at most 11 robots in the largest league we model, and
+// a camera's detections are bounded like the robot link's lists (kMaxSeenRobots).
+constexpr std::size_t kMaxTeam = 16;
+constexpr std::size_t kMaxOpponents = 32;
+constexpr double kMaxAbsTheta = 4 * 3.14159265358979323846;  // two turns either way
+constexpr double kMaxRobotSpeed = 10;                        // m/s per axis; MSL robots do 4-5
+constexpr double kMaxBallSpeed = 50;                         // m/s per axis; a hard kick is 12
+constexpr double kMaxTimeS = 1e7;                            // about 116 days
+
+const Json* ArrayAt(const JsonObject& o, const std::string& key, std::size_t max,
+                    const std::string& what) {
   const Json* v = o.Find(key);
-  if (!v) return {};
+  if (!v) return nullptr;
   if (!v->is_array()) o.Fail(key, "expected an array, got " + JsonTypeName(*v));
-  return std::vector<Json>(v->begin(), v->end());
+  if (v->size() > max)
+    o.Fail(key, std::to_string(v->size()) + " " + what + " are more than the " +
+                    std::to_string(max) + " a situation may hold");
+  return v;
 }
 
 void CheckOnArena(const JsonObject& o, const sdk::Field& field, sdk::Vec2 p) {
@@ -145,16 +158,20 @@ Json FieldToJson(const sdk::Field& f) {
 sdk::World WorldFromSituation(const Json& json, const std::string& file, const sdk::Field& field) {
   JsonObject o(json, file, "");
   sdk::World w;
-  w.time_s = o.Number("time", 0.0);
-  const auto team = ArrayAt(o, "team");
+  w.time_s = o.Number("time", 0.0, 0.0, kMaxTimeS);
+  static const Json kNone = Json::array();
+  const Json* team_json = ArrayAt(o, "team", kMaxTeam, "robots");
+  const Json& team = team_json ? *team_json : kNone;
   bool any_keeper_flag = false;
   for (std::size_t i = 0; i < team.size(); ++i) {
     JsonObject r(team[i], file, JoinPointer("/team", i));
     sdk::TeamRobot robot;
     robot.id = r.Integer("id", 0, 1, 99);
     if (!r.Has("id")) r.Fail("id", "missing required key 'id'");
-    robot.pose = {r.Number("x"), r.Number("y"), r.Number("theta", 0.0)};
-    robot.velocity = {r.Number("vx", 0.0), r.Number("vy", 0.0)};
+    robot.pose = {r.Number("x"), r.Number("y"),
+                  r.Number("theta", 0.0, -kMaxAbsTheta, kMaxAbsTheta)};
+    robot.velocity = {r.Number("vx", 0.0, -kMaxRobotSpeed, kMaxRobotSpeed),
+                      r.Number("vy", 0.0, -kMaxRobotSpeed, kMaxRobotSpeed)};
     if (const Json* gk = r.Find("goalkeeper")) {
       if (!gk->is_boolean())
         r.Fail("goalkeeper", "expected true or false, got " + JsonTypeName(*gk));
@@ -171,12 +188,14 @@ sdk::World WorldFromSituation(const Json& json, const std::string& file, const s
   if (!any_keeper_flag)
     for (auto& r : w.team) r.goalkeeper = (r.id == 1);
 
-  const auto opps = ArrayAt(o, "opponents");
+  const Json* opps_json = ArrayAt(o, "opponents", kMaxOpponents, "opponents");
+  const Json& opps = opps_json ? *opps_json : kNone;
   for (std::size_t i = 0; i < opps.size(); ++i) {
     JsonObject r(opps[i], file, JoinPointer("/opponents", i));
     sdk::Opponent opp;
     opp.position = {r.Number("x"), r.Number("y")};
-    opp.velocity = {r.Number("vx", 0.0), r.Number("vy", 0.0)};
+    opp.velocity = {r.Number("vx", 0.0, -kMaxRobotSpeed, kMaxRobotSpeed),
+                    r.Number("vy", 0.0, -kMaxRobotSpeed, kMaxRobotSpeed)};
     opp.confidence = r.Number("confidence", 1.0, 0.0, 1.0);
     CheckOnArena(r, field, opp.position);
     r.Finish();
@@ -186,7 +205,8 @@ sdk::World WorldFromSituation(const Json& json, const std::string& file, const s
   if (const Json* b = o.Find("ball"); b && !b->is_null()) {
     JsonObject bo(*b, file, "/ball");
     w.ball.position = {bo.Number("x"), bo.Number("y")};
-    w.ball.velocity = {bo.Number("vx", 0.0), bo.Number("vy", 0.0)};
+    w.ball.velocity = {bo.Number("vx", 0.0, -kMaxBallSpeed, kMaxBallSpeed),
+                       bo.Number("vy", 0.0, -kMaxBallSpeed, kMaxBallSpeed)};
     w.ball.z_m = bo.Number("z", 0.0, 0.0, 20.0);
     w.ball.confidence = bo.Number("confidence", 1.0, 0.0, 1.0);
     w.ball.known = bo.Bool("known", true);
@@ -198,9 +218,11 @@ sdk::World WorldFromSituation(const Json& json, const std::string& file, const s
                                owner->get<std::string>() + "\"");
         w.ball.owner = sdk::BallOwner::kOpponent;
       } else if (owner->is_number_integer()) {
-        const int id = owner->get<int>();
-        const int index = w.IndexOf(id);
-        if (index < 0) bo.Fail("owner", "robot " + std::to_string(id) + " is not in /team");
+        // Compared as the 64-bit value it is: 4294967298 must not read as robot 2.
+        const auto id64 = owner->get<std::int64_t>();
+        const int id = id64 >= 1 && id64 <= 99 ? static_cast<int>(id64) : -1;
+        const int index = id < 0 ? -1 : w.IndexOf(id);
+        if (index < 0) bo.Fail("owner", "robot " + owner->dump() + " is not in /team");
         w.ball.owner = sdk::BallOwner::kOurs;
         w.ball.owner_id = id;
         w.team[static_cast<std::size_t>(index)].holds_ball = true;

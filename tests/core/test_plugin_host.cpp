@@ -174,7 +174,9 @@ INSTANTIATE_TEST_SUITE_P(
                                 "\\(did you mean 'cell_m'\\?\\)"},
                       std::pair{"not_json.json", "not_json\\.json:2:28: not valid JSON"},
                       std::pair{"missing_plugin_dir.json",
-                                "plugins-do-not-exist: plugin folder not found"}));
+                                "missing_plugin_dir\\.json: /plugin_paths/0: no folder "
+                                "'.*/plugins-do-not-exist' \\('\\.\\./\\.\\./"
+                                "plugins-do-not-exist' is relative to the config's folder\\)"}));
 
 TEST(Config, ReadsEverySectionAndResolvesPaths) {
   const StrategyConfig c = LoadStrategyConfig(DataPath("configs/good.json"));
@@ -183,7 +185,7 @@ TEST(Config, ReadsEverySectionAndResolvesPaths) {
   EXPECT_DOUBLE_EQ(c.field.width_m, 12);
   EXPECT_DOUBLE_EQ(c.field.goal_width_m, 2.0);
   EXPECT_EQ(c.game_tree,
-            std::filesystem::path(DataPath("trees/game.json")).lexically_normal().string());
+            std::filesystem::path(DataPath("trees/valid_game.json")).lexically_normal().string());
   ASSERT_EQ(c.OverridesFor("disc_map").size(), 1u);
   EXPECT_TRUE(c.OverridesFor("nothing").empty());
   PluginHost host;

@@ -32,8 +32,14 @@ struct Formations {
   const Formation& Defensive() const { return all.at(defensive); }
 };
 
-/// Reads a formations file; zones must lie on the field; "offensive" and "defensive" must name
-/// formations of the file. Errors name the file and JSON pointer.
+/// The most zones one formation may have (a team has at most 16 robots), and formations a file
+/// may hold.
+inline constexpr std::size_t kMaxZones = 16;
+inline constexpr std::size_t kMaxFormations = 64;
+
+/// Reads a formations file; zones must lie on the field, at most kMaxZones per formation;
+/// "offensive" and "defensive" must name formations of the file. Errors name the file and JSON
+/// pointer.
 Formations LoadFormations(const std::string& path, const sdk::Field& field);
 
 /// The built-in diamond (what config/formations.json ships), for when no file is configured.
