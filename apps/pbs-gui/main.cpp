@@ -12,6 +12,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -38,12 +39,20 @@ struct Size {
 };
 
 Size ParseSize(const std::string& v) {
-  Size s;
-  char x = 0;
-  if (std::sscanf(v.c_str(), "%d%c%d", &s.w, &x, &s.h) != 3 || x != 'x' || s.w < 320 || s.h < 240 ||
-      s.w > 7680 || s.h > 4320)
+  // strtol, not sscanf's %d: a width beyond int must be refused, not undefined.
+  const char* p = v.c_str();
+  char* end = nullptr;
+  const long w = std::strtol(p, &end, 10);
+  long h = 0;
+  bool ok = end != p && *end == 'x';
+  if (ok) {
+    p = end + 1;
+    h = std::strtol(p, &end, 10);
+    ok = end != p && *end == '\0';
+  }
+  if (!ok || w < 320 || h < 240 || w > 7680 || h > 4320)
     throw pbs::UsageError("--size: expected WIDTHxHEIGHT such as 1920x1080, not '" + v + "'");
-  return s;
+  return Size{static_cast<int>(w), static_cast<int>(h)};
 }
 
 int Run(int argc, char** argv) {
@@ -88,14 +97,14 @@ int Run(int argc, char** argv) {
                           pbs::DidYouMean(backend, {"sim", "udp"}));
   if (p.Has("--no-log") && p.Has("--log-dir")) throw pbs::UsageError("--no-log excludes --log-dir");
   const bool screenshots = p.Has("--screenshots");
-  const double speed = p.Number("--speed", 1);
-  if (speed < 0 || speed > 1000) throw pbs::UsageError("--speed: expected 0 .. 1000");
-  const long seed = p.Integer("--seed", 1);
-  if (seed < 0 || seed > 0xFFFFFFFFL) throw pbs::UsageError("--seed: expected 0 .. 4294967295");
+  const double speed = p.Number("--speed", 1, 0, 1000, "a factor");
+  if (speed > 0 && speed < 0.01)
+    throw pbs::UsageError("pbs-gui: --speed expects 0 or a factor in [0.01, 1000], got '" +
+                          p.Value("--speed") + "'");
+  const long seed = p.Integer("--seed", 1, 0, 0xFFFFFFFFL);
   Size size;
   if (p.Has("--size")) size = ParseSize(p.Value("--size"));
-  const long robot = p.Integer("--robot", 1);
-  if (robot < 1 || robot > 5) throw pbs::UsageError("--robot: expected 1 .. 5");
+  const long robot = p.Integer("--robot", 1, 1, 5);
 
   std::unique_ptr<pbs::gui::Source> source;
   if (p.Has("--replay")) {
@@ -110,8 +119,7 @@ int Run(int argc, char** argv) {
     pbs::gui::SimSourceOptions o;
     o.seed = static_cast<std::uint32_t>(seed);
     o.opponent = p.Value("--opponent", "pbs");
-    o.duration_s = p.Number("--duration", 1200);
-    if (!(o.duration_s > 0)) throw pbs::UsageError("--duration: expected seconds > 0");
+    o.duration_s = p.Number("--duration", 1200, 1, 1e6, "simulated seconds");
     o.config_path = p.Value("--config");
     o.record = !p.Has("--no-log") && !screenshots;
     o.log_folder = p.Value("--log-dir", ".");
@@ -147,7 +155,7 @@ int Run(int argc, char** argv) {
 
   if (screenshots) {
     // Deterministic: tick the match on this thread to the moment, then grab every tab.
-    const double at_s = p.Number("--at", 30);
+    const double at_s = p.Number("--at", 30, 0, 1e5, "seconds");
     const QString dir = QString::fromStdString(p.Value("--screenshots"));
     if (!QDir().mkpath(dir)) throw pbs::Error("--screenshots: cannot create " + dir.toStdString());
     // Every frame is shown, as it would be live, so the Plots tab has its history.
@@ -186,11 +194,14 @@ int Run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::signal(SIGXFSZ, SIG_IGN);  // a file-size limit stops the log, not the window
   try {
     return Run(argc, argv);
   } catch (const pbs::Error& e) {
-    // A bad flag or a bad file (config, network config, log) is the user's to fix: exit 2.
-    std::cerr << "pbs-gui: " << e.what() << "\n";
+    // A bad flag or a bad file (config, network config, log) is the user's to fix: exit 2. The
+    // flag parser's own messages already start with the program's name.
+    const std::string what = e.what();
+    std::cerr << (what.rfind("pbs-gui: ", 0) == 0 ? "" : "pbs-gui: ") << what << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "pbs-gui: " << e.what() << "\n";

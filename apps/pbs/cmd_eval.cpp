@@ -15,9 +15,13 @@
 namespace pbs::app {
 namespace {
 
+// A JSON Lines file of recorded situations may be long; one situation is about 1 kB.
+constexpr std::size_t kMaxSituationBytes = 64u << 20;
+
 std::string ReadInput(const std::string& path) {
-  if (path != "-") return ReadTextFile(path);
-  return std::string(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+  // Bounded like any file: `pbs eval /dev/zero` is refused, not read until memory runs out.
+  if (path != "-") return ReadTextFile(path, kMaxSituationBytes);
+  return ReadStream(std::cin, "<stdin>", kMaxSituationBytes);
 }
 
 }  // namespace
@@ -41,9 +45,10 @@ int RunEval(const Args& args) {
       .Positionals(1, 1);
   if (!p.Parse(args)) return 0;
   const long repeat = p.Integer("--repeat", 1);
-  if (repeat < 1)
-    throw UsageError("pbs eval: --repeat expects a count of at least 1, got " +
-                     p.Value("--repeat"));
+  if (repeat < 1 || repeat > 1000000)
+    throw UsageError(
+        "pbs eval: --repeat expects a count of at least 1 (and at most 1000000), got " +
+        p.Value("--repeat"));
   const bool explain = p.Has("--explain");
   const int indent = p.Has("--pretty") ? 2 : -1;
 

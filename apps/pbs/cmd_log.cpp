@@ -24,12 +24,8 @@ int RunLogStats(const Args& args) {
           "the codec that decodes the packets (not in this build yet).");
   if (!p.Parse(args)) return 0;
   LogStatsOptions options;
-  options.expected_rate_hz = p.Number("--rate", 25);
-  options.gap_threshold_s = p.Number("--gap-ms", 100) / 1000.0;
-  if (!(options.expected_rate_hz > 0))
-    throw UsageError("pbs log stats: --rate expects a rate > 0 Hz");
-  if (!(options.gap_threshold_s > 0))
-    throw UsageError("pbs log stats: --gap-ms expects a time > 0 ms");
+  options.expected_rate_hz = p.Number("--rate", 25, 0.1, 1000, "a rate in Hz");
+  options.gap_threshold_s = p.Number("--gap-ms", 100, 1, 1e6, "milliseconds") / 1000.0;
   LogReader reader(p.positionals()[0]);
   const LogStats stats = ComputeLogStats(reader, options);
   if (p.Has("--json"))

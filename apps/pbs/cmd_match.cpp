@@ -51,20 +51,14 @@ int RunMatch(const Args& args) {
   if (!p.Parse(args)) return 0;
 
   sim::MatchOptions o;
-  const long seed = p.Integer("--seed", 1);
-  if (seed < 0 || seed > 0xFFFFFFFFL) throw UsageError("--seed: expected 0 .. 4294967295");
-  o.seed = static_cast<std::uint32_t>(seed);
-  o.duration_s = p.Number("--duration", 1200);
-  o.half_s = p.Number("--half", 0);
-  if (!(o.duration_s > 0)) throw UsageError("--duration: expected a positive number of seconds");
-  if (o.half_s < 0 || o.half_s > o.duration_s)
-    throw UsageError("--half: expected 0 .. the duration");
+  o.seed = static_cast<std::uint32_t>(p.Integer("--seed", 1, 0, 0xFFFFFFFFL));
+  o.duration_s = p.Number("--duration", 1200, 1, 1e6, "simulated seconds");
+  o.half_s = p.Number("--half", 0, 0, o.duration_s, "seconds (at most the duration)");
   o.codec = p.Value("--codec", "native");
   if (o.codec != "native" && o.codec != "lar-text")
     throw UsageError("--codec: expected native or lar-text, not '" + o.codec + "'" +
                      DidYouMean(o.codec, {"native", "lar-text"}));
-  const long matches = p.Integer("--matches", 1);
-  if (matches < 1 || matches > 100000) throw UsageError("--matches: expected 1 .. 100000");
+  const long matches = p.Integer("--matches", 1, 1, 100000);
   if (p.Has("--log") && matches != 1) throw UsageError("--log records one match: drop --matches");
   std::string opponent_config;
   o.opponent = ParseOpponent(p.Value("--opponent"), &opponent_config);

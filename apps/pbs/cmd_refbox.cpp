@@ -58,12 +58,9 @@ int RunRefbox(const Args& args) {
   const bool json = p.Has("--json");
   const std::string team = CheckedAddress(p, "--team", refbox::kLoopbackTeam);
   const std::string opponent = CheckedAddress(p, "--opponent", "224.16.32.126");
-  const long port = p.Integer("--port", refbox::kDefaultPort);
-  if (port < 0 || port > 65535)
-    throw UsageError("pbs refbox: --port expects 0..65535, got " + std::to_string(port));
-  const long clients = p.Integer("--clients", 1);
-  if (clients < 0) throw UsageError("pbs refbox: --clients expects a count >= 0");
-  const double linger_s = p.Number("--linger", 0.5);
+  const long port = p.Integer("--port", refbox::kDefaultPort, 0, 65535);
+  const long clients = p.Integer("--clients", 1, 0, 1000);
+  const double linger_s = p.Number("--linger", 0.5, 0, 86400, "seconds");
   const std::string script_path = p.positionals().empty() ? "-" : p.positionals()[0];
   std::vector<refbox::ScriptStep> steps;
   if (script_path != "-") steps = refbox::ParseScript(ReadTextFile(script_path), script_path);

@@ -35,9 +35,7 @@ int RunSim(const Args& args) {
   if (!p.Parse(args)) return 0;
   const link::NetworkConfig net = link::LoadNetworkConfigOrDefault(p.Value("--network"));
   sim::SimSessionOptions o;
-  const long seed = p.Integer("--seed", 1);
-  if (seed < 0 || seed > 0xFFFFFFFFL) throw UsageError("--seed: expected 0 .. 4294967295");
-  o.seed = static_cast<std::uint32_t>(seed);
+  o.seed = static_cast<std::uint32_t>(p.Integer("--seed", 1, 0, 0xFFFFFFFFL));
   const std::string opponent = p.Value("--opponent", "ball-chaser");
   if (opponent == "ball-chaser")
     o.opponent = sim::OpponentKind::kBallChaser;
@@ -46,8 +44,7 @@ int RunSim(const Args& args) {
   else
     throw UsageError("--opponent: expected ball-chaser or static, not '" + opponent + "'" +
                      DidYouMean(opponent, {"ball-chaser", "static"}));
-  const double duration_s = p.Number("--duration", 0);
-  if (duration_s < 0) throw UsageError("--duration: expected a positive number of seconds");
+  const double duration_s = p.Number("--duration", 0, 0, 1e7, "seconds");
   o.referee = p.Has("--referee");
   if (o.referee) o.referee_config.duration_s = duration_s > 0 ? duration_s : 1200;
 

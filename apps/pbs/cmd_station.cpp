@@ -54,8 +54,7 @@ int RunStation(const Args& args) {
     throw UsageError("pbs station: --refbox and --no-refbox exclude each other");
   if (p.Has("--no-log") && (p.Has("--log") || p.Has("--log-dir")))
     throw UsageError("pbs station: --no-log excludes --log and --log-dir");
-  const double duration_s = p.Number("--duration", 0);
-  if (duration_s < 0) throw UsageError("pbs station: --duration expects seconds >= 0");
+  const double duration_s = p.Number("--duration", 0, 0, 1e7, "seconds");
 
   const std::string network_path =
       p.Has("--network") ? p.Value("--network") : link::DefaultNetworkConfigPath();
@@ -67,7 +66,7 @@ int RunStation(const Args& args) {
   Strategy strategy(config, host);
 
   StationOptions options;
-  options.rate_hz = p.Number("--rate", 25);
+  options.rate_hz = p.Number("--rate", 25, 1, 1000, "ticks per second");
   options.use_refbox = !p.Has("--no-refbox");
   if (p.Has("--refbox")) {
     refbox::ClientOptions co;

@@ -1,10 +1,12 @@
 #include "pbs/core/cli.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 
 #include "pbs/core/error.h"
+#include "pbs/core/json.h"
 
 namespace pbs {
 
@@ -89,8 +91,18 @@ double ArgParser::Number(const std::string& name, double fallback) const {
   char* end = nullptr;
   errno = 0;
   const double d = std::strtod(it->second.c_str(), &end);
-  if (it->second.empty() || *end != '\0' || errno != 0)
-    throw UsageError(command_ + ": " + name + " expects a number, got '" + it->second + "'");
+  // strtod takes "nan", "inf" and sets ERANGE for 1e400: none is a number a flag can mean.
+  if (it->second.empty() || *end != '\0' || errno != 0 || !std::isfinite(d))
+    throw UsageError(command_ + ": " + name + " expects a finite number, got '" + it->second + "'");
+  return d;
+}
+
+double ArgParser::Number(const std::string& name, double fallback, double min, double max,
+                         const std::string& what) const {
+  const double d = Number(name, fallback);
+  if (Has(name) && !(d >= min && d <= max))
+    throw UsageError(command_ + ": " + name + " expects " + what + " in [" + FormatNumber(min) +
+                     ", " + FormatNumber(max) + "], got '" + Value(name) + "'");
   return d;
 }
 
@@ -102,6 +114,14 @@ long ArgParser::Integer(const std::string& name, long fallback) const {
   const long v = std::strtol(it->second.c_str(), &end, 10);
   if (it->second.empty() || *end != '\0' || errno != 0)
     throw UsageError(command_ + ": " + name + " expects an integer, got '" + it->second + "'");
+  return v;
+}
+
+long ArgParser::Integer(const std::string& name, long fallback, long min, long max) const {
+  const long v = Integer(name, fallback);
+  if (Has(name) && (v < min || v > max))
+    throw UsageError(command_ + ": " + name + " expects an integer in [" + std::to_string(min) +
+                     ", " + std::to_string(max) + "], got '" + Value(name) + "'");
   return v;
 }
 

@@ -1,5 +1,7 @@
 // A small command-line parser for the `pbs` subcommands: flags with and without values,
 // positionals, `--help` text, and errors as one line (thrown as pbs::UsageError, exit 2).
+// Numeric flags are finite and, where a range is given, inside it: a bad number never reaches
+// the command.
 #pragma once
 
 #include <map>
@@ -27,9 +29,16 @@ class ArgParser {
 
   bool Has(const std::string& name) const { return values_.count(name) > 0; }
   std::string Value(const std::string& name, const std::string& fallback = "") const;
-  /// The value of a numeric flag; a non-number is a UsageError naming the flag.
+  /// The value of a numeric flag; a non-number, or one that is not finite (nan, inf, 1e400),
+  /// is a UsageError naming the flag.
   double Number(const std::string& name, double fallback) const;
+  /// The same within [min, max]: "pbs replay: --speed expects a number in [0, 1000], got '-1'".
+  /// `what` names the unit or meaning when it helps ("seconds", "Hz").
+  double Number(const std::string& name, double fallback, double min, double max,
+                const std::string& what = "a number") const;
   long Integer(const std::string& name, long fallback) const;
+  /// The same within [min, max].
+  long Integer(const std::string& name, long fallback, long min, long max) const;
   const std::vector<std::string>& positionals() const { return positionals_; }
 
   std::string Help() const;
