@@ -36,6 +36,25 @@ std::string Hex(const std::string& bytes) {
   return out;
 }
 
+// A robot's skill in a decision, or "-" when the robot is not in it.
+std::string SkillIn(const nlohmann::json& robot) {
+  if (!robot.is_object()) return "-";
+  const auto it = robot.find("skill");
+  return it != robot.end() && it->is_string() ? it->get<std::string>() : "-";
+}
+
+// What the reader skipped and where a log ends early, on stderr.
+void ReportDamage(const std::string& path, const ReplaySummary& s) {
+  if (!s.skipped_summary.empty())
+    std::cerr << "pbs replay: " << path << ": " << s.skipped_summary << "\n";
+  if (!s.tail_problem.empty())
+    std::cerr << "pbs replay: " << path << ": the log ends early: " << s.tail_problem << "; "
+              << s.ignored_bytes << " bytes ignored\n";
+  if (s.time_jumps > 0)
+    std::cerr << "pbs replay: " << path << ": " << s.time_jumps << " time jump(s) longer than "
+              << kMaxPacedGapS << " s were not waited for\n";
+}
+
 // --config: the strategy re-run on the recorded inputs, and where it decides otherwise.
 int Rerun(LogReader& reader, const ReplayOptions& options, const ArgParser& p) {
   const StrategyConfig config = LoadStrategyConfig(p.Value("--config"));
@@ -80,9 +99,7 @@ int Rerun(LogReader& reader, const ReplayOptions& options, const ArgParser& p) {
           std::cout << " robot " << r.id << ":";
           for (const auto& f : r.changed) {
             std::cout << " " << f;
-            if (f == "skill")
-              std::cout << " " << r.recorded.value("skill", std::string("-")) << " -> "
-                        << r.fresh.value("skill", std::string("-"));
+            if (f == "skill") std::cout << " " << SkillIn(r.recorded) << " -> " << SkillIn(r.fresh);
           }
           std::cout << ";";
         }
@@ -103,6 +120,11 @@ int Rerun(LogReader& reader, const ReplayOptions& options, const ArgParser& p) {
                {"config", config.file},
                {"recorded_config", header.strategy_config_path}};
   if (!s.replay.tail_problem.empty()) summary["tail_problem"] = s.replay.tail_problem;
+  if (!s.replay.skipped_summary.empty()) {
+    summary["skipped_records"] = s.replay.skipped_damaged;
+    summary["skipped_bytes"] = s.replay.skipped_bytes;
+  }
+  if (s.unreadable > 0) summary["unreadable_decisions"] = s.unreadable;
   if (json) {
     std::cout << Json{{"summary", summary}}.dump() << "\n";
   } else {
@@ -112,10 +134,15 @@ int Rerun(LogReader& reader, const ReplayOptions& options, const ArgParser& p) {
     for (const auto& [id, n] : robot_ticks)
       std::cout << "  robot " << id << ": " << n << " ticks changed\n";
   }
-  if (!s.replay.tail_problem.empty())
-    std::cerr << "pbs replay: " << reader.path()
-              << ": the log ends early: " << s.replay.tail_problem << "; " << s.replay.ignored_bytes
-              << " bytes ignored\n";
+  ReportDamage(reader.path(), s.replay);
+  if (s.unreadable > 0) {
+    std::cerr << "pbs replay: " << s.first_unreadable
+              << (s.unreadable > 1
+                      ? " (and " + std::to_string(s.unreadable - 1) + " more not compared)"
+                      : std::string(" (not compared)"))
+              << "\n";
+    return 1;
+  }
   return 0;
 }
 
@@ -137,10 +164,12 @@ int RunReplay(const Args& args) {
       .Positionals(1, 1);
   if (!p.Parse(args)) return 0;
   ReplayOptions options;
-  options.speed = p.Number("--speed", 0);
-  options.from_s = p.Number("--from", 0);
-  options.to_s = p.Number("--to", options.to_s);
-  if (options.speed < 0) throw UsageError("pbs replay: --speed expects a factor >= 0");
+  options.speed = p.Number("--speed", 0, 0, 1000, "a factor");
+  if (options.speed > 0 && options.speed < 0.01)
+    throw UsageError("pbs replay: --speed expects 0 or a factor in [0.01, 1000], got '" +
+                     p.Value("--speed") + "'");
+  options.from_s = p.Number("--from", 0, 0, kMaxLogTimeS, "seconds");
+  options.to_s = p.Number("--to", options.to_s, 0, kMaxLogTimeS, "seconds");
   if (options.to_s < options.from_s) throw UsageError("pbs replay: --to is before --from");
   const std::string path = p.positionals()[0];
   LogReader reader(path);
@@ -150,11 +179,16 @@ int RunReplay(const Args& args) {
   const ReplaySummary summary = Replay(reader, options, [&](const LogRecord& r) {
     Json line = {{"time_s", r.time_s}};
     if (r.type == LogRecordType::kDecision) {
-      Json decision = Json::parse(r.payload, nullptr, /*allow_exceptions=*/false);
-      if (decision.is_discarded()) {
+      Json decision;
+      JsonParseError e;
+      const bool parsed = TryParseJson(r.payload, decision, &e);
+      if (!parsed || !decision.is_object()) {
         ++bad;
-        std::cerr << "pbs replay: " << path << ": byte " << r.offset
-                  << ": the decision record is not JSON (skipped)\n";
+        std::cerr << "pbs replay: " << path << ": byte " << r.offset << ": the decision record is "
+                  << (!parsed
+                          ? "not JSON (" + e.message + ")"
+                          : std::string("a JSON ") + decision.type_name() + ", expected an object")
+                  << " (skipped)\n";
         return;
       }
       if (all) line["type"] = "decision";
@@ -177,9 +211,7 @@ int RunReplay(const Args& args) {
     std::cout << line.dump(-1, ' ', false, Json::error_handler_t::replace) << "\n";
     if (options.speed > 0) std::cout.flush();
   });
-  if (!summary.tail_problem.empty())
-    std::cerr << "pbs replay: " << path << ": the log ends early: " << summary.tail_problem << "; "
-              << summary.ignored_bytes << " bytes ignored\n";
+  ReportDamage(path, summary);
   return bad > 0 ? 1 : 0;
 }
 

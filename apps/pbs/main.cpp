@@ -1,5 +1,6 @@
 // `pbs`: the base station's command line. Dispatches to one subcommand; turns every error into
 // one line on stderr (exit 2 for a bad command line, 1 for anything else).
+#include <csignal>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -49,6 +50,9 @@ void PrintHelp() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) must stop the log, not the match: with SIGXFSZ ignored a write
+  // past it fails with EFBIG, which the recorder turns into "logging stopped".
+  std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     PrintHelp();

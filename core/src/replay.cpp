@@ -21,23 +21,33 @@ class Pacer {
     if (!o_.sleep_s)
       o_.sleep_s = [](double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); };
   }
-  void WaitFor(double t) {
-    if (o_.speed <= 0) return;
+  /// Returns true when the step from the previous record was a jump, not waited for.
+  bool WaitFor(double t) {
+    if (o_.speed <= 0) return false;
+    bool jump = false;
+    if (started_ && t - previous_s_ > kMaxPacedGapS) {
+      // A match writes several records a second: a longer silence is a clock that jumped (or a
+      // crafted log), and waiting for it could mean waiting for ever. Go on from here.
+      jump = true;
+      started_ = false;
+    }
+    previous_s_ = std::max(previous_s_, t);
     if (!started_) {
       started_ = true;
-      origin_record_s_ = t;
+      previous_s_ = origin_record_s_ = t;
       origin_wall_s_ = o_.now_s();
-      return;
+      return jump;
     }
     const double due = origin_wall_s_ + (t - origin_record_s_) / o_.speed;
     const double wait = due - o_.now_s();
-    if (wait > 0) o_.sleep_s(wait);
+    if (wait > 0) o_.sleep_s(std::min(wait, kMaxPacedGapS / o_.speed));
+    return false;
   }
 
  private:
   ReplayOptions o_;
   bool started_ = false;
-  double origin_record_s_ = 0, origin_wall_s_ = 0;
+  double origin_record_s_ = 0, origin_wall_s_ = 0, previous_s_ = 0;
 };
 
 bool InRange(const ReplayOptions& o, double t) {
@@ -56,13 +66,16 @@ ReplaySummary Replay(LogReader& reader, const ReplayOptions& options,
       ++summary.skipped;
       continue;
     }
-    pacer.WaitFor(r.time_s);
+    if (pacer.WaitFor(r.time_s)) ++summary.time_jumps;
     ++summary.records;
     if (r.type == LogRecordType::kDecision) ++summary.ticks;
     on_record(r);
   }
   summary.tail_problem = reader.tail_problem();
   summary.ignored_bytes = reader.ignored_bytes();
+  summary.skipped_damaged = reader.skipped().size();
+  summary.skipped_bytes = reader.skipped_bytes();
+  summary.skipped_summary = reader.SkippedSummary();
   return summary;
 }
 
@@ -82,6 +95,7 @@ ReplaySummary ForEachTickInput(LogReader& reader, const ReplayOptions& options,
         tick.index = index++;
         tick.time_s = r.time_s;
         tick.recorded_decision = r.payload;
+        tick.decision_offset = r.offset;
         on_tick(tick);
         tick = RecordedTick{};
         break;
@@ -100,14 +114,23 @@ RerunSummary RerunTicks(
   summary.replay = ForEachTickInput(reader, options, [&](const RecordedTick& input) {
     const std::string decision = tick(input);
     // nlohmann::json (sorted keys), not the ordered Json: key order must not count.
-    auto recorded = nlohmann::json::parse(input.recorded_decision, nullptr, false);
-    auto fresh = nlohmann::json::parse(decision, nullptr, false);
+    nlohmann::json recorded, fresh;
+    JsonParseError error;
+    const bool readable = TryParseJson(input.recorded_decision, recorded, &error);
+    if (!readable || !recorded.is_object()) {
+      if (++summary.unreadable == 1)
+        summary.first_unreadable =
+            reader.path() + ": byte " + std::to_string(input.decision_offset) +
+            ": the decision record of tick " + std::to_string(input.index) +
+            (readable ? std::string(" is a JSON ") + recorded.type_name() + ", expected an object"
+                      : " is not JSON (" + error.message + ")");
+      return;
+    }
+    const bool parsed = TryParseJson(decision, fresh);
     // Stage timings differ from run to run by nature; they are not part of what was decided.
     for (auto* j : {&recorded, &fresh})
       if (j->is_object()) j->erase("timing_us");
-    const bool same = (recorded.is_discarded() || fresh.is_discarded())
-                          ? decision == input.recorded_decision
-                          : recorded == fresh;
+    const bool same = parsed ? recorded == fresh : false;
     ++(same ? summary.same : summary.different);
     if (on_result) on_result(input, decision, same);
   });

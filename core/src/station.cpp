@@ -84,7 +84,11 @@ Station::Station(StationOptions options, link::NetworkConfig network_config, Str
   link_ = std::make_unique<link::RobotLink>(network_config_, network, [this] { return Now(); });
   if (recorder_) {
     Recorder* rec = recorder_.get();
-    link_->SetPacketTap([rec](const link::PacketEvent& e) {
+    link_->SetPacketTap([this, rec](const link::PacketEvent& e) {
+      if (!e.outgoing && e.drop != link::DropReason::kNone) {
+        ++pending_drops_[{e.robot_id, ToLogChannel(e.channel)}][static_cast<std::size_t>(e.drop)];
+        return;
+      }
       rec->Packet(e.outgoing ? LogDirection::kOut : LogDirection::kIn, ToLogChannel(e.channel),
                   e.robot_id,
                   std::string_view(reinterpret_cast<const char*>(e.bytes.data()), e.bytes.size()),
@@ -133,6 +137,15 @@ const Decision& Station::Step() {
   reports_.clear();
   link_->Poll(reports_);
   input.reports = reports_;
+  if (recorder_) {
+    for (const auto& [key, counts] : pending_drops_) {
+      Json j = Json::object();
+      for (std::size_t i = 1; i < counts.size(); ++i)
+        if (counts[i] > 0) j[link::DropReasonName(static_cast<link::DropReason>(i))] = counts[i];
+      if (!j.empty()) recorder_->Drops(key.second, key.first, j.dump(), start_s);
+    }
+    pending_drops_.clear();
+  }
   for (const RobotReport& r : reports_) battery_pct_[r.robot_id] = r.diagnostics.battery_pct;
   std::size_t events = 0;
   if (client_) {
@@ -224,6 +237,7 @@ StationStatus Station::TakeStatus() {
   if (recorder_) {
     s.log_path = recorder_->path();
     s.log_records = recorder_->records();
+    s.log_error = recorder_->failure();
   }
   s.game_leaf = strategy_.last().game_leaf;
   s.tree_reload_error = tree_reload_error_;
@@ -266,7 +280,8 @@ Json StatusToJson(const StationStatus& s) {
            {"events", s.refbox_events}}},
          {"log",
           {{"path", s.log_path.empty() ? Json(nullptr) : Json(s.log_path)},
-           {"records", s.log_records}}},
+           {"records", s.log_records},
+           {"error", s.log_error.empty() ? Json(nullptr) : Json(s.log_error)}}},
          {"robots", robots}};
   if (!s.tree_reload_error.empty()) j["tree_reload_error"] = s.tree_reload_error;
   return j;
@@ -281,6 +296,7 @@ std::string FormatStatus(const StationStatus& s) {
   if (!s.refbox_last_command.empty()) o << " (" << s.refbox_last_command << ")";
   o << "  leaf " << (s.game_leaf.empty() ? "-" : s.game_leaf);
   o << "  log " << (s.log_path.empty() ? "off" : s.log_path) << "\n";
+  if (!s.log_error.empty()) o << "  LOG STOPPED (the match goes on): " << s.log_error << "\n";
   for (const link::RobotLinkStats& r : s.robots) {
     o << "  robot " << r.robot_id << "  " << std::left << std::setw(10)
       << link::LinkStateName(r.state) << std::right << " " << std::setw(5) << r.rate_hz
@@ -324,9 +340,8 @@ std::string LeafOf(const nlohmann::json& decision) {
 
 DecisionDiff DiffDecisions(const std::string& recorded_text, const std::string& fresh_text) {
   DecisionDiff diff;
-  auto recorded = nlohmann::json::parse(recorded_text, nullptr, false);
-  auto fresh = nlohmann::json::parse(fresh_text, nullptr, false);
-  if (recorded.is_discarded() || fresh.is_discarded()) {
+  nlohmann::json recorded, fresh;
+  if (!TryParseJson(recorded_text, recorded) || !TryParseJson(fresh_text, fresh)) {
     if (recorded_text != fresh_text) diff.other_keys.push_back("(not JSON)");
     return diff;
   }
@@ -437,7 +452,8 @@ std::string StationRerun::Tick(const RecordedTick& input) {
     if (r.direction != LogDirection::kIn) continue;
     if (auto e = im.parser.Parse(r.payload)) im.pending.push_back(std::move(*e));
   }
-  const auto recorded = nlohmann::json::parse(input.recorded_decision, nullptr, false);
+  nlohmann::json recorded;
+  if (!TryParseJson(input.recorded_decision, recorded)) recorded = nullptr;
   const nlohmann::json& time = Member(recorded, "time");
   const double tick_s = time.is_number() ? time.get<double>() : input.time_s;
   // The station polled once per tick, so every report of the tick carries that poll's time.

@@ -141,8 +141,8 @@ void ReplaySource::Index(LogReader& reader) {
         lost[id] = true;
         event(ReplayEvent::Kind::kRobotLost, "robot " + std::to_string(id) + " lost");
       }
-    const Json d = Json::parse(t.recorded_decision, nullptr, false);
-    if (!d.is_object()) ++bad;
+    Json d;
+    if (!TryParseJson(t.recorded_decision, d) || !d.is_object()) ++bad;
     const std::array<int, 2> now = ScoreOf(d);
     if (now[0] >= 0 && now != score) {
       event(ReplayEvent::Kind::kGoal,
@@ -159,6 +159,7 @@ void ReplaySource::Index(LogReader& reader) {
   if (!s.tail_problem.empty())
     AddNote(note_, "the log ends early (" + s.tail_problem +
                        "): " + std::to_string(s.ignored_bytes) + " bytes ignored");
+  if (!s.skipped_summary.empty()) AddNote(note_, "the log is damaged: " + s.skipped_summary);
   if (bad > 0) AddNote(note_, std::to_string(bad) + " decision records are not JSON (shown empty)");
   if (ticks_.size() >= 2) {
     std::vector<double> dt;
@@ -264,8 +265,7 @@ void ReplaySource::Fill(Frame& f, const ViewRequest& view) {
   const RecordedTick& t = ticks_[static_cast<std::size_t>(position_)];
   f.time_s = t.time_s;
   f.game_time_s = t.time_s - ticks_.front().time_s;
-  f.decision = Json::parse(t.recorded_decision, nullptr, false);
-  if (f.decision.is_discarded()) f.decision = nullptr;
+  if (!TryParseJson(t.recorded_decision, f.decision)) f.decision = nullptr;
   if (f.decision.is_object()) {
     const Json* total = nullptr;
     if (auto tm = f.decision.find("timing_us"); tm != f.decision.end() && tm->is_object())
@@ -273,8 +273,7 @@ void ReplaySource::Fill(Frame& f, const ViewRequest& view) {
     if (total) f.tick_us = total->get<double>();
   }
   if (rerun_on_) {
-    f.rerun_decision = Json::parse(fresh_, nullptr, false);
-    if (f.rerun_decision.is_discarded()) f.rerun_decision = nullptr;
+    if (!TryParseJson(fresh_, f.rerun_decision)) f.rerun_decision = nullptr;
   }
   for (const auto& [id, r] : reports_) f.reports.push_back(r);
   f.link = rerun_->link().AllStats();

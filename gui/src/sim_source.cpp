@@ -79,6 +79,7 @@ class SimSource final : public Source {
     f.loop_us = loop_us_;
     f.real_time_factor = match_->stats().real_time_factor();
     f.log_path = recorder_ ? recorder_->path() : "";
+    f.log_error = recorder_ ? recorder_->failure() : "";
     f.tree_reload_error = reload_error_;
     f.finished = match_->finished();
     f.manual = manual_;

@@ -82,6 +82,7 @@ class StationSource final : public Source {
     f.loop_us = st.loop_mean_us;
     f.real_time_factor = 1;
     f.log_path = st.log_path;
+    f.log_error = st.log_error;
     f.tree_reload_error = reload_error_.empty() ? st.tree_reload_error : reload_error_;
     f.manual = manual_;
     if (view.want_map) FillHeatMap(f, view, ticks_ > 0, *strategy_, *this);

@@ -223,6 +223,9 @@ void StatusLine::Update(const Frame& f) {
       QString("network %1/%2 robots  %3 pkt/s").arg(up).arg(f.link.size()).arg(rate, 0, 'f', 0));
   log_->setText(f.log_path.empty() ? QString("log off")
                                    : "log " + QString::fromStdString(f.log_path));
+  if (!f.log_error.empty())
+    log_->setText("LOG STOPPED (the match goes on): " + QString::fromStdString(f.log_error));
+  log_->setStyleSheet(f.log_error.empty() ? "" : "color: #c00000; font-weight: bold;");
   clock_->setText(QDateTime::currentDateTime().toString("yyyy-MM-dd HH:mm:ss"));
   if (!f.tree_reload_error.empty())
     message_->setText("tree refused: " + QString::fromStdString(f.tree_reload_error));

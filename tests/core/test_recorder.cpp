@@ -181,9 +181,9 @@ TEST(Recorder, ALogCutAnywhereReadsUpToItsLastWholeRecord) {
   }
 }
 
-TEST(Recorder, ACorruptRecordIsDetectedAndEndsTheLog) {
+TEST(Recorder, ACorruptRecordIsSkippedAndTheRestRead) {
   const std::string path = Fresh("corrupt.pbslog");
-  const auto expected = WriteSample(path);
+  auto expected = WriteSample(path);
   LogReader whole(path);
   std::vector<std::uint64_t> starts;
   for (LogRecord r; whole.Next(&r);) starts.push_back(r.offset);
@@ -194,20 +194,35 @@ TEST(Recorder, ACorruptRecordIsDetectedAndEndsTheLog) {
   WriteAll(corrupt, bytes);
   LogReader reader(corrupt);
   const auto got = ReadRecords(reader);
-  ASSERT_EQ(got.size(), 6u);
-  EXPECT_TRUE(SamePrefix(got, expected));
-  EXPECT_EQ(reader.tail_problem(),
-            "corrupt record at byte " + std::to_string(bad_at) + " (CRC mismatch)");
-  EXPECT_EQ(reader.ignored_bytes(), bytes.size() - bad_at);
+  auto without = [&](std::size_t i) {
+    auto e = expected;
+    e.erase(e.begin() + static_cast<std::ptrdiff_t>(i));
+    return e;
+  };
+  ASSERT_EQ(got.size(), expected.size() - 1);
+  EXPECT_TRUE(SamePrefix(got, without(6)));
+  EXPECT_EQ(reader.tail_problem(), "");
+  ASSERT_EQ(reader.skipped().size(), 1u);
+  EXPECT_EQ(reader.skipped()[0].offset, bad_at);
+  EXPECT_EQ(reader.skipped()[0].bytes, starts[7] - bad_at);
+  EXPECT_EQ(reader.skipped()[0].why, "CRC mismatch");
   // An impossible length is corruption too, not a request for gigabytes.
   bytes = ReadAll(path);
   bytes[starts[2] + 3] = '\x7f';
   WriteAll(corrupt, bytes);
   LogReader reader2(corrupt);
-  EXPECT_EQ(ReadRecords(reader2).size(), 2u);
-  EXPECT_THAT(reader2.tail_problem(),
-              ::testing::StartsWith("corrupt record at byte " + std::to_string(starts[2]) +
-                                    " (impossible length "));
+  EXPECT_TRUE(SamePrefix(ReadRecords(reader2), without(2)));
+  ASSERT_EQ(reader2.skipped().size(), 1u);
+  EXPECT_THAT(reader2.skipped()[0].why, ::testing::StartsWith("impossible length "));
+  // The last record damaged: nothing whole after it, the log's end.
+  bytes = ReadAll(path);
+  bytes[starts.back() + 4 + 16] ^= 0x01;
+  WriteAll(corrupt, bytes);
+  LogReader reader3(corrupt);
+  EXPECT_EQ(ReadRecords(reader3).size(), expected.size() - 1);
+  EXPECT_EQ(reader3.tail_problem(),
+            "corrupt record at byte " + std::to_string(starts.back()) + " (CRC mismatch)");
+  EXPECT_EQ(reader3.ignored_bytes(), bytes.size() - starts.back());
 }
 
 TEST(Recorder, FilesThatAreNotLogsAreRefusedByName) {

@@ -123,8 +123,9 @@ TEST(PbsLogStats, TableAndJson) {
   const std::string path = MatchLog();
   std::string out, err;
   ASSERT_EQ(RunPbs("log stats " + path, &out, &err), 0) << err;
-  EXPECT_THAT(out, ::testing::HasSubstr(
-                       "    2      200        0     20.00         2.040           1   20.0%\n"));
+  // The decision records here list no robots: the time out of the world is not known ("-").
+  EXPECT_THAT(out, ::testing::HasSubstr("    2      200        0     20.00         2.040           "
+                                        "1   20.0%         0               -\n"));
   ASSERT_EQ(RunPbs("log stats " + path + " --json --gap-ms 50", &out, &err), 0) << err;
   const Json j = Json::parse(out);
   EXPECT_EQ(j["robots"][1]["robot"], 2);
@@ -228,9 +229,10 @@ TEST(PbsReplay, PrintsOneDecisionLinePerTickAndNeedsAReadableConfigToRerun) {
       out,
       "{\"time_s\":0.05,\"decision\":{\"play\":null,\"robots\":[{\"id\":2,\"skill\":\"Move\"}]}}\n"
       "{\"time_s\":0.1,\"decision\":{\"play\":{\"path\":[2,\"goal\"]}}}\n");
-  EXPECT_THAT(err, ::testing::MatchesRegex(
-                       "pbs replay: .*cli_replay.pbslog: byte [0-9]+: the decision record is not "
-                       "JSON \\(skipped\\)\n"));
+  EXPECT_THAT(err,
+              ::testing::MatchesRegex(
+                  "pbs replay: .*cli_replay.pbslog: byte [0-9]+: the decision record is not "
+                  "JSON \\(parsing value - invalid literal; last read: '.*'\\) \\(skipped\\)\n"));
   EXPECT_EQ(RunPbs("replay " + path + " --records --to 0.07", &out, &err), 0);
   EXPECT_THAT(
       out,

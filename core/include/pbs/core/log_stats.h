@@ -2,11 +2,15 @@
 // rate, longest gap, gaps over a threshold, loss): what `pbs log stats` prints. Loss is estimated
 // from the received rate against the robots' nominal rate; when a SequenceDecoder is given (the
 // codec knows where a packet's sequence number is), loss is also counted from sequence numbers.
+// Datagrams the link dropped are counted from the log's drop records, and the time each robot
+// was out of the strategy's world is read from the decision records: a robot whose genuine
+// reports were lost in a flood is out of the world however many datagrams arrived for it.
 // Not for decoding packets itself.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -47,6 +51,15 @@ struct RobotLinkStats {
   std::optional<double> loss_from_sequence;
   std::uint64_t sequence_lost = 0, sequence_duplicates = 0, sequence_reordered = 0;
   std::uint64_t undecodable = 0;
+  /// Datagrams the link dropped (drop records), both channels, and by reason name.
+  std::uint64_t dropped = 0;
+  std::map<std::string, std::uint64_t> dropped_by_reason;
+  /// Time the robot was not in the strategy's world: the spans between decision records whose
+  /// robots do not include it, from the log's start (nullopt for a log without decisions that
+  /// list their robots).
+  std::optional<double> out_of_world_s;
+  double longest_out_of_world_s = 0, longest_out_of_world_start_s = 0;
+  std::uint64_t ticks_in_world = 0;  ///< decision records that include it
 };
 
 struct LogStats {
@@ -56,6 +69,9 @@ struct LogStats {
   std::vector<RobotLinkStats> robots;  ///< by robot id
   std::string tail_problem;
   std::uint64_t ignored_bytes = 0;
+  std::string skipped_summary;  ///< LogReader::SkippedSummary(): damaged records skipped
+  std::uint64_t skipped_records = 0, skipped_bytes = 0;
+  std::uint64_t unreadable_decisions = 0;  ///< decision records that are not a JSON object
   bool has_sequence = false;
 };
 

@@ -2,7 +2,9 @@
 // the wire, with the time, robot id and direction), the RefBox traffic both ways, and each
 // tick's decision record, appended to one log file whose header names the PBS version, the git
 // commit and the config. The format (docs/log-format.md) is length-prefixed records with a CRC
-// each, flushed per tick, so a log cut short by a crash reads up to its last whole record.
+// each, flushed per tick, so a log cut short by a crash reads up to its last whole record, and a
+// damaged record costs only itself: the reader finds the next whole record and says what it
+// skipped. A log that cannot be written (a full disk) stops logging, never the match.
 // Not for interpreting what is recorded: packets are bytes (the codec decodes them), decisions
 // are JSON text (the strategy tick writes them); see log_stats.h and replay.h for consumers.
 #pragma once
@@ -12,6 +14,7 @@
 #include <mutex>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "pbs/core/crc32.h"
 
@@ -20,10 +23,16 @@ namespace pbs {
 /// The record types of format version 1. Readers skip types they do not know.
 enum class LogRecordType : std::uint8_t {
   kHeader = 1,    ///< JSON: version, commit, config (always the first record)
-  kPacket = 2,    ///< bytes of one robot-link datagram
+  kPacket = 2,    ///< bytes of one robot-link datagram the link took (dropped ones are counted)
   kRefbox = 3,    ///< text of one RefBox message (without its NUL)
   kDecision = 4,  ///< JSON text of one tick's decision record
+  /// JSON object: datagrams of one robot and channel the link dropped since the previous such
+  /// record, by reason ({"bad_checksum": 412, "wrong_sender": 3}); names are link::DropReasonName.
+  kDrops = 5,
 };
+
+/// A record time beyond this (about 116 days) is not a match's: the reader refuses it.
+inline constexpr double kMaxLogTimeS = 1e7;
 
 enum class LogDirection : std::uint8_t { kNone = 0, kIn = 1, kOut = 2 };
 
@@ -75,8 +84,9 @@ struct RecorderOptions {
 };
 
 /// Appends records to a new log. Thread-safe: the link, the RefBox client and the tick may
-/// write from their own threads. Throws pbs::Error naming the file when it cannot be created or
-/// written.
+/// write from their own threads. Throws pbs::Error naming the file when it cannot be created;
+/// once created it never throws: when a write fails (a full disk, a file-size limit) logging
+/// stops, failure() says why, and the records after it are only counted.
 ///
 /// @code
 ///   Recorder recorder({.folder = "logs"}, header);
@@ -102,14 +112,23 @@ class Recorder {
   void Refbox(LogDirection direction, std::string_view text, double time_s);
   /// Appends a decision record and flushes (the end of a tick).
   void Decision(std::string_view json_text, double time_s);
+  /// Appends a drop-count record (LogRecordType::kDrops): `json_counts` is the JSON object.
+  void Drops(LogChannel channel, int robot_id, std::string_view json_counts, double time_s);
   void Flush();
 
   std::uint64_t records() const;
   std::uint64_t bytes_written() const;
+  /// "" while the log is being written; after a failed write, why logging stopped:
+  /// "FILE: cannot write the log: No space left on device (logging stopped after 1234 records)".
+  std::string failure() const;
+  bool failed() const;
+  /// Records that came after the failure and were not written.
+  std::uint64_t records_not_written() const;
 
  private:
   void Append(LogRecordType type, LogDirection direction, LogChannel channel, int robot_id,
               double time_s, std::string_view payload, bool flush);
+  void Fail(int error);  // with mu_ held
 
   std::string path_;
   LogHeader header_;
@@ -117,22 +136,37 @@ class Recorder {
   mutable std::mutex mu_;
   std::FILE* file_ = nullptr;
   double start_monotonic_s_ = 0;
-  std::uint64_t records_ = 0, bytes_ = 0;
+  std::uint64_t records_ = 0, bytes_ = 0, not_written_ = 0;
   int since_flush_ = 0;
+  std::string failure_;
 };
 
-/// Reads a log record by record. A torn or corrupt tail ends the log cleanly: Next() returns
-/// false and tail_problem() says where and why.
+/// A stretch of a log the reader did not hand over: a damaged record (the reader found the next
+/// whole record after it) or a whole record whose fields no writer makes.
+struct LogSkip {
+  std::uint64_t offset = 0;  ///< where the stretch starts
+  std::uint64_t bytes = 0;   ///< how long it is
+  std::string why;           ///< "CRC mismatch", "impossible length 2147483647", "direction 7"
+};
+
+/// Reads a log record by record. A damaged record is skipped: the reader looks for the next
+/// whole record after it (a valid length, body fields and CRC) and goes on from there, noting
+/// the stretch in skipped(). A record whose fields no writer makes (a direction or channel out
+/// of range, a time before the log's start or beyond kMaxLogTimeS, reserved bytes set) is
+/// skipped and noted too. A torn or corrupt tail with no whole record after it ends the log:
+/// Next() returns false and tail_problem() says where and why.
 ///
 /// @code
 ///   LogReader reader("match.pbslog");
 ///   for (LogRecord r; reader.Next(&r);) ...;
+///   if (!reader.SkippedSummary().empty()) warn(reader.SkippedSummary());
 ///   if (!reader.tail_problem().empty()) warn(reader.tail_problem());
 /// @endcode
 class LogReader {
  public:
   /// Opens the log and reads its header. Throws pbs::Error "FILE: not a PBS log ..." for a wrong
-  /// magic, an unsupported format version, or a missing or unreadable header.
+  /// magic, an unsupported format version (in the preamble or the header's "format"), or a
+  /// missing or unreadable header.
   explicit LogReader(const std::string& path);
   ~LogReader();
   LogReader(const LogReader&) = delete;
@@ -151,16 +185,29 @@ class LogReader {
   /// Bytes after the last whole record that were not read (0 for a whole log).
   std::uint64_t ignored_bytes() const { return ignored_bytes_; }
   std::uint64_t file_size() const { return file_size_; }
+  /// The stretches skipped so far, in file order (a Rewind() forgets them).
+  const std::vector<LogSkip>& skipped() const { return skipped_; }
+  std::uint64_t skipped_bytes() const;
+  /// "" when nothing was skipped; else one line: "skipped 2 damaged records (300 bytes): 140
+  /// bytes at byte 5120 (CRC mismatch), 160 bytes at byte 9000 (direction 7)".
+  std::string SkippedSummary() const;
 
  private:
-  bool ReadRecord(LogRecord* record);
+  enum class Read : std::uint8_t { kOk, kEnd, kTorn, kCorrupt, kInvalid };
+  Read ReadAt(std::uint64_t at, LogRecord* record, std::string* why, std::uint64_t* size);
+  std::uint64_t FindNextRecord(std::uint64_t after);
+  /// `n` bytes at `at` (fewer at the end of the file), from a window over the file.
+  std::string_view Bytes(std::uint64_t at, std::size_t n);
 
   std::string path_;
   LogHeader header_;
-  std::FILE* file_ = nullptr;
+  int fd_ = -1;
   std::uint64_t file_size_ = 0, offset_ = 0, first_record_offset_ = 0;
+  std::string window_;
+  std::uint64_t window_at_ = 0;
   std::string tail_problem_;
   std::uint64_t ignored_bytes_ = 0;
+  std::vector<LogSkip> skipped_;
   bool done_ = false;
 };
 

@@ -14,6 +14,10 @@
 
 namespace pbs {
 
+/// Between two records a replay waits at most this long (in log time): a longer silence is a
+/// clock that jumped, and pacing goes on from the later record (ReplaySummary::time_jumps).
+inline constexpr double kMaxPacedGapS = 10;
+
 struct ReplayOptions {
   /// 1 plays at the match's pace, 2 twice as fast; 0 (the default) as fast as possible.
   double speed = 0;
@@ -25,11 +29,14 @@ struct ReplayOptions {
 };
 
 struct ReplaySummary {
-  std::uint64_t records = 0;  ///< handed to the callback
-  std::uint64_t skipped = 0;  ///< outside [from_s, to_s]
-  std::uint64_t ticks = 0;    ///< decision records (ForEachTickInput: ticks handed over)
-  std::string tail_problem;   ///< from the reader
+  std::uint64_t records = 0;     ///< handed to the callback
+  std::uint64_t skipped = 0;     ///< outside [from_s, to_s]
+  std::uint64_t ticks = 0;       ///< decision records (ForEachTickInput: ticks handed over)
+  std::uint64_t time_jumps = 0;  ///< steps longer than kMaxPacedGapS that were not waited for
+  std::string tail_problem;      ///< from the reader
   std::uint64_t ignored_bytes = 0;
+  std::uint64_t skipped_damaged = 0, skipped_bytes = 0;  ///< LogReader::skipped()
+  std::string skipped_summary;                           ///< LogReader::SkippedSummary()
 };
 
 /// Hands every record after the header to `on_record`, in file order, waiting between records
@@ -40,11 +47,12 @@ ReplaySummary Replay(LogReader& reader, const ReplayOptions& options,
 /// What one strategy tick saw: every packet and RefBox message recorded since the previous
 /// decision, and the decision the recorded tick made.
 struct RecordedTick {
-  std::uint64_t index = 0;         ///< 0, 1, 2, ... in the log
-  double time_s = 0;               ///< the decision record's time
-  std::vector<LogRecord> packets;  ///< robot-link packets, both directions, in order
-  std::vector<LogRecord> refbox;   ///< RefBox messages, both directions, in order
-  std::string recorded_decision;   ///< the decision record's JSON text
+  std::uint64_t index = 0;            ///< 0, 1, 2, ... in the log
+  double time_s = 0;                  ///< the decision record's time
+  std::vector<LogRecord> packets;     ///< robot-link packets, both directions, in order
+  std::vector<LogRecord> refbox;      ///< RefBox messages, both directions, in order
+  std::string recorded_decision;      ///< the decision record's JSON text
+  std::uint64_t decision_offset = 0;  ///< where the decision record is in the file
 };
 
 /// The re-run hook: hands each tick's inputs to `on_tick` in order (paced as Replay()). A
@@ -63,12 +71,18 @@ struct RerunSummary {
   ReplaySummary replay;
   std::uint64_t same = 0;       ///< ticks whose new decision equals the recorded one
   std::uint64_t different = 0;  ///< the others
+  /// Ticks whose recorded decision is not a JSON object: re-run, but not compared.
+  std::uint64_t unreadable = 0;
+  /// "LOG: byte 5120: the decision record of tick 3 is a JSON array, expected an object", for
+  /// the first of them ("" when none).
+  std::string first_unreadable;
 };
 
 /// Re-runs a log: every tick's inputs go to `tick`, and its decision is compared with the
-/// recorded one (as JSON values when both parse, so key order and spacing do not count, and
-/// without the top-level "timing_us", which no two runs share; as text otherwise). `on_result`
-/// (optional) sees each tick with the new decision and whether it is the same.
+/// recorded one (as JSON values, so key order and spacing do not count, and without the
+/// top-level "timing_us", which no two runs share). A recorded decision that is not a JSON object
+/// is counted in `unreadable` and not compared. `on_result` (optional) sees each compared tick
+/// with the new decision and whether it is the same.
 ///
 /// @code
 ///   LogReader reader("match.pbslog");

@@ -69,6 +69,9 @@ struct StationStatus {
   std::uint64_t refbox_events = 0;  ///< since the start
   std::string log_path;             ///< "" when not recording
   std::uint64_t log_records = 0;
+  /// Why logging stopped (a full disk: Recorder::failure()); "" while the log is written. The
+  /// station goes on playing without it.
+  std::string log_error;
   std::string game_leaf;          ///< of the last tick
   std::string tree_reload_error;  ///< the last refusal of a changed tree file ("" when none)
 };
@@ -142,6 +145,9 @@ class Station {
   int period_ticks_ = 0;
   double tick_sum_us_ = 0, tick_max_us_ = 0, loop_sum_us_ = 0, loop_max_us_ = 0;
   std::string tree_reload_error_;
+  // Datagrams the link dropped since the last Step, by robot and log channel: they are logged
+  // as counts (LogRecordType::kDrops), not copies, so a flood cannot fill the disk.
+  std::map<std::pair<int, LogChannel>, link::DropCounts> pending_drops_;
 };
 
 /// How one re-run decision differs from the recorded one.

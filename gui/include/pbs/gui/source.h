@@ -81,6 +81,7 @@ struct Frame {
   double loop_us = 0;             ///< a whole step of the source (physics included in the sim)
   double real_time_factor = 0;    ///< simulated seconds per wall second (sim), 1 live
   std::string log_path;           ///< "" when not recording
+  std::string log_error;          ///< why logging stopped (a full disk); the match goes on
   std::string tree_reload_error;  ///< the last refusal of an edited tree file
   bool finished = false;          ///< the match or the log is over
   /// The selected robot's heat map (ViewRequest::want_map), and for which robot.
