@@ -21,7 +21,9 @@ int RunLogStats(const Args& args) {
       .Positionals(1, 1)
       .Epilog(
           "Loss is estimated from the received rate; counting it from sequence numbers needs\n"
-          "the codec that decodes the packets (not in this build yet).");
+          "the codec that decodes the packets (not in this build yet). 'dropped' counts the\n"
+          "datagrams the link refused (the log's drops records); 'out of world' is the time a\n"
+          "robot was missing from the strategy's world (its decision records).");
   if (!p.Parse(args)) return 0;
   LogStatsOptions options;
   options.expected_rate_hz = p.Number("--rate", 25, 0.1, 1000, "a rate in Hz");

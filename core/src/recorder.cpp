@@ -361,8 +361,11 @@ LogReader::~LogReader() {
 std::string_view LogReader::Bytes(std::uint64_t at, std::size_t n) {
   if (at < window_at_ || at + n > window_at_ + window_.size()) {
     // A window that ended short at the end of the file is read again: the file may have grown.
+    // It covers what is asked and, up to kWindowBytes, what the file holds after it.
     window_at_ = at;
-    window_.resize(std::max(n, kWindowBytes));
+    const std::uint64_t left = file_size_ > at ? file_size_ - at : 0;
+    window_.resize(std::max<std::size_t>(n, static_cast<std::size_t>(std::min<std::uint64_t>(
+                                                left, kWindowBytes))));
     std::size_t got = 0;
     while (got < window_.size()) {
       const ssize_t r =

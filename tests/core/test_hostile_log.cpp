@@ -246,6 +246,51 @@ TEST(HostileLog, ADecisionRecordThatIsNotAnObjectIsNamedWithItsByte) {
   EXPECT_EQ(stats.decisions, 4u);
 }
 
+// The command on the campaign's logs: a re-run whose decision records are an array or name a robot
+// the re-run does not have (nlohmann's "cannot use value() with null" ended it), and a replay at
+// the match's pace of a log with a 10^18 us time jump (it slept for ever).
+TEST(HostileLog, PbsReplayNamesBadDecisionsAndDoesNotSleepForATimeJump) {
+  const std::string path = Fresh("cli.pbslog");
+  std::vector<std::uint64_t> offsets;
+  {
+    LogHeader header;
+    header.network_config_path = std::string(PBS_SOURCE_DIR) + "/config/network/loopback.json";
+    header.network_config_text = ReadAll(header.network_config_path);
+    Recorder rec({.path = path}, header);
+    rec.Decision(R"({"time": 0.04, "robots": [{"id": 3, "skill": "Move"}]})", 0.04);
+    rec.Decision("[]", 0.08);
+  }
+  LogReader reader(path);
+  for (LogRecord r; reader.Next(&r);) offsets.push_back(r.offset);
+  test::CliRun r = test::RunPbs("replay " + path + " --config " + std::string(PBS_SOURCE_DIR) +
+                                "/config/strategy.json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, ::testing::HasSubstr("robot 3: skill Move -> -"));
+  EXPECT_EQ(r.err, "pbs replay: " + path + ": byte " + std::to_string(offsets[1]) +
+                       ": the decision record of tick 1 is a JSON array, expected an object (not "
+                       "compared)\n");
+
+  std::string b = ReadAll(path);
+  Raw jump;
+  jump.type = 4;
+  jump.direction = jump.channel = 0;
+  jump.time_us = 1000000000000000000;
+  jump.payload = "{}";
+  const std::uint64_t at = b.size();
+  b += Record(jump);
+  Raw after = jump;
+  after.time_us = 200000;
+  b += Record(after);
+  WriteAll(path, b);
+  r = test::RunPbs("replay " + path + " --speed 1");
+  EXPECT_EQ(r.status, 1);  // the array is still not a decision
+  EXPECT_THAT(r.err, ::testing::HasSubstr(
+                         ": skipped 1 damaged record (" + std::to_string(Record(jump).size()) +
+                         " bytes): " + std::to_string(Record(jump).size()) + " bytes at byte " +
+                         std::to_string(at) + " (time 1000000000000000000 us, beyond 1e+07 s)"));
+  EXPECT_EQ(test::CliRun::Lines(r.out).size(), 2u);  // the first decision and the last
+}
+
 // Pacing a log with a clock that jumped: not waited for, counted.
 TEST(HostileLog, AReplayDoesNotWaitForATimeJump) {
   const std::string path = Fresh("jump.pbslog");
