@@ -359,26 +359,29 @@ LogReader::~LogReader() {
 }
 
 std::string_view LogReader::Bytes(std::uint64_t at, std::size_t n) {
-  if (at < window_at_ || at + n > window_at_ + window_.size()) {
+  if (at < window_at_ || at + n > window_at_ + window_size_) {
     // A window that ended short at the end of the file is read again: the file may have grown.
     // It covers what is asked and, up to kWindowBytes, what the file holds after it.
     window_at_ = at;
     const std::uint64_t left = file_size_ > at ? file_size_ - at : 0;
-    window_.resize(std::max<std::size_t>(n, static_cast<std::size_t>(std::min<std::uint64_t>(
-                                                left, kWindowBytes))));
+    const std::size_t want = std::max<std::size_t>(
+        n, static_cast<std::size_t>(std::min<std::uint64_t>(left, kWindowBytes)));
+    if (want > window_capacity_) {
+      window_ = std::make_unique_for_overwrite<char[]>(want);
+      window_capacity_ = want;
+    }
     std::size_t got = 0;
-    while (got < window_.size()) {
-      const ssize_t r =
-          ::pread(fd_, window_.data() + got, window_.size() - got, static_cast<off_t>(at + got));
+    while (got < want) {
+      const ssize_t r = ::pread(fd_, window_.get() + got, want - got, static_cast<off_t>(at + got));
       if (r < 0 && errno == EINTR) continue;
       if (r <= 0) break;
       got += static_cast<std::size_t>(r);
     }
-    window_.resize(got);
+    window_size_ = got;
     file_size_ = std::max(file_size_, at + got);
   }
   const std::size_t from = static_cast<std::size_t>(at - window_at_);
-  return std::string_view(window_).substr(from, std::min(n, window_.size() - from));
+  return std::string_view(window_.get() + from, std::min(n, window_size_ - from));
 }
 
 LogReader::Read LogReader::ReadAt(std::uint64_t at, LogRecord* record, std::string* why,
@@ -427,7 +430,12 @@ std::uint64_t LogReader::FindNextRecord(std::uint64_t after) {
   // Candidates are cheap to test (a plausible length and body header, about one in 2^30 for
   // random bytes); only they are read whole and checked against their CRC.
   for (std::uint64_t base = after + 1;;) {
-    std::string_view w = Bytes(base, kWindowBytes);
+    // Ask for no more than the file holds: Bytes() would allocate what is asked.
+    const auto ask = [&] {
+      return static_cast<std::size_t>(std::clamp<std::uint64_t>(
+          file_size_ > base ? file_size_ - base : 0, kRecordHeadBytes, kWindowBytes));
+    };
+    std::string_view w = Bytes(base, ask());
     if (w.size() < kRecordHeadBytes) return std::numeric_limits<std::uint64_t>::max();
     const std::size_t last = w.size() - kRecordHeadBytes;
     for (std::size_t i = 0; i <= last; ++i) {
@@ -438,7 +446,7 @@ std::uint64_t LogReader::FindNextRecord(std::uint64_t after) {
       std::string why;
       std::uint64_t size = 0;
       if (ReadAt(base + i, &r, &why, &size) == Read::kOk) return base + i;
-      w = Bytes(base, kWindowBytes);  // the read may have moved the window
+      w = Bytes(base, ask());  // the read may have moved the window
     }
     base += last + 1;
   }

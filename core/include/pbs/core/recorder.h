@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <string_view>
@@ -203,7 +204,8 @@ class LogReader {
   LogHeader header_;
   int fd_ = -1;
   std::uint64_t file_size_ = 0, offset_ = 0, first_record_offset_ = 0;
-  std::string window_;
+  std::unique_ptr<char[]> window_;  // not a string: growing one would zero what is read over
+  std::size_t window_capacity_ = 0, window_size_ = 0;
   std::uint64_t window_at_ = 0;
   std::string tail_problem_;
   std::uint64_t ignored_bytes_ = 0;
