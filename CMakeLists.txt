@@ -12,7 +12,7 @@ endif()
 
 option(PBS_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PBS_BUILD_BENCH "Build the Google Benchmark programs" ON)
-option(PBS_BUILD_FUZZERS "Build the libFuzzer targets of the robot-link decoders (clang only)" OFF)
+option(PBS_BUILD_FUZZERS "Build the libFuzzer targets (decoders, loaders, RefBox, log; clang only)" OFF)
 
 find_program(PBS_CCACHE ccache)
 if(PBS_CCACHE)
@@ -41,8 +41,10 @@ if(PBS_BUILD_FUZZERS)
     message(FATAL_ERROR "PBS_BUILD_FUZZERS needs clang: -DCMAKE_CXX_COMPILER=clang++ (see docs/fuzzing.md)")
   endif()
   # Coverage feedback and sanitizers in everything the fuzz targets link (pbs_core).
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # Undefined behaviour stops the run (-fno-sanitize-recover) so that libFuzzer reports it.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
   # The usual libFuzzer convention: the native codec then ignores its CRC, or no mutation would
   # ever get past it.
   add_compile_definitions(FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)

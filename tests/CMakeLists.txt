@@ -38,3 +38,6 @@ set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)
 # The command line, end to end.
 add_test(NAME cli_unknown_command COMMAND pbs frobnicate)
 set_tests_properties(cli_unknown_command PROPERTIES WILL_FAIL TRUE)
+
+# The libFuzzer targets, built with clang in their own tree and run a few seconds each.
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/smoke.cmake)
