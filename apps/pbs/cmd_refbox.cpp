@@ -2,7 +2,6 @@
 // commands (a file, checked whole before serving, or standard input, line by line), and checks
 // and counts the world states the base stations send back.
 #include <chrono>
-#include <cstdio>
 #include <iostream>
 #include <mutex>
 #include <thread>
@@ -11,6 +10,7 @@
 #include "pbs/core/cli.h"
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
+#include "pbs/core/link/transport.h"
 #include "pbs/core/refbox/protocol.h"
 #include "pbs/core/refbox/script.h"
 #include "pbs/core/refbox/server.h"
@@ -23,9 +23,7 @@ namespace {
 std::string CheckedAddress(const ArgParser& p, const std::string& flag,
                            const std::string& fallback) {
   const std::string value = p.Value(flag, fallback);
-  int a, b, c, d;
-  char tail = 0;
-  if (std::sscanf(value.c_str(), "%d.%d.%d.%d%c", &a, &b, &c, &d, &tail) != 4)
+  if (!link::ParseIpv4(value))
     throw UsageError("pbs refbox: " + flag + " expects a team address like 224.16.32.49, got '" +
                      value + "'");
   return value;

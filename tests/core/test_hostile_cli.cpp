@@ -54,6 +54,8 @@ const FlagCase kCampaign[] = {
              "pbs refbox: --port expects an integer in [0, 65535], got '99999'"},
     FlagCase{"pbs", "refbox --linger nan",
              "pbs refbox: --linger expects a finite number, got 'nan'"},
+    FlagCase{"pbs", "refbox --team 300.16.32.1",
+             "pbs refbox: --team expects a team address like 224.16.32.49, got '300.16.32.1'"},
     FlagCase{"pbs", "refbox --clients -1",
              "pbs refbox: --clients expects an integer in [0, 1000], got '-1'"},
     FlagCase{"pbs", "eval none.json --repeat 0",

@@ -12,6 +12,8 @@
 #include "pbs/core/json.h"
 #include "pbs/core/link/network_config.h"
 #include "pbs/core/plugin_host.h"
+#include "pbs/core/refbox/protocol.h"
+#include "pbs/core/refbox/script.h"
 #include "pbs/core/situation_stream.h"
 #include "pbs/core/trees.h"
 #include "pbs/core/world_json.h"
@@ -317,6 +319,26 @@ TEST(HostileConfig, APluginPathFolderThatIsNotThereIsRefused) {
   PluginHost fine;
   EXPECT_NO_THROW(fine.ScanDefaultDirs());
   unsetenv("PBS_PLUGIN_PATH");
+}
+
+// Addresses are parsed strictly: sscanf's %d took "300.1.2.3" and is undefined past int.
+TEST(HostileRefbox, AddressesOutOfRangeAreNoAddress) {
+  EXPECT_EQ(refbox::TeamAddressForPeer("172.16.300.2"), "");
+  EXPECT_EQ(refbox::TeamAddressForPeer("99999999999.16.1.2"), "");
+  EXPECT_EQ(refbox::TeamAddressForPeer("172.16.49.2"), "224.16.32.49");
+  EXPECT_THROW_MSG(refbox::ParseScriptLine("KICKOFF 300.16.32.49", "s.txt", 3), Error,
+                   "^s\\.txt:3: unknown team '300\\.16\\.32\\.49' for KICKOFF");
+  EXPECT_TRUE(refbox::ParseScriptLine("KICKOFF 224.16.32.49:2", "s.txt", 4).has_value());
+  // A RefBox message with a key twice is refused, not "last wins".
+  refbox::Parser parser;
+  EXPECT_FALSE(parser.Parse(R"({"command": "STOP", "targetTeam": "", "command": "START"})"));
+  EXPECT_EQ(parser.last_error(),
+            "RefBox message 1: /command: duplicate key 'command' (a key may appear once in an "
+            "object)");
+  EXPECT_FALSE(parser.Parse(std::string(5000, '[')));
+  EXPECT_EQ(parser.last_error(),
+            "RefBox message 2: arrays and objects nested deeper than 128 levels (the limit for a "
+            "document PBS reads)");
 }
 
 }  // namespace

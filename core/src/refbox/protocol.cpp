@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
+#include "pbs/core/link/transport.h"
 #include "pbs/core/world_json.h"
 
 namespace pbs::refbox {
@@ -248,11 +248,10 @@ std::string CommandMessage(RefboxCommand command, std::string_view target_team,
 }
 
 std::string TeamAddressForPeer(std::string_view ip) {
-  int a = 0, b = 0, c = 0, d = 0;
-  char tail = 0;
-  const std::string s(ip);
-  if (std::sscanf(s.c_str(), "%d.%d.%d.%d%c", &a, &b, &c, &d, &tail) != 4) return "";
-  if (a < 0 || a > 255 || b < 0 || b > 255 || c < 0 || c > 255 || d < 0 || d > 255) return "";
+  // Parsed strictly (sscanf's %d is undefined past int, and took "300.1.2.3").
+  const auto address = link::ParseIpv4(ip);
+  if (!address) return "";
+  const unsigned a = *address >> 24, b = (*address >> 16) & 255, c = (*address >> 8) & 255;
   if (a == 127 && b == 0 && c == 0) return kLoopbackTeam;
   if (a == 172 && b == 16) return "224.16.32." + std::to_string(c);
   return "";

@@ -1,11 +1,11 @@
 #include "pbs/core/refbox/script.h"
 
 #include <cctype>
-#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
 #include "pbs/core/error.h"
+#include "pbs/core/link/transport.h"
 #include "pbs/core/refbox/protocol.h"
 #include "pbs/core/world_json.h"
 
@@ -20,11 +20,8 @@ std::string Upper(std::string s) {
 
 bool IsAddress(const std::string& s) {
   // A dotted quad, optionally with a ":N" connection suffix (as the RefBox writes targetTeam).
-  int a, b, c, d;
-  char tail = 0;
-  const int n = std::sscanf(s.c_str(), "%d.%d.%d.%d%c", &a, &b, &c, &d, &tail);
-  if (n == 4) return true;
-  return n == 5 && tail == ':' && SameTeam(s, s.substr(0, s.find(':')));
+  const std::string quad = s.substr(0, s.find(':'));
+  return link::ParseIpv4(quad).has_value() && SameTeam(s, quad);
 }
 
 }  // namespace
