@@ -29,6 +29,7 @@
 #include "pbs/core/refbox/world_state.h"
 #include "pbs/core/replay.h"
 #include "pbs/core/situation_stream.h"
+#include "pbs/core/skill_registry.h"
 #include "pbs/core/station.h"
 #include "pbs/core/trees.h"
 #include "pbs/core/world_json.h"
@@ -75,6 +76,12 @@ namespace {
 
 [[maybe_unused]] std::vector<std::string> BaseMaps() {
   return Host().Names(pbs::sdk::PluginKind::kBaseMap);
+}
+
+// The built-in skills, loaded once (a tree's leaves name them).
+[[maybe_unused]] std::shared_ptr<const pbs::SkillRegistry> Skills() {
+  static const auto skills = pbs::SkillRegistry::Load(Host());
+  return skills;
 }
 
 // A log of the preamble, a header whose JSON is `header`, and `records` after it.
@@ -151,9 +158,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const pbs::StrategyConfig c = pbs::LoadStrategyConfig(WriteScratch("strategy.json", bytes));
     Require(c.cell_m >= 0.02 && c.cell_m <= 1.0, "cell size in range");
 #elif defined(PBS_FUZZ_game_tree)
-    pbs::Tree::Parse(text, "game.json", pbs::TreeKind::kGame, {&Host(), BaseMaps(), nullptr});
+    pbs::Tree::Parse(text, "game.json", pbs::TreeKind::kGame,
+                     {&Host(), BaseMaps(), nullptr, Skills()});
 #elif defined(PBS_FUZZ_player_tree)
-    pbs::Tree::Parse(text, "player.json", pbs::TreeKind::kPlayer, {&Host(), BaseMaps(), nullptr});
+    pbs::Tree::Parse(text, "player.json", pbs::TreeKind::kPlayer,
+                     {&Host(), BaseMaps(), nullptr, Skills()});
 #elif defined(PBS_FUZZ_formations)
     const pbs::Formations f = pbs::LoadFormations(WriteScratch("formations.json", bytes), {});
     for (const auto& [name, formation] : f.all)
