@@ -67,3 +67,6 @@ if(Python3_Interpreter_FOUND)
 else()
   message(STATUS "python3 not found: the seed-peer tests (tests/core/seed_peers) are off")
 endif()
+
+# The libFuzzer targets, built with clang in their own tree and run a few seconds each.
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/smoke.cmake)

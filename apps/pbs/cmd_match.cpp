@@ -10,23 +10,24 @@
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/recorder.h"
 #include "pbs/sim/match.h"
+#include "pbs/sim/opponents.h"
 
 namespace pbs::app {
 
 namespace {
 
-/// "ball-chaser", "static", "pbs" (self-play with our config) or a strategy config file.
+/// A yardstick team's name (sim/include/pbs/sim/opponents.h), "pbs" (self-play with our config)
+/// or a strategy config file.
 sim::OpponentKind ParseOpponent(const std::string& v, std::string* config_path) {
-  if (v.empty() || v == "pbs") return sim::OpponentKind::kPbs;
-  if (v == "ball-chaser") return sim::OpponentKind::kBallChaser;
-  if (v == "static") return sim::OpponentKind::kStatic;
+  if (v.empty()) return sim::OpponentKind::kPbs;
+  if (const auto kind = sim::OpponentKindFromName(v)) return *kind;
   if (std::filesystem::exists(v)) {
     *config_path = v;
     return sim::OpponentKind::kPbs;
   }
   throw UsageError("--opponent: '" + v +
-                   "' is neither ball-chaser, static, pbs nor a strategy config file" +
-                   DidYouMean(v, {"ball-chaser", "static", "pbs"}));
+                   "' is neither ball-chaser, static, zone, press, pbs nor a strategy config file" +
+                   DidYouMean(v, sim::OpponentKindNames()));
 }
 
 }  // namespace
@@ -35,12 +36,13 @@ int RunMatch(const Args& args) {
   ArgParser p("pbs match",
               "Plays a headless simulated match (5 v 5, two halves, automatic referee) as fast "
               "as the machine allows, and prints the score and statistics.",
-              "[--config FILE] [--opponent pbs|ball-chaser|static|CONFIG] [--seed N] "
+              "[--config FILE] [--opponent pbs|ball-chaser|static|zone|press|CONFIG] [--seed N] "
               "[--duration SECONDS] [--half SECONDS] [--matches N] [--codec native|lar-text] "
               "[--log FILE] [--json]");
   p.Option("--config", "FILE", "our strategy config (default: the built-in one)")
       .Option("--opponent", "KIND",
-              "pbs (self-play, default), ball-chaser, static, or a strategy config file")
+              "pbs (self-play, default), ball-chaser, static, zone, press, or a strategy "
+              "config file")
       .Option("--seed", "N", "random seed (default 1); --matches plays seed, seed+1, ...")
       .Option("--duration", "SECONDS", "simulated time of the whole match (default 1200)")
       .Option("--half", "SECONDS", "one half (default: half the duration)")
@@ -52,20 +54,14 @@ int RunMatch(const Args& args) {
   if (!p.Parse(args)) return 0;
 
   sim::MatchOptions o;
-  const long seed = p.Integer("--seed", 1);
-  if (seed < 0 || seed > 0xFFFFFFFFL) throw UsageError("--seed: expected 0 .. 4294967295");
-  o.seed = static_cast<std::uint32_t>(seed);
-  o.duration_s = p.Number("--duration", 1200);
-  o.half_s = p.Number("--half", 0);
-  if (!(o.duration_s > 0)) throw UsageError("--duration: expected a positive number of seconds");
-  if (o.half_s < 0 || o.half_s > o.duration_s)
-    throw UsageError("--half: expected 0 .. the duration");
+  o.seed = static_cast<std::uint32_t>(p.Integer("--seed", 1, 0, 0xFFFFFFFFL));
+  o.duration_s = p.Number("--duration", 1200, 1, 1e6, "simulated seconds");
+  o.half_s = p.Number("--half", 0, 0, o.duration_s, "seconds (at most the duration)");
   o.codec = p.Value("--codec", "native");
   if (o.codec != "native" && o.codec != "lar-text")
     throw UsageError("--codec: expected native or lar-text, not '" + o.codec + "'" +
                      DidYouMean(o.codec, {"native", "lar-text"}));
-  const long matches = p.Integer("--matches", 1);
-  if (matches < 1 || matches > 100000) throw UsageError("--matches: expected 1 .. 100000");
+  const long matches = p.Integer("--matches", 1, 1, 100000);
   if (p.Has("--log") && matches != 1) throw UsageError("--log records one match: drop --matches");
   std::string opponent_config;
   o.opponent = ParseOpponent(p.Value("--opponent"), &opponent_config);

@@ -8,6 +8,7 @@
 #include "pbs/core/json.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/skill_registry.h"
+#include "pbs/core/strategy.h"
 
 namespace pbs::app {
 
@@ -22,12 +23,18 @@ int RunPlugins(const Args& args) {
           "Plugins are looked for in <pbs>/../lib/pbs/plugins, in each folder of\n"
           "PBS_PLUGIN_PATH (':'-separated) and in the config's plugin_paths. A plugin that\n"
           "cannot be loaded is listed with the reason, which also goes to stderr; the exit\n"
-          "status is then 2.");
+          "status is then 2.\n"
+          "With --config the whole config is checked as `pbs station` loads it: its formulae,\n"
+          "base maps, trees and formations.");
   if (!p.Parse(args)) return 0;
   const StrategyConfig config = LoadStrategyConfigOrDefault(p.Value("--config"));
   PluginHost host;
   PreparePluginHost(host, config);
   std::vector<std::string> refusals = host.LoadAllKeepGoing();
+  // A config is checked whole, as `pbs station` would load it: its formulae, base maps, trees,
+  // formations and skills (the first problem is the error, naming the file and the key). With a
+  // plugin refused, the listing below says which and the exit status is 2 already.
+  if (p.Has("--config") && refusals.empty()) Strategy check(config, host);
   const std::string kind = p.Value("--kind");
   if (!kind.empty() && kind != "base_map" && kind != "formula" && kind != "condition" &&
       kind != "skill" && kind != "backend")
@@ -136,6 +143,8 @@ int RunPlugins(const Args& args) {
     }
   }
   if (out.empty()) std::cout << "no plugins found\n";
+  if (p.Has("--config") && status == 0)
+    std::cout << config.file << ": its formulae, base maps, trees and formations load\n";
   return status;
 }
 

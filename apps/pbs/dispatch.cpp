@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <iostream>
 #include <stdexcept>
@@ -41,6 +42,9 @@ void RunInSimulator(const std::string& command, const Args& args) {
 }
 
 int Dispatch(const std::vector<Command>& commands, const char* program, int argc, char** argv) {
+  // A file-size limit (ulimit -f) must stop the log, not the match: with SIGXFSZ ignored a write
+  // past it fails with EFBIG, which the recorder turns into "logging stopped".
+  std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     PrintHelp(commands, program);

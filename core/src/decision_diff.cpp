@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 
+#include "pbs/core/json.h"
+
 namespace pbs {
 
 const nlohmann::json& DecisionMember(const nlohmann::json& decision, const char* key) {
@@ -37,9 +39,8 @@ std::string LeafOf(const nlohmann::json& decision) {
 
 DecisionDiff DiffDecisions(const std::string& recorded_text, const std::string& fresh_text) {
   DecisionDiff diff;
-  auto recorded = nlohmann::json::parse(recorded_text, nullptr, false);
-  auto fresh = nlohmann::json::parse(fresh_text, nullptr, false);
-  if (recorded.is_discarded() || fresh.is_discarded()) {
+  nlohmann::json recorded, fresh;
+  if (!TryParseJson(recorded_text, recorded) || !TryParseJson(fresh_text, fresh)) {
     if (recorded_text != fresh_text) diff.other_keys.push_back("(not JSON)");
     return diff;
   }

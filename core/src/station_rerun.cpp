@@ -65,7 +65,8 @@ std::string StationRerun::Tick(const RecordedTick& input) {
     if (r.direction != LogDirection::kIn) continue;
     if (auto e = im.parser.Parse(r.payload)) im.pending.push_back(std::move(*e));
   }
-  const auto recorded = nlohmann::json::parse(input.recorded_decision, nullptr, false);
+  nlohmann::json recorded;
+  if (!TryParseJson(input.recorded_decision, recorded)) recorded = nullptr;
   const nlohmann::json& time = DecisionMember(recorded, "time");
   const double tick_s = time.is_number() ? time.get<double>() : input.time_s;
   // The station polled once per tick, so every report of the tick carries that poll's time.

@@ -45,9 +45,10 @@ struct Strategy::Impl {
 };
 
 Strategy::Strategy(const StrategyConfig& config, PluginHost& host)
-    : config_(config), host_(host), impl_(std::make_unique<Impl>()) {
+    : config_(config), host_(host), tick_(config.tick), impl_(std::make_unique<Impl>()) {
   play_ = std::make_unique<PlayGenerator>(CreatePlayFormulas(host, config));
   play_->SetFaults(&faults_);
+  play_->set_goalkeeper_receives(tick_.goalkeeper_receives);
   maps_ = std::make_unique<HeatMapEngine>(config.field, config.cell_m, config.target_tolerance);
   maps_->SetFaults(&faults_);
   LoadBaseMaps(host, config, *maps_);

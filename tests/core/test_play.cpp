@@ -168,6 +168,7 @@ TEST_P(PlayRandom, BestAndAlternativeEqualExhaustiveSearch) {
   const int situations = team <= 8 ? 60 : (team == 9 ? 12 : (team == 10 ? 4 : 2));
   std::mt19937 rng(static_cast<unsigned>(1000 + team));
   PlayGenerator generator(DefaultFormulas());
+  generator.set_goalkeeper_receives(true);  // every pair both ways (the search, not the rule)
   int alternatives_checked = 0;
   for (int s = 0; s < situations; ++s) {
     const int opponents = std::uniform_int_distribution<int>(0, 12)(rng);
@@ -243,6 +244,10 @@ TEST(PlayGenerator, AsymmetricPassFormulaIsScoredInBothDirections) {
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 6; ++j) {
         if (i == j) continue;
+        if (world.team[static_cast<std::size_t>(j)].goalkeeper) {
+          EXPECT_EQ(play.Edge(i, j), 0) << "nobody passes to a goalkeeper";
+          continue;
+        }
         const bool forward = world.team[static_cast<std::size_t>(j)].pose.x >
                              world.team[static_cast<std::size_t>(i)].pose.x;
         EXPECT_EQ(play.Edge(i, j), forward ? 0.9 : 0.01);
@@ -251,7 +256,9 @@ TEST(PlayGenerator, AsymmetricPassFormulaIsScoredInBothDirections) {
     const Best best = Exhaustive(play.edge_weight, 7, play.holder, 6);
     EXPECT_EQ(ToNodes(play.path, 6), best.path);
   }
-  // The decision lists each pair once, with the reverse direction alongside.
+  // The decision lists each pair once, with the reverse direction alongside (robot 1 keeps goal:
+  // here it receives too).
+  generator.set_goalkeeper_receives(true);
   const sdk::World world = Situation({{0, 0}, {5, 0}}, {}, 1);
   generator.Generate(world, sdk::Field{});
   const Json edges = EdgesToJson(generator, world, false);
@@ -315,7 +322,7 @@ TEST(PlayGenerator, LoneRobotShootsAndItsAlternativeIsTheSameShot) {
   EXPECT_DOUBLE_EQ(play.alternative_weight, kMaxEdgeWeight);
 }
 
-TEST(PlayGenerator, PassesThroughTheGoalkeeperWhenThatIsTheBestPlay) {
+TEST(PlayGenerator, NoPassToTheGoalkeeperUnlessItReceives) {
   PlayGenerator generator(DefaultFormulas());
   // Robot 2 deep in our half, its direct passes forward blocked, the keeper free 5 m away.
   const sdk::World w = Situation({{-8, 4}, {-8, -1}, {-3, -1}, {1, -1}, {6, 0}},
@@ -323,9 +330,15 @@ TEST(PlayGenerator, PassesThroughTheGoalkeeperWhenThatIsTheBestPlay) {
   const sdk::PlaySummary& play = generator.Generate(w, sdk::Field{});
   ASSERT_TRUE(play.has_play());
   EXPECT_EQ(play.path.front(), 1);
-  const Best best = Exhaustive(play.edge_weight, 6, 1, 5);
-  EXPECT_EQ(ToNodes(play.path, 5), best.path);
-  EXPECT_EQ(play.path[1], 0) << "the goalkeeper is a pass target like any robot";
+  EXPECT_NE(play.path[1], 0) << "the goalkeeper only Defends: nobody passes to it";
+  for (int i = 1; i < 5; ++i) EXPECT_EQ(play.Edge(i, 0), 0) << i;
+  EXPECT_GT(play.Edge(0, 1), 0) << "the goalkeeper still passes";
+  EXPECT_EQ(ToNodes(play.path, 5), Exhaustive(play.edge_weight, 6, 1, 5).path);
+  // A keeper that receives is a pass target like any robot: here the best play goes through it.
+  generator.set_goalkeeper_receives(true);
+  const sdk::PlaySummary& through = generator.Generate(w, sdk::Field{});
+  EXPECT_EQ(ToNodes(through.path, 5), Exhaustive(through.edge_weight, 6, 1, 5).path);
+  EXPECT_EQ(through.path[1], 0);
 }
 
 TEST(PlayGenerator, BigTeamsAndCrowdsWork) {

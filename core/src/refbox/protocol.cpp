@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
+#include "pbs/core/link/transport.h"
 #include "pbs/core/world_json.h"
 
 namespace pbs::refbox {
@@ -92,11 +92,18 @@ std::optional<RefboxEvent> Parser::Reject(const std::string& why) {
 }
 
 std::optional<RefboxEvent> Parser::Parse(const std::string& text) {
-  Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) {
+  // Strict: a key twice ({"command": "STOP", "command": "START"}) is refused, not "last wins",
+  // and nesting is bounded like every document PBS reads.
+  Json j;
+  JsonParseError error;
+  if (!TryParseJson(text, j, &error)) {
+    if (error.kind == JsonParseError::Kind::kDuplicateKey)
+      return Reject(error.pointer + ": " + error.message);
     std::string shown = text.substr(0, 40);
     for (char& c : shown)
       if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+    if (error.kind == JsonParseError::Kind::kDepth || error.kind == JsonParseError::Kind::kTooLarge)
+      return Reject(error.message);
     return Reject("not JSON: '" + shown + (text.size() > 40 ? "...'" : "'"));
   }
   if (!j.is_object()) return Reject("expected a JSON object, got " + JsonTypeName(j));
@@ -244,11 +251,10 @@ std::string CommandMessage(RefboxCommand command, std::string_view target_team,
 }
 
 std::string TeamAddressForPeer(std::string_view ip) {
-  int a = 0, b = 0, c = 0, d = 0;
-  char tail = 0;
-  const std::string s(ip);
-  if (std::sscanf(s.c_str(), "%d.%d.%d.%d%c", &a, &b, &c, &d, &tail) != 4) return "";
-  if (a < 0 || a > 255 || b < 0 || b > 255 || c < 0 || c > 255 || d < 0 || d > 255) return "";
+  // Parsed strictly (sscanf's %d is undefined past int, and took "300.1.2.3").
+  const auto address = link::ParseIpv4(ip);
+  if (!address) return "";
+  const unsigned a = *address >> 24, b = (*address >> 16) & 255, c = (*address >> 8) & 255;
   if (a == 127 && b == 0 && c == 0) return kLoopbackTeam;
   if (a == 172 && b == 16) return "224.16.32." + std::to_string(c);
   return "";

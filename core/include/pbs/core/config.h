@@ -12,6 +12,24 @@
 
 namespace pbs {
 
+/// Tick behaviour that is not a plugin's parameter: the strategy config's "tick" section, e.g.
+/// `"tick": {"park_margin_m": 0.8}` (every key optional, ranges as LoadStrategyConfig checks
+/// them). Cover's aggressiveness is the Cover plugin's parameter ("plugins" section).
+struct TickParams {
+  double taker_distance_m = 0.5;  ///< our set piece: the taker waits this far behind the ball
+  double park_margin_m = 0.5;     ///< PARK: this far outside the side line
+  /// Whether our goalkeeper is a pass target (it Defends unless it holds the ball: by default
+  /// nobody passes to it).
+  bool goalkeeper_receives = false;
+  /// The robot going for the ball keeps that role unless another field robot is this much
+  /// nearer the ball (two about as near would otherwise swap roles every tick).
+  double attacker_margin_m = 0.5;
+  /// A robot whose skill's Arguments() faults keeps its last good command for this long, then
+  /// gets the halt skill (a fault that persists must not leave a robot running on an old command).
+  /// Not read from the config.
+  double skill_fault_hold_s = 0.5;
+};
+
 struct StrategyConfig {
   std::string file;                       ///< where it was read ("" for the built-in defaults)
   std::vector<std::string> plugin_paths;  ///< extra plugin folders, resolved to absolute paths
@@ -25,6 +43,7 @@ struct StrategyConfig {
   std::string game_tree;           ///< resolved paths ("" = not configured)
   std::string player_tree;
   std::string formations;
+  TickParams tick;
   /// Overrides for one plugin (empty when the config has none).
   const std::vector<ParamOverride>& OverridesFor(const std::string& plugin) const;
 };

@@ -117,15 +117,6 @@ struct MapSnapshot {
   std::string player_state;  ///< the state whose weights made it
 };
 
-/// Tick behaviour that is not a plugin's parameter.
-struct TickParams {
-  double taker_distance_m = 0.5;  ///< our set piece: the taker waits this far behind the ball
-  double park_margin_m = 0.5;     ///< PARK: this far outside the side line
-  /// A robot whose skill's Arguments() faults keeps its last good command for this long, then
-  /// gets the halt skill (a fault that persists must not leave a robot running on an old command).
-  double skill_fault_hold_s = 0.5;
-};
-
 class Strategy {
  public:
   /// Loads everything the config names: formulae, base maps, skills (every skill plugin of

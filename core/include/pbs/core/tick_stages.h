@@ -42,6 +42,7 @@ struct Memory {
   /// as ConditionContext::covering).
   std::vector<int> marking;
   int first_touch_id = -1;  ///< the robot making the first touch of our restart, or -1
+  int ball_chaser_id = -1;  ///< last tick's first nearest-ball robot (its hysteresis), or -1
   bool restart_unplayed = false;
   int restart_first_owner = -1;
   /// Each robot's last command from a skill call that did not fault, and when (the fallback of
