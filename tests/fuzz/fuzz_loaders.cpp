@@ -15,6 +15,7 @@
 
 #include "pbs/core/config.h"
 #include "pbs/core/crc32.h"
+#include "pbs/core/decision_diff.h"
 #include "pbs/core/error.h"
 #include "pbs/core/formation.h"
 #include "pbs/core/heat_map.h"
