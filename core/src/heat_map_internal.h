@@ -32,6 +32,7 @@ static_assert(kTile < 64, "a row of a tile is a bit mask of one 64-bit word");
 /// go on using it while its successor is made on another thread.
 struct Prepared {
   sdk::Params params;
+  bool failed = false;  // the precompute failed (a fault): the map is left out of every tick
   bool is_stamp = false;
   bool is_static = false;
   int half = 0;  // stamp half-width in cells

@@ -7,6 +7,7 @@
 
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
+#include "pbs/core/plugin_faults.h"
 
 namespace pbs {
 namespace {
@@ -96,8 +97,8 @@ std::shared_ptr<const SkillRegistry> SkillRegistry::Build(PluginHost& host,
     s.skill = host.Create<sdk::Skill>(name);
     try {
       s.decl = s.skill->Declare();
-    } catch (const std::exception& e) {
-      throw Error(Where(info) + ": Declare() threw: " + e.what());
+    } catch (...) {
+      throw Error(Where(info) + ": Declare() " + DescribeCurrentException());
     }
     Check(Where(info), s.decl);
     s.params = host.ResolveParams(name, config ? config->OverridesFor(name) : kNone);

@@ -47,8 +47,10 @@ struct Strategy::Impl {
 Strategy::Strategy(const StrategyConfig& config, PluginHost& host)
     : config_(config), host_(host), tick_(config.tick), impl_(std::make_unique<Impl>()) {
   play_ = std::make_unique<PlayGenerator>(CreatePlayFormulas(host, config));
+  play_->SetFaults(&faults_);
   play_->set_goalkeeper_receives(tick_.goalkeeper_receives);
   maps_ = std::make_unique<HeatMapEngine>(config.field, config.cell_m, config.target_tolerance);
+  maps_->SetFaults(&faults_);
   LoadBaseMaps(host, config, *maps_);
   skills_ = SkillRegistry::Load(host, config_);
   for (const sdk::SkillRole role : {sdk::SkillRole::kHalt, sdk::SkillRole::kAnyRobot})
@@ -58,7 +60,7 @@ Strategy::Strategy(const StrategyConfig& config, PluginHost& host)
                   " among the built-ins)");
   std::vector<std::string> map_names;
   for (int i = 0; i < maps_->map_count(); ++i) map_names.push_back(maps_->name(i));
-  TreeOptions options{&host, map_names, &config.plugin_params, skills_};
+  TreeOptions options{&host, map_names, &config.plugin_params, skills_, &faults_};
   const std::string trees_dir = ShareDir() + "/trees/";
   game_tree_ = std::make_unique<TreeSource>(
       config.game_tree.empty() ? trees_dir + "game.json" : config.game_tree, TreeKind::kGame,
@@ -169,6 +171,7 @@ std::string Strategy::ReloadTreesIfChanged() {
 
 const Decision& Strategy::Tick(const TickInput& input) {
   const auto t0 = Clock::now();
+  faults_.BeginTick(input.time_s);
   for (const auto& r : input.refbox) game_.Apply(r.command, r.team, input.time_s);
   const FusedWorld& fused = fusion_.Update(input.reports, input.time_s);
   const auto t1 = Clock::now();
@@ -183,6 +186,7 @@ const Decision& Strategy::Tick(const TickInput& input) {
 
 const Decision& Strategy::Decide(const sdk::World& world, bool apply_world_refbox) {
   const auto t0 = Clock::now();
+  faults_.BeginTick(world.time_s);
   if (apply_world_refbox) {
     // A situation states the RefBox's last command: replay it onto the machine (a set piece
     // then START plays; the set piece alone waits).
@@ -204,7 +208,8 @@ const Decision& Strategy::Decide(const sdk::World& world, bool apply_world_refbo
 void Strategy::DecideFused(const sdk::World& world, const sdk::BallHistory& fused_history) {
   Impl& im = *impl_;
   Decision& d = decision_;
-  tick::Context c{config_.field, *skills_, game_, game_params_, tick_, im.memory, im.work, d};
+  tick::Context c{config_.field, *skills_, game_, game_params_, tick_,
+                  im.memory,     im.work,  d,     &faults_};
   tick::StartDecision(c, world);
   const sdk::BallHistory history = tick::TrackPossession(c, fused_history);
   auto t = Clock::now();
@@ -225,6 +230,7 @@ void Strategy::DecideFused(const sdk::World& world, const sdk::BallHistory& fuse
   tick::ComputeArguments(c);
   NoteKickIntents();
   Lap(t, d.timing.skills);
+  d.faults = faults_.tick();
 }
 
 void Strategy::NoteKickIntents() {
@@ -286,11 +292,13 @@ Json DecisionToJson(const Decision& d, Strategy& strategy, bool explain) {
     if (r.intent.kind != sdk::BallIntent::Kind::kNone) rj["intent"] = IntentToJson(r.intent, d);
     if (r.restart_first_touch) rj["restart_first_touch"] = true;
     if (r.ball_outlier) rj["ball_outlier"] = true;
+    if (r.skill_fault) rj["skill_fault"] = true;
     robots.push_back(rj);
     if (r.marked_opponent >= 0) cover.push_back({{"robot", r.id}, {"opponent", r.marked_opponent}});
   }
   j["robots"] = robots;
   j["cover"] = cover;
+  if (!d.faults.empty()) j["faults"] = FaultsToJson(d.faults);
   j["world"] = SituationToJson(d.world);
   j["timing_us"] = {{"fusion", d.timing.fusion}, {"play", d.timing.play},
                     {"trees", d.timing.trees},   {"assignment", d.timing.assignment},

@@ -102,6 +102,7 @@ class StationSource final : public Source {
     f.log_error = st.log_error;
     f.tree_reload_error = reload_error_.empty() ? st.tree_reload_error : reload_error_;
     f.manual = manual_;
+    FillPluginFaults(f, *strategy_);
     f.vision = vision_;
     f.vision_note = vision_note_;
     if (view.want_map) FillHeatMap(f, view, ticks_ > 0, *strategy_, *this);

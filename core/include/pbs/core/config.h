@@ -24,6 +24,10 @@ struct TickParams {
   /// The robot going for the ball keeps that role unless another field robot is this much
   /// nearer the ball (two about as near would otherwise swap roles every tick).
   double attacker_margin_m = 0.5;
+  /// A robot whose skill's Arguments() faults keeps its last good command for this long, then
+  /// gets the halt skill (a fault that persists must not leave a robot running on an old command).
+  /// Not read from the config.
+  double skill_fault_hold_s = 0.5;
 };
 
 struct StrategyConfig {

@@ -40,6 +40,7 @@
 namespace pbs {
 
 class PluginHost;
+class PluginFaults;
 struct StrategyConfig;
 
 /// The weights of one player state over an engine's maps (index = the engine's map index).
@@ -90,7 +91,17 @@ class HeatMapEngine {
   const sdk::Field& field() const { return field_; }
   float target_tolerance() const { return tolerance_; }
 
-  /// Adds a base map under `name` with resolved `params`; returns its index.
+  /// Where base-map faults go (the strategy's): a map whose call throws or returns values the
+  /// engine cannot use (plugin_faults.h) contributes nothing to that call's map. A precompute
+  /// that fails when the map is added leaves the map out until its parameters change (the fault
+  /// is reported in the next Compute(), the first tick); a failed Placements() or FillField()
+  /// leaves it out of that tick's map of that robot (or of every robot, for a team map). Without
+  /// a sink a fault throws PluginError.
+  void SetFaults(PluginFaults* faults);
+
+  /// Adds a base map under `name` with resolved `params` and precomputes it; returns its index.
+  /// Throws pbs::Error naming the map when its Scope() or Kind() throws or is not a known value
+  /// (the map is not added); a failed precompute is a fault (SetFaults).
   int AddMap(std::string name, std::shared_ptr<const sdk::BaseMap> map, sdk::Params params);
   int map_count() const;
   /// Index of the map called `name`, or -1.
@@ -100,8 +111,9 @@ class HeatMapEngine {
   const sdk::Params& params(int index) const;
   /// Replaces a map's parameters and precomputes its stamps or field now, on this thread (the
   /// next Compute() uses them); other maps keep theirs. Setting the values it already has costs
-  /// nothing. Throws pbs::Error (naming the map, the value and the parameters) when the map gives
-  /// a value it may not, and then keeps the parameters it had.
+  /// nothing. Throws pbs::Error (naming the map, the call, the value and the parameters) when
+  /// the map throws or gives a value it may not, and then keeps the parameters it had (this is
+  /// not in a tick: the one tuning it is told).
   void SetParams(int index, sdk::Params params);
   /// The same for live tuning: the precomputation runs on the engine's worker thread while ticks
   /// go on with the parameters in use; the first Compute() after it finished swaps it in. Later

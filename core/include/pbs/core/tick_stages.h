@@ -25,6 +25,7 @@
 #include "pbs/core/game_state.h"
 #include "pbs/core/heat_map.h"
 #include "pbs/core/hungarian.h"
+#include "pbs/core/plugin_faults.h"
 #include "pbs/core/skill_registry.h"
 #include "pbs/core/strategy.h"
 #include "pbs/core/trees.h"
@@ -44,6 +45,14 @@ struct Memory {
   int ball_chaser_id = -1;  ///< last tick's first nearest-ball robot (its hysteresis), or -1
   bool restart_unplayed = false;
   int restart_first_owner = -1;
+  /// Each robot's last command from a skill call that did not fault, and when (the fallback of
+  /// a skill fault), by robot id.
+  struct GoodCommand {
+    sdk::SkillCommand command;
+    std::string skill;
+    double time_s = 0;
+  };
+  std::map<int, GoodCommand> last_good;
 };
 
 /// One robot's intermediate results in a tick.
@@ -85,6 +94,8 @@ struct Context {
   Memory& memory;
   Work& work;
   Decision& decision;
+  /// Where the faults of skill calls go (the strategy's); null: a fault throws PluginError.
+  PluginFaults* faults = nullptr;
 
   const sdk::World& world() const { return decision.world; }
   int team_size() const { return static_cast<int>(decision.world.team.size()); }
@@ -150,7 +161,11 @@ void ConstrainTargets(Context& c);
 // --- 7. skills and arguments (7.10.3) ---------------------------------------------------------
 
 /// Marks the first touch of our restart, then asks each robot's skill plugin for its
-/// arguments and intent (RobotDecision::command, ::intent, ::skill).
+/// arguments and intent (RobotDecision::command, ::intent, ::skill). A call that throws, or
+/// arguments that are not finite or outside the skill's declared ranges, or an intent that is
+/// not a finite point (a pass to no teammate), is a fault of that skill plugin (c.faults): the
+/// robot keeps its last good command for TickParams::skill_fault_hold_s, then gets the halt
+/// skill, with no intent (RobotDecision::skill_fault).
 void ComputeArguments(Context& c);
 
 }  // namespace pbs::tick

@@ -315,6 +315,9 @@ class PBS_SDK_API Skill : public Plugin {
   virtual SkillDecl Declare() const = 0;
   /// Base-station half: fills `cmd.args` (cmd.skill_id is already the declared id, the
   /// arguments are 0) and, when it kicks, where the ball is meant to go (`intent` is kNone).
+  /// A throw, an argument that is not finite or outside its declared range, or an intent that
+  /// is not a finite point (a pass to no teammate) is a fault of this plugin that the host
+  /// contains: the robot keeps its last good command for a moment, then halts (docs/plugins.md).
   virtual void Arguments(const SkillContext& ctx, const Params& params, SkillCommand& cmd,
                          BallIntent& intent) const = 0;
   /// Robot half: one control step of the skill.
