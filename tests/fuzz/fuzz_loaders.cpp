@@ -84,21 +84,28 @@ namespace {
   return skills;
 }
 
-// A log of the preamble, a header whose JSON is `header`, and `records` after it.
-[[maybe_unused]] std::string Log(std::string_view header, const std::string& records = "") {
-  std::string b = "PBSLOG";
-  b.push_back(1);
-  b.push_back(0);
+// One framed log record: length, a 16-byte record head (type, then the time in microseconds at
+// byte 8), the payload, CRC-32 over all of it.
+[[maybe_unused]] std::string Record(char type, char time_us, std::string_view payload) {
   std::string body(16, '\0');
-  body[0] = 1;  // header
-  body.append(header);
+  body[0] = type;
+  body[8] = time_us;
+  body.append(payload);
   std::string rec;
   const auto n = static_cast<std::uint32_t>(body.size());
   for (int i = 0; i < 4; ++i) rec.push_back(static_cast<char>((n >> (8 * i)) & 0xff));
   rec += body;
   const std::uint32_t crc = pbs::Crc32(rec);
   for (int i = 0; i < 4; ++i) rec.push_back(static_cast<char>((crc >> (8 * i)) & 0xff));
-  return b + rec + records;
+  return rec;
+}
+
+// A log of the preamble, a header whose JSON is `header`, and `records` after it.
+[[maybe_unused]] std::string Log(std::string_view header, const std::string& records = "") {
+  std::string b = "PBSLOG";
+  b.push_back(1);
+  b.push_back(0);
+  return b + Record(1, 0, header) + records;  // 1: the header
 }
 
 // Everything a reader of logs does with one: stats, records, ticks, the re-run comparison.
@@ -185,17 +192,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 #elif defined(PBS_FUZZ_log_header)
     ReadLog(WriteScratch("header.pbslog", Log(bytes)));
 #elif defined(PBS_FUZZ_decision)
-    // The input as a tick's decision record, after a header naming a network config.
-    std::string body(16, '\0');
-    body[0] = 4;     // decision
-    body[8] = 0x40;  // at 64 us
-    body.append(bytes);
-    std::string rec;
-    const auto n = static_cast<std::uint32_t>(body.size());
-    for (int i = 0; i < 4; ++i) rec.push_back(static_cast<char>((n >> (8 * i)) & 0xff));
-    rec += body;
-    const std::uint32_t crc = pbs::Crc32(rec);
-    for (int i = 0; i < 4; ++i) rec.push_back(static_cast<char>((crc >> (8 * i)) & 0xff));
+    // The input as a tick's decision record (type 4, at 64 us), after a header naming a network
+    // config.
+    const std::string rec = Record(4, 0x40, bytes);
     ReadLog(
         WriteScratch("decision.pbslog",
                      Log(R"({"format": 1, "pbs_version": "0.1.0", "git_commit": "fuzz"})", rec)));
