@@ -384,41 +384,51 @@ class PinholeModel final : public Model {
 
 // --- the scene ---------------------------------------------------------------------------
 
+// Ray e + t d (t > 0) against the intersection of the slabs lo[k] <= n[k] . p <= hi[k]: the
+// entry distance and the entered face's outward normal; false when it misses or the eye is
+// inside.
+template <int N>
+bool HitSlabs(V3 e, V3 d, const V3 (&n)[N], const double (&lo)[N], const double (&hi)[N], double& t,
+              V3& normal) {
+  double t0 = 1e-6, t1 = 1e30;
+  int enter = -1;
+  double enter_sign = 0;
+  for (int k = 0; k < N; ++k) {
+    const double dn = Dot(d, n[k]), en = Dot(e, n[k]);
+    if (std::abs(dn) < 1e-12) {
+      if (en < lo[k] || en > hi[k]) return false;
+      continue;
+    }
+    double a = (lo[k] - en) / dn, c = (hi[k] - en) / dn;
+    double sign = -1;
+    if (a > c) {
+      std::swap(a, c);
+      sign = 1;
+    }
+    if (a > t0) {
+      t0 = a;
+      enter = k;
+      enter_sign = sign;
+    }
+    t1 = std::min(t1, c);
+    if (t0 > t1) return false;
+  }
+  if (enter < 0) return false;
+  t = t0;
+  normal = enter_sign * n[enter];
+  return true;
+}
+
 struct Box3 {
   V3 lo, hi;
   Rgb colour;
 };
 
-// Ray against an axis-aligned box; the entry distance and the face's normal.
+// Ray against an axis-aligned box: three slabs across the axes.
 bool HitBox(V3 e, V3 d, const Box3& b, double& t, V3& normal) {
-  double t0 = 1e-6, t1 = 1e30;
-  int axis = -1;
-  double sign = 0;
-  const double eo[3] = {e.x, e.y, e.z}, dd[3] = {d.x, d.y, d.z};
+  static constexpr V3 kAxes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   const double lo[3] = {b.lo.x, b.lo.y, b.lo.z}, hi[3] = {b.hi.x, b.hi.y, b.hi.z};
-  for (int k = 0; k < 3; ++k) {
-    if (std::abs(dd[k]) < 1e-12) {
-      if (eo[k] < lo[k] || eo[k] > hi[k]) return false;
-      continue;
-    }
-    double a = (lo[k] - eo[k]) / dd[k], c = (hi[k] - eo[k]) / dd[k];
-    double s = -1;
-    if (a > c) {
-      std::swap(a, c);
-      s = 1;
-    }
-    if (a > t0) {
-      t0 = a;
-      axis = k;
-      sign = s;
-    }
-    t1 = std::min(t1, c);
-    if (t0 > t1) return false;
-  }
-  if (axis < 0) return false;  // the eye is inside
-  t = t0;
-  normal = {axis == 0 ? sign : 0, axis == 1 ? sign : 0, axis == 2 ? sign : 0};
-  return true;
+  return HitSlabs(e, d, kAxes, lo, hi, t, normal);
 }
 
 // A robot as the rays see it: a hexagonal prism (a flat face at the front), the intersection
@@ -444,34 +454,7 @@ struct Robot {
 };
 
 bool HitRobot(V3 e, V3 d, const Robot& r, double& t, V3& normal) {
-  double t0 = 1e-6, t1 = 1e30;
-  int enter = -1;
-  double enter_sign = 0;
-  for (int k = 0; k < 4; ++k) {
-    const V3& n = r.normal[k];
-    const double dn = Dot(d, n), en = Dot(e, n);
-    if (std::abs(dn) < 1e-12) {
-      if (en < r.lo[k] || en > r.hi[k]) return false;
-      continue;
-    }
-    double a = (r.lo[k] - en) / dn, c = (r.hi[k] - en) / dn;
-    double sign = -1;
-    if (a > c) {
-      std::swap(a, c);
-      sign = 1;
-    }
-    if (a > t0) {
-      t0 = a;
-      enter = k;
-      enter_sign = sign;
-    }
-    t1 = std::min(t1, c);
-    if (t0 > t1) return false;
-  }
-  if (enter < 0) return false;
-  t = t0;
-  normal = enter_sign * r.normal[enter];
-  return true;
+  return HitSlabs(e, d, r.normal, r.lo, r.hi, t, normal);
 }
 
 bool HitSphere(V3 e, V3 d, V3 c, double radius, double& t) {
