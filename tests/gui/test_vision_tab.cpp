@@ -23,6 +23,12 @@ VisionTab* Vision(MainWindow& w) {
   return t;
 }
 
+/// Presses F7 (the Vision tab's key) and returns the tab.
+VisionTab* PressF7(MainWindow& w) {
+  QTest::keyClick(&w, Qt::Key_F7);
+  return Vision(w);
+}
+
 #ifdef PBS_HAVE_VISION
 
 // Handles events (and, with `tick`, steps the match so the cameras get new moments) until
@@ -50,8 +56,7 @@ bool AllStreaming(VisionTab& t, int frames = 1) {
 TEST(VisionTab, F7ShowsEveryRobotsCamerasOfTheEmbeddedMatchAtOnce) {
   test::SimWindow s(5);
   s.Tick(100);
-  QTest::keyClick(s.window.get(), Qt::Key_F7);
-  VisionTab* t = Vision(*s.window);
+  VisionTab* t = PressF7(*s.window);
   ASSERT_NE(t, nullptr);
   ASSERT_EQ(s.window->tabs()->currentWidget(), t);
   EXPECT_THAT(t->note().toStdString(), ::testing::MatchesRegex("cameras at 127.0.0.1:[0-9]+"));
@@ -177,8 +182,7 @@ struct StationWithCameras {
 TEST(VisionTab, AFailingStreamSaysWhyAndReconnectsWhenTheRobotComesUp) {
   StationWithCameras s;
   s.Step();
-  QTest::keyClick(s.window.get(), Qt::Key_F7);
-  VisionTab* t = Vision(*s.window);
+  VisionTab* t = PressF7(*s.window);
   ASSERT_NE(t, nullptr);
   const std::string down = "127.0.0.1:" + std::to_string(s.down_port);
   ASSERT_TRUE(
@@ -258,8 +262,7 @@ TEST(VisionTab, WorksWithPbsSimOverUdp) {
   o.record = false;
   Runner runner(MakeStationSource(o));
   auto window = test::QuietWindow(runner);
-  QTest::keyClick(window.get(), Qt::Key_F7);
-  VisionTab* t = Vision(*window);
+  VisionTab* t = PressF7(*window);
   ASSERT_NE(t, nullptr);
   t->Choose(2, "front_depth");
   const bool ok = Until([&] { return AllStreaming(*t, 3); },
@@ -281,8 +284,7 @@ TEST(VisionTab, WorksWithPbsSimOverUdp) {
 TEST(VisionTab, ScreenshotsAtBothScreenSizes) {
   test::SimWindow s(4);
   s.Tick(300);
-  QTest::keyClick(s.window.get(), Qt::Key_F7);
-  VisionTab* t = Vision(*s.window);
+  VisionTab* t = PressF7(*s.window);
   ASSERT_NE(t, nullptr);
   // Robot 2 as the seed's Figure 67 shows it: the front camera with its detections; 3 the white
   // lines; 4 the omni camera with its detections; 1 and 5 the other pictures.
@@ -318,8 +320,7 @@ TEST(VisionTab, ScreenshotsAtBothScreenSizes) {
 TEST(VisionTab, SaysTheBuildHasNoVisionClient) {
   test::SimWindow s(1);
   s.Tick(2);
-  QTest::keyClick(s.window.get(), Qt::Key_F7);
-  VisionTab* t = Vision(*s.window);
+  VisionTab* t = PressF7(*s.window);
   ASSERT_NE(t, nullptr);
   EXPECT_NE(t->note().indexOf("This build has no vision client"), -1) << t->note().toStdString();
   EXPECT_FALSE(t->view(1).streaming);

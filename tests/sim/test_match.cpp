@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "match_test_util.h"
 #include "pbs/core/config.h"
 #include "pbs/core/error.h"
 #include "pbs/core/plugin_host.h"
@@ -20,16 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-MatchOptions Options(std::uint32_t seed, double duration_s, OpponentKind opponent) {
-  MatchOptions o;
-  o.seed = seed;
-  o.duration_s = duration_s;
-  o.opponent = opponent;
-  o.ours = LoadStrategyConfig(std::string(PBS_SOURCE_DIR) + "/config/strategy.json");
-  o.theirs = o.ours;
-  return o;
-}
-
 class MatchTest : public ::testing::Test {
  protected:
   void SetUp() override { host_.AddStaticPlugins(); }
@@ -37,7 +28,7 @@ class MatchTest : public ::testing::Test {
 };
 
 TEST_F(MatchTest, ShortMatchAgainstTheBallChaserHasGoalsAndStatisticsThatAddUp) {
-  Match match(Options(3, 120, OpponentKind::kBallChaser), host_, host_);
+  Match match(test::ShippedMatch(3, 120, OpponentKind::kBallChaser), host_, host_);
   match.Run();
   ASSERT_TRUE(match.finished());
   EXPECT_FALSE(match.Tick());
@@ -76,7 +67,7 @@ TEST_F(MatchTest, ShortMatchAgainstTheBallChaserHasGoalsAndStatisticsThatAddUp) 
 }
 
 TEST_F(MatchTest, StaticOpponentNeverKicksNorHoldsTheBall) {
-  Match match(Options(2, 60, OpponentKind::kStatic), host_, host_);
+  Match match(test::ShippedMatch(2, 60, OpponentKind::kStatic), host_, host_);
   match.Run();
   const MatchStats& s = match.stats();
   EXPECT_EQ(s.teams[1].kicks, 0);
@@ -102,7 +93,7 @@ Logged PlayLogged(const std::string& name, std::uint32_t seed, const std::string
   Logged out;
   {
     Recorder recorder({.path = path.string()}, LogHeader{});
-    MatchOptions o = Options(seed, 20, opponent);
+    MatchOptions o = test::ShippedMatch(seed, 20, opponent);
     o.codec = codec;
     o.recorder = &recorder;
     Match match(o, host, host);
@@ -161,12 +152,12 @@ TEST_F(MatchTest, LarTextCodecCarriesTheLinkToo) {
 }
 
 TEST_F(MatchTest, RefusesBadOptions) {
-  MatchOptions o = Options(1, 0, OpponentKind::kStatic);
+  MatchOptions o = test::ShippedMatch(1, 0, OpponentKind::kStatic);
   EXPECT_THROW_MSG(Match(o, host_, host_), Error, "duration must be a positive");
-  o = Options(1, 10, OpponentKind::kStatic);
+  o = test::ShippedMatch(1, 10, OpponentKind::kStatic);
   o.codec = "nativ";
   EXPECT_THROW_MSG(Match(o, host_, host_), Error, "native");
-  o = Options(1, 10, OpponentKind::kStatic);
+  o = test::ShippedMatch(1, 10, OpponentKind::kStatic);
   o.half_s = 20;
   EXPECT_THROW_MSG(Match(o, host_, host_), Error, "a half must be between");
 }

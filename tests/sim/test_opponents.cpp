@@ -5,6 +5,7 @@
 
 #include <cstring>
 
+#include "match_test_util.h"
 #include "pbs/core/config.h"
 #include "pbs/core/error.h"
 #include "pbs/core/plugin_host.h"
@@ -17,15 +18,6 @@ namespace {
 class OpponentsTest : public ::testing::Test {
  protected:
   void SetUp() override { host_.AddStaticPlugins(); }
-  MatchOptions Options(std::uint32_t seed, double duration_s, OpponentKind opponent) {
-    MatchOptions o;
-    o.seed = seed;
-    o.duration_s = duration_s;
-    o.opponent = opponent;
-    o.ours = LoadStrategyConfig(std::string(PBS_SOURCE_DIR) + "/config/strategy.json");
-    o.theirs = o.ours;
-    return o;
-  }
   /// Team 1's skills after one decision on a loose ball at (2, 1) (world frame).
   std::vector<int> SkillsOnALooseBall(OpponentKind kind, bool playing) {
     SimWorld world(SimConfig{}, 1);
@@ -69,7 +61,7 @@ TEST_F(OpponentsTest, NamesAndTheStrategyIsNotAYardstick) {
 
 TEST_F(OpponentsTest, ZoneAndPressPassShootAndAreInterceptedInAMatch) {
   for (OpponentKind k : {OpponentKind::kZone, OpponentKind::kPress}) {
-    Match match(Options(1001, 180, k), host_, host_);
+    Match match(test::ShippedMatch(1001, 180, k), host_, host_);
     match.Run();
     const MatchStats& s = match.stats();
     const TeamStats& them = s.teams[1];
@@ -89,7 +81,7 @@ TEST_F(OpponentsTest, ZoneAndPressPassShootAndAreInterceptedInAMatch) {
 
 TEST_F(OpponentsTest, TheSameSeedPlaysTheSameMatchAnotherSeedAnother) {
   auto play = [&](std::uint32_t seed) {
-    Match match(Options(seed, 40, OpponentKind::kPress), host_, host_);
+    Match match(test::ShippedMatch(seed, 40, OpponentKind::kPress), host_, host_);
     match.Run();
     return std::make_pair(match.stats(), match.state());
   };
@@ -101,7 +93,7 @@ TEST_F(OpponentsTest, TheSameSeedPlaysTheSameMatchAnotherSeedAnother) {
 }
 
 TEST_F(OpponentsTest, AKickIntoOurOwnGoalIsAnOwnGoalAndTheirGoal) {
-  Match match(Options(1, 30, OpponentKind::kStatic), host_, host_);
+  Match match(test::ShippedMatch(1, 30, OpponentKind::kStatic), host_, host_);
   for (int i = 0; i < 200 && !match.referee().playing(); ++i) match.Tick();
   ASSERT_TRUE(match.referee().playing());
   // Our keeper and the others step out of the way, our kicker takes the ball and turns on our

@@ -78,16 +78,29 @@ std::vector<RefboxCommand> Commands(const std::vector<RefereeCall>& calls) {
   return out;
 }
 
-TEST(Referee, KickoffWaitStartThenGoalAndTheConcedingTeamKicksOff) {
-  SimWorld world(SimConfig{}, 1);
-  Referee ref(RefereeConfig{}, world.config());
+/// The shipped referee over a one-robot-a-side world, stepped together.
+class RefereeTest : public ::testing::Test {
+ protected:
+  void Run(double seconds) { RunFor(world, ref, seconds, calls); }
+  /// Past the kickoff's positioning wait, with the calls so far forgotten; whether play is on.
+  bool StartPlay() {
+    Run(2.1);
+    calls.clear();
+    return ref.playing();
+  }
+
+  SimWorld world{SimConfig{}, 1};
+  Referee ref{RefereeConfig{}, world.config()};
   std::vector<RefereeCall> calls;
-  RunFor(world, ref, 1.0, calls);
+};
+
+TEST_F(RefereeTest, KickoffWaitStartThenGoalAndTheConcedingTeamKicksOff) {
+  Run(1.0);
   EXPECT_EQ(Commands(calls),
             (std::vector<RefboxCommand>{RefboxCommand::kFirstHalf, RefboxCommand::kKickoff}));
   EXPECT_EQ(calls[1].team, 0);
   EXPECT_FALSE(ref.playing());
-  RunFor(world, ref, 1.1, calls);  // the 2 s positioning wait is over
+  Run(1.1);  // the 2 s positioning wait is over
   ASSERT_EQ(calls.size(), 3u);
   EXPECT_EQ(calls[2].command, RefboxCommand::kStart);
   EXPECT_NEAR(calls[2].time_s, 2.0, 0.01);
@@ -97,7 +110,7 @@ TEST(Referee, KickoffWaitStartThenGoalAndTheConcedingTeamKicksOff) {
   calls.clear();
   world.PlaceRobot(1, 1, {10.5, 4.0, 0});
   world.PlaceBall({9.5, 0.3, 0}, {4.0, 0, 0});
-  RunFor(world, ref, 2.0, calls);
+  Run(2.0);
   ASSERT_GE(calls.size(), 2u);
   EXPECT_EQ(calls[0].command, RefboxCommand::kStop);
   EXPECT_EQ(calls[1].command, RefboxCommand::kGoal);
@@ -112,15 +125,10 @@ TEST(Referee, KickoffWaitStartThenGoalAndTheConcedingTeamKicksOff) {
   EXPECT_NEAR(world.State().robot(1, 5).pose.x, 0.5, 1e-9);  // its kicker at the ball
 }
 
-TEST(Referee, BallOverTheSideLineIsAThrowInOnTheLineAndOpponentsAreMovedOut) {
-  SimWorld world(SimConfig{}, 1);
-  Referee ref(RefereeConfig{}, world.config());
-  std::vector<RefereeCall> calls;
-  RunFor(world, ref, 2.1, calls);
-  ASSERT_TRUE(ref.playing());
-  calls.clear();
+TEST_F(RefereeTest, BallOverTheSideLineIsAThrowInOnTheLineAndOpponentsAreMovedOut) {
+  ASSERT_TRUE(StartPlay());
   world.PlaceBall({2.0, 6.5, 0}, {0, 3.0, 0});  // nobody touched it: their half's... x > 0
-  RunFor(world, ref, 1.0, calls);
+  Run(1.0);
   ASSERT_EQ(Commands(calls),
             (std::vector<RefboxCommand>{RefboxCommand::kStop, RefboxCommand::kThrowin}));
   EXPECT_EQ(calls[1].team, 1);  // untouched, on team 1's half: team 1 throws in
@@ -130,41 +138,33 @@ TEST(Referee, BallOverTheSideLineIsAThrowInOnTheLineAndOpponentsAreMovedOut) {
   EXPECT_TRUE(world.State().ball_in_field);
   // A team-0 robot parks next to the ball; at START it is moved out to 3 m.
   world.PlaceRobot(0, 3, {ball.x - 0.5, ball.y - 0.5, 0});
-  RunFor(world, ref, 1.5, calls);
+  Run(1.5);
   ASSERT_EQ(calls.back().command, RefboxCommand::kStart);
   EXPECT_NEAR(sdk::Distance(world.State().robot(0, 3).pose.position(), ball), 3.0, 0.05);
 }
 
-TEST(Referee, BallPushedIntoAGoalDuringTheWaitIsPutBackOnItsSpotNotCounted) {
-  SimWorld world(SimConfig{}, 1);
-  Referee ref(RefereeConfig{}, world.config());
-  std::vector<RefereeCall> calls;
-  RunFor(world, ref, 0.5, calls);  // the kickoff's positioning wait
+TEST_F(RefereeTest, BallPushedIntoAGoalDuringTheWaitIsPutBackOnItsSpotNotCounted) {
+  Run(0.5);  // the kickoff's positioning wait
   ASSERT_FALSE(ref.playing());
   calls.clear();
   world.PlaceRobot(1, 1, {10.5, 4.0, 0});
   world.PlaceBall({9.5, 0.3, 0}, {5.0, 0, 0});  // a robot pushed the placed ball away
-  RunFor(world, ref, 1.0, calls);
+  Run(1.0);
   EXPECT_TRUE(calls.empty()) << "no STOP, no GOAL while play waits to restart";
   EXPECT_EQ(ref.score()[0], 0);
   EXPECT_TRUE(world.State().ball_in_field);
   EXPECT_NEAR(world.State().ball.position.x, 0, 0.05);  // back on the centre spot
   EXPECT_NEAR(world.State().ball.position.y, 0, 0.05);
-  RunFor(world, ref, 1.0, calls);
+  Run(1.0);
   ASSERT_EQ(Commands(calls), (std::vector<RefboxCommand>{RefboxCommand::kStart}));
   EXPECT_TRUE(ref.playing());
   EXPECT_NEAR(world.State().ball.position.x, 0, 0.05);
 }
 
-TEST(Referee, AnUntouchedBallIsDroppedInsideTheFieldLines) {
-  SimWorld world(SimConfig{}, 1);
-  Referee ref(RefereeConfig{}, world.config());
-  std::vector<RefereeCall> calls;
-  RunFor(world, ref, 2.1, calls);
-  ASSERT_TRUE(ref.playing());
-  calls.clear();
+TEST_F(RefereeTest, AnUntouchedBallIsDroppedInsideTheFieldLines) {
+  ASSERT_TRUE(StartPlay());
   world.PlaceBall({10.8, 6.8, 0});  // at rest in a corner, nobody near
-  RunFor(world, ref, 20.5, calls);
+  Run(20.5);
   ASSERT_EQ(Commands(calls),
             (std::vector<RefboxCommand>{RefboxCommand::kStop, RefboxCommand::kDropBall}));
   EXPECT_EQ(ref.drop_balls(), 1);
