@@ -3,12 +3,7 @@
 # separate CMake project, and checks that the installed pbs (not rebuilt) loads it.
 # usage: test_out_of_tree_plugin.sh BUILD_DIR EXAMPLE_DIR WORK_DIR
 set -euo pipefail
-build=$1 example=$2 work=$3
-rm -rf "$work"
-mkdir -p "$work"
-cmake --install "$build" --prefix "$work/prefix" >"$work/install.log"
-cmake -S "$example" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >"$work/configure.log"
-cmake --build "$work/build" >"$work/build.log"
+source "$(dirname "$0")/out_of_tree_build.sh" "$@"
 before=$(stat -c %Y "$work/prefix/bin/pbs")
 PBS_PLUGIN_PATH="$work/build/plugins" "$work/prefix/bin/pbs" plugins --json >"$work/plugins.json"
 grep -q '"name": "ring_map"' "$work/plugins.json" || { echo "ring_map not listed by the installed pbs"; exit 1; }

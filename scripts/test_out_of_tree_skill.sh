@@ -6,12 +6,7 @@
 # its R argument.
 # usage: test_out_of_tree_skill.sh BUILD_DIR EXAMPLE_DIR WORK_DIR
 set -euo pipefail
-build=$1 example=$2 work=$3
-rm -rf "$work"
-mkdir -p "$work"
-cmake --install "$build" --prefix "$work/prefix" >"$work/install.log"
-cmake -S "$example" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >"$work/configure.log"
-cmake --build "$work/build" >"$work/build.log"
+source "$(dirname "$0")/out_of_tree_build.sh" "$@"
 pbs="$work/prefix/bin/pbs"
 before=$(stat -c %Y "$pbs")
 
