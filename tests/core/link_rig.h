@@ -5,8 +5,10 @@
 #include <memory>
 #include <vector>
 
+#include "pbs/core/link/clock.h"
 #include "pbs/core/link/robot_link.h"
 #include "pbs/core/link/robot_side.h"
+#include "pbs/core/link/transport.h"
 
 namespace pbs::test {
 
@@ -46,6 +48,28 @@ struct Rig {
 
   std::vector<std::unique_ptr<link::RobotSide>> robots;
   std::unique_ptr<link::RobotLink> link;
+};
+
+/// A Rig over a memory network on a manual clock (at 100 s), for the link tests' fixtures.
+struct MemoryRig {
+  void Wire(link::NetworkConfig config) {
+    rig = std::make_unique<Rig>(std::move(config), net, net, clock.clock());
+  }
+  link::RobotLink& link() { return *rig->link; }
+  std::vector<RobotReport> Poll() {
+    std::vector<RobotReport> out;
+    link().Poll(out);
+    return out;
+  }
+  /// Sends `bytes` to robot `id`'s report port from a fresh socket on `from`.
+  void SendBytes(int id, const std::vector<std::uint8_t>& bytes, std::uint32_t from = 0x7F000001) {
+    auto s = net.Open(link::Endpoint{from, 0});
+    s->SendTo(bytes, link().report_endpoint(id));
+  }
+
+  link::MemoryNetwork net;
+  link::ManualClock clock{100.0};
+  std::unique_ptr<Rig> rig;
 };
 
 }  // namespace pbs::test

@@ -16,18 +16,12 @@ using test::Bytes;
 constexpr std::uint32_t kLocalhost = 0x7F000001;
 constexpr std::uint32_t kStray = 0x7F000002;  // 127.0.0.2
 
-class Link : public ::testing::TestWithParam<const char*> {
+class Link : public ::testing::TestWithParam<const char*>, protected test::MemoryRig {
  protected:
   void Build(int robots = 2, LinkTiming timing = {}) {
     NetworkConfig c = test::RigConfig(GetParam(), robots);
     c.timing = timing;
-    rig = std::make_unique<test::Rig>(c, net, net, clock.clock());
-  }
-  RobotLink& link() { return *rig->link; }
-  std::vector<RobotReport> Poll() {
-    std::vector<RobotReport> out;
-    link().Poll(out);
-    return out;
+    Wire(c);
   }
   /// Sends robot `id`'s report with a chosen sequence number from `from` (raw socket).
   void SendRaw(int id, std::uint32_t sequence, std::uint32_t from = kLocalhost) {
@@ -36,14 +30,6 @@ class Link : public ::testing::TestWithParam<const char*> {
     link().codec().EncodeReport(r, b);
     SendBytes(id, b, from);
   }
-  void SendBytes(int id, const std::vector<std::uint8_t>& b, std::uint32_t from = kLocalhost) {
-    auto s = net.Open(Endpoint{from, 0});
-    s->SendTo(b, link().report_endpoint(id));
-  }
-
-  MemoryNetwork net;
-  ManualClock clock{100.0};
-  std::unique_ptr<test::Rig> rig;
 };
 
 INSTANTIATE_TEST_SUITE_P(Codecs, Link, ::testing::Values("native", "lar-text"),
@@ -136,7 +122,7 @@ TEST_P(Link, StraySendersAreDroppedAndCounted) {
 TEST_P(Link, ASourcePortIsCheckedWhenConfigured) {
   NetworkConfig c = test::RigConfig(GetParam(), 1);
   c.robots[0].report_source_port = 40001;
-  rig = std::make_unique<test::Rig>(c, net, net, clock.clock());
+  Wire(c);
   SendRaw(1, 1);  // from a free port, not 40001
   EXPECT_TRUE(Poll().empty());
   EXPECT_EQ(link().stats(1).drop(DropReason::kWrongSender), 1u);

@@ -13,24 +13,17 @@ namespace {
 
 constexpr std::uint32_t kLocalhost = 0x7F000001;
 
-class SeedLink : public ::testing::Test {
+class SeedLink : public ::testing::Test, protected test::MemoryRig {
  protected:
   void Build(const std::string& codec, LinkTiming timing = {}) {
     NetworkConfig c = test::RigConfig(codec, 2);
     c.timing = timing;
-    rig = std::make_unique<test::Rig>(c, net, net, clock.clock());
-  }
-  RobotLink& link() { return *rig->link; }
-  std::vector<RobotReport> Poll() {
-    std::vector<RobotReport> out;
-    link().Poll(out);
-    return out;
+    Wire(c);
   }
   void SendRaw(int id, const RobotReport& r) {
     std::vector<std::uint8_t> b;
     link().codec().EncodeReport(r, b);
-    auto s = net.Open(Endpoint{kLocalhost, 0});
-    s->SendTo(b, link().report_endpoint(id));
+    SendBytes(id, b);
   }
   std::size_t Commands(int id) {
     std::vector<RobotCommand> got;
@@ -41,10 +34,6 @@ class SeedLink : public ::testing::Test {
     Commands(id);
     return rig->robot(id).start_commands();
   }
-
-  MemoryNetwork net;
-  ManualClock clock{100.0};
-  std::unique_ptr<test::Rig> rig;
 };
 
 TEST_F(SeedLink, RobotsNotConnectedAreSentTheStartCommandAtALowRate) {
