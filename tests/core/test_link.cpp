@@ -119,6 +119,23 @@ TEST_P(Link, StraySendersAreDroppedAndCounted) {
   EXPECT_THAT(link().FormatStats(), ::testing::HasSubstr("dropped: wrong_sender 1"));
 }
 
+TEST_P(Link, AFloodIsReadAtMostABudgetATickAndSaysSo) {
+  Build(1);
+  const std::vector<std::uint8_t> garbage(40, 0xAB);
+  for (std::size_t i = 0; i < RobotLink::kDrainBudget + 10; ++i) SendBytes(1, garbage);
+  Poll();
+  RobotLinkStats s = link().stats(1);
+  EXPECT_EQ(s.received, RobotLink::kDrainBudget) << "the rest waits for the next tick";
+  EXPECT_EQ(s.budget_hits, 1u);
+  EXPECT_EQ(s.max_burst, RobotLink::kDrainBudget);
+  EXPECT_THAT(link().FormatStats(),
+              ::testing::HasSubstr(", 1 drains cut at 1024 datagrams (a flood)"));
+  Poll();
+  s = link().stats(1);
+  EXPECT_EQ(s.received, RobotLink::kDrainBudget + 10);
+  EXPECT_EQ(s.budget_hits, 1u);
+}
+
 TEST_P(Link, ASourcePortIsCheckedWhenConfigured) {
   NetworkConfig c = test::RigConfig(GetParam(), 1);
   c.robots[0].report_source_port = 40001;

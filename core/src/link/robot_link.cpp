@@ -462,6 +462,9 @@ std::string RobotLink::FormatStats() const {
       s += line;
     }
     if (st.resyncs > 0) s += ", " + std::to_string(st.resyncs) + " restarts";
+    if (st.budget_hits > 0)
+      s += ", " + std::to_string(st.budget_hits) + " drains cut at " +
+           std::to_string(kDrainBudget) + " datagrams (a flood)";
     std::string drops;
     for (std::size_t i = 1; i < st.drops.size(); ++i) {
       if (st.drops[i] == 0) continue;
