@@ -237,13 +237,17 @@ void PutEntry(std::string& s, sdk::Vec2 ours, double conf) {
 }
 
 /// The ESP32 group: 15 ints, as the Go robot's EspToMsi / MsiToEsp fields are.
+/// A diagnostics value lar-text can print: finite and not absurdly large.
+void RequireDiagnostic(double v) {
+  RequireFinite(v, "a diagnostics value");
+  if (std::abs(v) > kMaxAbsDiagnostic) throw Error("lar-text codec: a diagnostics value is absurd");
+}
+
 void PutInts(std::string& s, std::initializer_list<double> values) {
   s += '[';
   bool first = true;
   for (double v : values) {
-    RequireFinite(v, "a diagnostics value");
-    if (std::abs(v) > kMaxAbsDiagnostic)
-      throw Error("lar-text codec: a diagnostics value is absurd");
+    RequireDiagnostic(v);
     if (!first) s += ',';
     first = false;
     PutInt(s, v);
@@ -323,19 +327,15 @@ class LarTextCodec final : public Codec {
     s += ";[";
     for (double v : {d.cpu_pct, d.cpu_temperature_c, d.gpu_pct, d.gpu_temperature_c,
                      d.pc_battery_pct, d.loop_ms}) {
-      RequireFinite(v, "a diagnostics value");
-      if (std::abs(v) > kMaxAbsDiagnostic)
-        throw Error("lar-text codec: a diagnostics value is absurd");
+      RequireDiagnostic(v);
     }
     for (double v : {d.cpu_pct, d.cpu_temperature_c, d.gpu_pct, d.gpu_temperature_c}) {
       PutInt(s, v);
       s += ',';
     }
-    RequireFinite(d.pc_battery_pct, "PC battery");
     if (d.pc_discharging) s += '-';
     PutInt(s, std::abs(d.pc_battery_pct));
     s += ',';
-    RequireFinite(d.loop_ms, "loop time");
     PutInt(s, d.loop_ms);
     s += ',';
     if (!IsCommitText(d.commit))
