@@ -26,6 +26,7 @@ struct TickRobot {
   int id = 0;
   bool keeper = false;
   int skill = -1;
+  std::string skill_name;  ///< as the decision record names it ("" when it does not)
   std::array<double, 7> args{};
   sdk::Vec2 position;
 };
@@ -90,6 +91,8 @@ bool ParseTick(const std::string& text, Tick& tick) {
       for (auto& tr : tick.robots) {
         if (tr.id != id) continue;
         tr.skill = static_cast<int>(Num(r, "skill_id", -1));
+        if (const auto n = r.find("skill"); n != r.end() && n->is_string())
+          tr.skill_name = n->get<std::string>();
         if (const auto a = r.find("args"); a != r.end() && a->is_array())
           for (std::size_t i = 0; i < a->size() && i < tr.args.size(); ++i)
             if ((*a)[i].is_number()) tr.args[i] = (*a)[i].get<double>();
@@ -118,12 +121,6 @@ struct HoldEnd {
 std::string Third(double x, const sdk::Field& f) {
   const double third = f.length_m / 6;
   return x < -third ? "our third" : x > third ? "their third" : "midfield";
-}
-
-std::string SkillName(int id) {
-  static const std::array<const char*, 8> kNames = {"Stop",    "Move",  "Attack", "Kick",
-                                                    "Receive", "Cover", "Defend", "Control"};
-  return id >= 0 && id < 8 ? kNames[static_cast<std::size_t>(id)] : "?";
 }
 
 sdk::Field FieldOf(const LogHeader& header) {
@@ -340,7 +337,8 @@ class Analyser {
       case EndKind::kTackled: {
         const TickRobot* r = last.Robot(hold.owner);
         return std::string(e.keeper ? "keeper tackled" : "tackled") + " in " +
-               Third(last.ball.x, field_) + " (" + SkillName(r ? r->skill : -1) + ")";
+               Third(last.ball.x, field_) + " (" +
+               (r && !r->skill_name.empty() ? r->skill_name : "?") + ")";
       }
       case EndKind::kLetGo:
         return "loose ball";
