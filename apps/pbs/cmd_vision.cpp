@@ -34,10 +34,6 @@ std::vector<std::string> SplitList(const std::string& text) {
   return out;
 }
 
-bool EndsWith(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 Json CameraJson(const vision::CameraInfo& c) {
   Json overlays = Json::array(), encodings = Json::array();
   for (const vision::OverlayInfo& o : c.overlays)
@@ -117,8 +113,8 @@ int RunVision(const Args& args) {
   if (!(timeout_s > 0) || timeout_s > 3600)
     throw UsageError("--timeout: expected seconds, more than 0");
   const std::string out_path = p.Value("--out");
-  if (!out_path.empty() && !EndsWith(out_path, ".png") && !EndsWith(out_path, ".jpg") &&
-      !EndsWith(out_path, ".jpeg"))
+  if (!out_path.empty() && !out_path.ends_with(".png") && !out_path.ends_with(".jpg") &&
+      !out_path.ends_with(".jpeg"))
     throw UsageError("--out: expected a file name ending in .png, .jpg or .jpeg, not '" + out_path +
                      "'");
 
@@ -174,7 +170,7 @@ int RunVision(const Args& args) {
   vision::StreamOptions o;
   o.request = {static_cast<int>(robot), p.Value("--camera"), SplitList(p.Value("--overlay"))};
   o.rate_hz = 1;
-  o.encodings = {EndsWith(out_path, ".png") ? vision::Encoding::kPng : vision::Encoding::kJpeg};
+  o.encodings = {out_path.ends_with(".png") ? vision::Encoding::kPng : vision::Encoding::kJpeg};
   vision::ReceivedFrame f;
   try {
     f = client.Grab(o, timeout_s);
