@@ -153,36 +153,32 @@ namespace {
 /// when the opponent has the ball and nobody is listed to go for it (7.10.2).
 void ListSkills(Context& c) {
   for (auto& listed : c.work.listed) listed.clear();
-  for (const int id : c.work.game_leaf->skill_ids)
-    c.work.listed[static_cast<std::size_t>(c.RoleOf(id))].push_back(id);
-  auto listed = [&](SkillRole role) -> std::vector<int>& {
-    return c.work.listed[static_cast<std::size_t>(role)];
-  };
+  for (const int id : c.work.game_leaf->skill_ids) c.listed(c.RoleOf(id)).push_back(id);
   const int keeper_skill = c.FirstOf(SkillRole::kGoalkeeper);
   const int holder_skill = c.FirstOf(SkillRole::kBallHolder);
   for (int i = 0; i < c.team_size(); ++i)
     if (!c.field_robot(i)) {
-      const int listed_skill = TakeFirst(listed(SkillRole::kGoalkeeper));
+      const int listed_skill = TakeFirst(c.listed(SkillRole::kGoalkeeper));
       c.slot(i).skill = listed_skill >= 0 ? listed_skill : keeper_skill;
       // A goalkeeper holding the ball distributes it: the ball holder's skill (a pass along the
       // play, or Kick's clearance along a clear lane out of our half).
       if (i == c.decision.play.holder && holder_skill >= 0) c.slot(i).skill = holder_skill;
     }
-  listed(SkillRole::kGoalkeeper).clear();
-  listed(SkillRole::kHalt).clear();
-  listed(SkillRole::kManual).clear();
+  c.listed(SkillRole::kGoalkeeper).clear();
+  c.listed(SkillRole::kHalt).clear();
+  c.listed(SkillRole::kManual).clear();
   // A ball that is not ours is contested: when the leaf lists nobody to go for it or receive it,
   // a marker (else a free robot) goes for it instead (7.10.2 for the opponent's ball; a loose
   // ball nearer an opponent too).
   const int chaser = c.FirstOf(SkillRole::kNearestBall);
   const sdk::Ball& ball = c.world().ball;
   if (ball.known && ball.owner != sdk::BallOwner::kOurs &&
-      listed(SkillRole::kNearestBall).empty() && listed(SkillRole::kReceiver).empty() &&
+      c.listed(SkillRole::kNearestBall).empty() && c.listed(SkillRole::kReceiver).empty() &&
       chaser >= 0) {
     for (const SkillRole from : {SkillRole::kMarker, SkillRole::kAnyRobot})
-      if (!listed(from).empty()) {
-        listed(from).pop_back();
-        listed(SkillRole::kNearestBall).push_back(chaser);
+      if (!c.listed(from).empty()) {
+        c.listed(from).pop_back();
+        c.listed(SkillRole::kNearestBall).push_back(chaser);
         break;
       }
   }
@@ -191,39 +187,33 @@ void ListSkills(Context& c) {
 /// Our holder in our own third, with no ball holder's skill listed, takes it anyway (and one
 /// free robot's skill fewer goes out): a dribble there under Move is a tackle waiting to happen.
 void KickOutOfOwnThird(Context& c) {
-  auto listed = [&](SkillRole role) -> std::vector<int>& {
-    return c.work.listed[static_cast<std::size_t>(role)];
-  };
   const int holder = c.decision.play.holder;
   const int holder_skill = c.FirstOf(SkillRole::kBallHolder);
   if (holder < 0 || !c.field_robot(holder) || c.slot(holder).skill >= 0 || holder_skill < 0 ||
-      !listed(SkillRole::kBallHolder).empty() ||
+      !c.listed(SkillRole::kBallHolder).empty() ||
       c.robot(holder).pose.x >= -c.field.half_length() / 3)
     return;
-  listed(SkillRole::kBallHolder).push_back(holder_skill);
-  if (!listed(SkillRole::kAnyRobot).empty()) listed(SkillRole::kAnyRobot).pop_back();
+  c.listed(SkillRole::kBallHolder).push_back(holder_skill);
+  if (!c.listed(SkillRole::kAnyRobot).empty()) c.listed(SkillRole::kAnyRobot).pop_back();
 }
 
 /// The ball roles: the holder's skill, the receiver's (a pass along the play needs one, even when
 /// the leaf listed only a free robot's skill), then the nearest-ball skills.
 void AssignBallRoles(Context& c, const sdk::BallHistory& history) {
-  auto listed = [&](SkillRole role) -> std::vector<int>& {
-    return c.work.listed[static_cast<std::size_t>(role)];
-  };
   const sdk::PlaySummary& play = c.decision.play;
   const int holder = play.holder;
-  if (!listed(SkillRole::kBallHolder).empty() && holder >= 0 && c.field_robot(holder) &&
+  if (!c.listed(SkillRole::kBallHolder).empty() && holder >= 0 && c.field_robot(holder) &&
       c.slot(holder).skill < 0)
-    c.slot(holder).skill = TakeFirst(listed(SkillRole::kBallHolder));
+    c.slot(holder).skill = TakeFirst(c.listed(SkillRole::kBallHolder));
   const bool pass = play.path.size() > 2 && play.path[1] != sdk::kGoalNode;
   const int catcher = c.FirstOf(SkillRole::kReceiver);
   if (holder >= 0 && c.RoleOf(c.slot(holder).skill) == SkillRole::kBallHolder && pass &&
-      listed(SkillRole::kReceiver).empty() && !listed(SkillRole::kAnyRobot).empty() &&
+      c.listed(SkillRole::kReceiver).empty() && !c.listed(SkillRole::kAnyRobot).empty() &&
       catcher >= 0) {
-    listed(SkillRole::kAnyRobot).pop_back();
-    listed(SkillRole::kReceiver).push_back(catcher);
+    c.listed(SkillRole::kAnyRobot).pop_back();
+    c.listed(SkillRole::kReceiver).push_back(catcher);
   }
-  if (!listed(SkillRole::kReceiver).empty()) {
+  if (!c.listed(SkillRole::kReceiver).empty()) {
     int receiver = -1;
     if (pass)
       receiver = play.path[1];
@@ -231,12 +221,12 @@ void AssignBallRoles(Context& c, const sdk::BallHistory& history) {
       receiver = history.receiver;
     if (receiver < 0) receiver = c.NearestFree(c.world().ball.position);
     if (receiver >= 0 && c.field_robot(receiver) && c.slot(receiver).skill < 0)
-      c.slot(receiver).skill = TakeFirst(listed(SkillRole::kReceiver));
+      c.slot(receiver).skill = TakeFirst(c.listed(SkillRole::kReceiver));
   }
   // The first robot for the ball keeps that role unless another is attacker_margin_m nearer.
   const sdk::Vec2 ball = c.world().ball.position;
   int first = -1;
-  for (const int id : listed(SkillRole::kNearestBall)) {
+  for (const int id : c.listed(SkillRole::kNearestBall)) {
     int a = c.NearestFree(ball);
     if (a < 0) break;
     const int last = c.world().IndexOf(c.memory.ball_chaser_id);
@@ -256,7 +246,7 @@ void AssignBallRoles(Context& c, const sdk::BallHistory& history) {
 void AssignMarkers(Context& c) {
   const sdk::World& world = c.world();
   std::fill(c.memory.marking.begin(), c.memory.marking.end(), -1);
-  const std::vector<int>& markers = c.work.listed[static_cast<std::size_t>(SkillRole::kMarker)];
+  const std::vector<int>& markers = c.listed(SkillRole::kMarker);
   if (markers.empty() || world.opponents.empty()) return;
   const int opponents = static_cast<int>(world.opponents.size());
   const sdk::Vec2 ball = world.ball.position;
@@ -304,7 +294,7 @@ void AssignMarkers(Context& c) {
 /// The any-robot skills the leaf lists go to the free field robots in team order; every robot
 /// still free gets the role's first skill (Move).
 void AssignRemaining(Context& c) {
-  const std::vector<int>& any = c.work.listed[static_cast<std::size_t>(SkillRole::kAnyRobot)];
+  const std::vector<int>& any = c.listed(SkillRole::kAnyRobot);
   const int filler = c.FirstOf(SkillRole::kAnyRobot);
   std::size_t next = 0;
   for (int i = 0; i < c.team_size(); ++i) {

@@ -94,6 +94,10 @@ struct Context {
   Slot& slot(int i) { return work.slots[Index(i)]; }
   const Slot& slot(int i) const { return work.slots[Index(i)]; }
   int& marking(int i) { return memory.marking[Index(i)]; }
+  /// The game leaf's skills of `role` still to hand out (Work::listed).
+  std::vector<int>& listed(sdk::SkillRole role) {
+    return work.listed[static_cast<std::size_t>(role)];
+  }
   bool field_robot(int i) const { return !robot(i).goalkeeper; }
   /// The role of wire id `skill`; kManual for an id no plugin declares (never handed out).
   sdk::SkillRole RoleOf(int skill) const {
