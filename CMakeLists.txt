@@ -72,6 +72,7 @@ add_subdirectory(plugins)
 add_subdirectory(maps)
 add_subdirectory(trees)
 add_subdirectory(sim)
+add_subdirectory(tune)
 add_subdirectory(gui)
 add_subdirectory(apps)
 

@@ -10,8 +10,18 @@ add_executable(pbs
   pbs/cmd_replay.cpp
   pbs/cmd_log.cpp
   pbs/cmd_vision.cpp
+  pbs/cmd_tune.cpp
 )
 target_link_libraries(pbs PRIVATE pbs::core pbs::sim)
+# `pbs tune` (tune/); without pagmo2 it says what was missing.
+if(TARGET pbs_tune)
+  target_link_libraries(pbs PRIVATE pbs::tune)
+  if(PBS_TUNE_MPI)
+    target_compile_definitions(pbs PRIVATE PBS_TUNE_MPI)
+  endif()
+else()
+  target_compile_definitions(pbs PRIVATE PBS_TUNE_MISSING="${PBS_TUNE_MISSING}")
+endif()
 # `pbs vision` and the cameras `pbs sim` serves; without gRPC they say what was missing.
 if(TARGET pbs_vision)
   target_link_libraries(pbs PRIVATE pbs::vision)

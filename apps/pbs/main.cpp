@@ -19,6 +19,8 @@ struct Command {
 const Command kCommands[] = {
     {"match", "play a headless simulated match and print the score and statistics",
      pbs::app::RunMatch},
+    {"tune", "tune heat-map weights and thresholds by self-play (CMA-ES, on every core or MPI)",
+     pbs::app::RunTune},
     {"eval", "run one strategy tick on a situation and print the decision as JSON",
      pbs::app::RunEval},
     {"station", "the base station loop without a window: robots over UDP or the simulator",
