@@ -81,7 +81,7 @@ int RunTune(const Args& args) {
               "[--spec FILE] [--config FILE] [--out DIR] [--jobs N] [--budget MATCHES] "
               "[--time DURATION] [--matches K] [--duration SECONDS] [--panel LIST] "
               "[--population N] [--sigma X] [--seed N] [--generations N] [--validate N] "
-              "[--validation-seed N] [--resume]");
+              "[--validation-seed N] [--resume] [--mpi [--worker-timeout SECONDS]]");
   p.Option("--spec", "FILE", "the tuning spec (default: config/tuning/default.json)")
       .Option("--config", "FILE", "the starting strategy config (default: the shipped one)")
       .Option("--out", "DIR", "checkpoint, report and tuned config (default: tune-out)")
@@ -100,6 +100,8 @@ int RunTune(const Args& args) {
       .Option("--validate", "N",
               "held-out matches per validation series (default 40; 0 skips the validation)")
       .Option("--validation-seed", "N", "first held-out seed (default 900000)")
+      .Option("--worker-timeout", "SECONDS",
+              "MPI: a match not answered in this wall time is played elsewhere (default 300)")
       .Switch("--resume", "continue from DIR/checkpoint.json")
       .Switch("--mpi",
               "rank 0 searches, the other ranks play (under mpirun or srun; implied when "
@@ -167,7 +169,9 @@ int RunTune(const Args& args) {
   std::signal(SIGTERM, OnInterrupt);
 #ifdef PBS_TUNE_MPI
   if (p.Has("--mpi") || tune::StartedByMpiLauncher()) {
-    return tune::RunMpiTune(spec, start, o, setup, g_stop, std::cerr);
+    return tune::RunMpiTune(spec, start, o, setup,
+                            p.Number("--worker-timeout", 300, 0.1, 1e6, "seconds"), g_stop,
+                            std::cerr);
   }
 #else
   if (p.Has("--mpi"))

@@ -11,3 +11,11 @@ target_compile_definitions(pbs_tune_tests PRIVATE
   PBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pbs_tune_tests pbs_all_plugins pbs)
 gtest_discover_tests(pbs_tune_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# A real mpirun on localhost (3 ranks on 2 cores: --oversubscribe; as root: --allow-run-as-root).
+if(PBS_TUNE_MPI AND PBS_MPIEXEC)
+  add_test(NAME tune_mpirun_matches_jobs_and_survives_a_killed_worker
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_tune.sh $<TARGET_FILE:pbs> ${PBS_MPIEXEC}
+      ${CMAKE_CURRENT_BINARY_DIR}/mpi_tune)
+  set_tests_properties(tune_mpirun_matches_jobs_and_survives_a_killed_worker PROPERTIES TIMEOUT 900)
+endif()
