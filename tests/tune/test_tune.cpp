@@ -243,6 +243,12 @@ TEST_F(TuneTest, SearchWritesTunedConfigReportAndCheckpointAndResumesWhereItStop
   EXPECT_EQ(report["generations"].size(), 2u);
   EXPECT_EQ(report["parameters"].size(), spec.params.size());
   EXPECT_EQ(report["generations"][1]["incumbent"].get<std::vector<double>>(), a.best);
+  for (const GenerationRecord& g : a.generations) {
+    // The incumbent after a generation is the best of the candidates and the one that played.
+    const double best_candidate = *std::min_element(g.fitness.begin(), g.fitness.end());
+    EXPECT_EQ(g.best_fitness, std::min(best_candidate, g.incumbent_fitness));
+    EXPECT_EQ(g.incumbent_replaced, best_candidate < g.incumbent_fitness);
+  }
   // The tuned config is the best's, and loads.
   const StrategyConfig tuned = LoadStrategyConfig((whole / "tuned/strategy.json").string());
   EXPECT_EQ(host_.ResolveParams("goal", tuned.OverridesFor("goal")).Get("threshold"),

@@ -151,8 +151,8 @@ struct Canvas {
 };
 
 /// Top: each generation's candidate fitness (grey: min to max, blue: mean +- one standard
-/// deviation) and the incumbent's (red), as goal difference per match (-fitness). Bottom: each
-/// parameter of the incumbent in its unit box, one coloured line per parameter.
+/// deviation) and the incumbent's after it (red), as goal difference per match (-fitness). Bottom:
+/// each parameter of the incumbent in its unit box, one coloured line per parameter.
 std::string ReportPng(const TuningSpec& spec, const std::vector<GenerationRecord>& gens) {
   const int W = 900, H = 640, L = 40, R = W - 20, T1 = 20, B1 = 300, T2 = 330, B2 = H - 20;
   Canvas c(W, H);
@@ -162,7 +162,7 @@ std::string ReportPng(const TuningSpec& spec, const std::vector<GenerationRecord
   double lo = 0, hi = 0;
   for (const GenerationRecord& g : gens) {
     for (double f : g.fitness) lo = std::min(lo, -f), hi = std::max(hi, -f);
-    lo = std::min(lo, -g.incumbent_fitness), hi = std::max(hi, -g.incumbent_fitness);
+    lo = std::min(lo, -g.best_fitness), hi = std::max(hi, -g.best_fitness);
   }
   if (hi - lo < 1e-9) hi = lo + 1;
   const int n = static_cast<int>(gens.size());
@@ -182,16 +182,22 @@ std::string ReportPng(const TuningSpec& spec, const std::vector<GenerationRecord
       c.Line(gx(i), fy(*mn), gx(i), fy(*mx), {150, 150, 150});
       c.Fill(gx(i) - 3, fy(m.mean - m.sd), gx(i) + 3, fy(m.mean + m.sd), {90, 140, 230});
     }
-    const int x = gx(i), y = fy(-g.incumbent_fitness);
+    const int x = gx(i), y = fy(-g.best_fitness);
     c.Fill(x - 2, y - 2, x + 2, y + 2, {220, 30, 30});
     if (px >= 0) c.Line(px, py, x, y, {220, 30, 30});
     px = x, py = y;
   }
   const std::size_t p = spec.params.size();
   for (std::size_t j = 0; j < p; ++j) {
-    const std::array<std::uint8_t, 3> colour = {static_cast<std::uint8_t>(Mix(j * 3 + 1) % 200),
-                                                static_cast<std::uint8_t>(Mix(j * 3 + 2) % 200),
-                                                static_cast<std::uint8_t>(Mix(j * 3 + 3) % 200)};
+    // Hues around the colour wheel, one per parameter.
+    const double h = 6.0 * static_cast<double>(j) / static_cast<double>(p);
+    const double f = h - std::floor(h);
+    const std::uint8_t up = static_cast<std::uint8_t>(200 * f),
+                       down = static_cast<std::uint8_t>(200 * (1 - f));
+    static constexpr std::uint8_t kOn = 200;
+    const std::array<std::array<std::uint8_t, 3>, 6> wheel = {
+        {{kOn, up, 0}, {down, kOn, 0}, {0, kOn, up}, {0, down, kOn}, {up, 0, kOn}, {kOn, 0, down}}};
+    const std::array<std::uint8_t, 3> colour = wheel[static_cast<int>(h) % 6];
     int qx = -1, qy = -1;
     for (int i = 0; i < n; ++i) {
       const std::vector<double> u = spec.ToUnit(gens[i].incumbent);
@@ -263,6 +269,7 @@ Json GenerationRecordToJson(const GenerationRecord& g) {
           {"fitness_sd", f.sd},
           {"incumbent_fitness", g.incumbent_fitness},
           {"incumbent_replaced", g.incumbent_replaced},
+          {"best_fitness", g.best_fitness},
           {"incumbent", g.incumbent},
           {"wall_s", g.wall_s},
           {"cpu_s", g.cpu_s}};
@@ -277,6 +284,7 @@ GenerationRecord GenerationRecordFromJson(const Json& j) {
   g.fitness = j.at("fitness").get<std::vector<double>>();
   g.incumbent_fitness = j.at("incumbent_fitness").get<double>();
   g.incumbent_replaced = j.at("incumbent_replaced").get<bool>();
+  g.best_fitness = j.at("best_fitness").get<double>();
   g.incumbent = j.at("incumbent").get<std::vector<double>>();
   g.wall_s = j.at("wall_s").get<double>();
   g.cpu_s = j.at("cpu_s").get<double>();
@@ -520,6 +528,7 @@ TuneResult RunTuner(const TuningSpec& spec, const StrategyConfig& start, const T
       record.incumbent_replaced = true;
     }
     record.incumbent = incumbent;
+    record.best_fitness = incumbent_fitness;
     result.matches += static_cast<long>(jobs.size());
     run_matches += static_cast<long>(jobs.size());
     record.matches_total = result.matches;

@@ -56,8 +56,9 @@ struct GenerationRecord {
   int generation = 0;
   long matches_total = 0;        ///< matches played by the search so far, this one included
   std::vector<double> fitness;   ///< each candidate's
-  double incumbent_fitness = 0;  ///< the incumbent's, on this generation's seeds
+  double incumbent_fitness = 0;  ///< the incumbent's that played, on this generation's seeds
   bool incumbent_replaced = false;
+  double best_fitness = 0;        ///< the incumbent's after this generation, on its seeds
   std::vector<double> incumbent;  ///< values (spec units) after this generation
   double wall_s = 0, cpu_s = 0;   ///< of this generation's matches
 };
