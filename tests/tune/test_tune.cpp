@@ -304,3 +304,28 @@ TEST_F(TuneTest, BudgetAndCtrlCStopTheSearchAndStillWriteTheOutputs) {
 
 }  // namespace
 }  // namespace pbs::tune
+
+namespace pbs::tune {
+namespace {
+
+TEST(TuneCli, BadFlagsAreOneLineAndExitTwo) {
+  const test::CliRun time = test::RunPbs("tune --time 1x --out /nonexistent/x");
+  EXPECT_EQ(time.status, 2);
+  EXPECT_THAT(time.err, ::testing::HasSubstr(
+                            "--time: expected a duration such as 3600, 90s, 30m, 1h or 1h30m, "
+                            "not '1x'"));
+  const test::CliRun panel = test::RunPbs("tune --panel ball-chaser,zonee");
+  EXPECT_EQ(panel.status, 2);
+  EXPECT_THAT(panel.err, ::testing::HasSubstr("--panel: unknown opponent 'zonee'"));
+  EXPECT_THAT(panel.err, ::testing::HasSubstr("did you mean 'zone'"));
+  const test::CliRun spec = test::RunPbs("tune --spec " + test::DataPath("no-such-spec.json"));
+  EXPECT_EQ(spec.status, 2);
+  EXPECT_THAT(spec.err, ::testing::HasSubstr("no-such-spec.json"));
+  const test::CliRun resume =
+      test::RunPbs("tune --resume --out " + test::FreshDir("tune", "empty").string());
+  EXPECT_EQ(resume.status, 2);
+  EXPECT_THAT(resume.err, ::testing::HasSubstr("checkpoint.json: no checkpoint to resume from"));
+}
+
+}  // namespace
+}  // namespace pbs::tune
