@@ -231,11 +231,15 @@ TEST_F(TuneTest, SearchWritesTunedConfigReportAndCheckpointAndResumesWhereItStop
   o.max_generations = 2;
   const TuneResult a = RunTuner(spec, start_, o, runner, stop, log);
   ASSERT_EQ(a.generations.size(), 2u);
-  EXPECT_EQ(a.matches, 2 * 6 * 2);  // (5 candidates + the incumbent) x (ball-chaser, incumbent)
-  EXPECT_THAT(log.str(), ::testing::ContainsRegex("\\] gen 2: 12/12 matches \\(24 in all\\), "
-                                                  "[0-9.]+ matches/s, ETA 0 s"));
-  EXPECT_THAT(log.str(),
-              ::testing::HasSubstr("search ended (generations): 2 generations, 24 matches"));
+  // (5 candidates + the incumbent [+ a challenger]) x (ball-chaser, incumbent)
+  const long gen2 = (a.generations[0].challenger.empty() ? 6 : 7) * 2;
+  EXPECT_EQ(a.matches, 12 + gen2);
+  EXPECT_THAT(log.str(), ::testing::ContainsRegex("\\] gen 2: " + std::to_string(gen2) + "/" +
+                                                  std::to_string(gen2) + " matches \\(" +
+                                                  std::to_string(12 + gen2) +
+                                                  " in all\\), [0-9.]+ matches/s, ETA 0 s"));
+  EXPECT_THAT(log.str(), ::testing::HasSubstr("search ended (generations): 2 generations, " +
+                                              std::to_string(12 + gen2) + " matches"));
   for (const char* f :
        {"checkpoint.json", "report.json", "report.png", "tuned/strategy.json", "tuned/player.json"})
     EXPECT_TRUE(fs::exists(whole / f)) << f;
@@ -243,11 +247,18 @@ TEST_F(TuneTest, SearchWritesTunedConfigReportAndCheckpointAndResumesWhereItStop
   EXPECT_EQ(report["generations"].size(), 2u);
   EXPECT_EQ(report["parameters"].size(), spec.params.size());
   EXPECT_EQ(report["generations"][1]["incumbent"].get<std::vector<double>>(), a.best);
+  // A candidate that beat the incumbent is only the challenger; it takes over by beating the
+  // incumbent again on the next generation's seeds.
+  EXPECT_FALSE(a.generations[0].incumbent_replaced);
+  EXPECT_FALSE(a.generations[0].challenger_fitness);
+  const double best0 =
+      *std::min_element(a.generations[0].fitness.begin(), a.generations[0].fitness.end());
+  EXPECT_EQ(a.generations[0].challenger.empty(), !(best0 < a.generations[0].incumbent_fitness));
+  EXPECT_EQ(a.generations[1].challenger_fitness.has_value(), !a.generations[0].challenger.empty());
   for (const GenerationRecord& g : a.generations) {
-    // The incumbent after a generation is the best of the candidates and the one that played.
-    const double best_candidate = *std::min_element(g.fitness.begin(), g.fitness.end());
-    EXPECT_EQ(g.best_fitness, std::min(best_candidate, g.incumbent_fitness));
-    EXPECT_EQ(g.incumbent_replaced, best_candidate < g.incumbent_fitness);
+    EXPECT_EQ(g.incumbent_replaced,
+              g.challenger_fitness && *g.challenger_fitness < g.incumbent_fitness);
+    EXPECT_EQ(g.best_fitness, g.incumbent_replaced ? *g.challenger_fitness : g.incumbent_fitness);
   }
   // The tuned config is the best's, and loads.
   const StrategyConfig tuned = LoadStrategyConfig((whole / "tuned/strategy.json").string());
@@ -265,6 +276,7 @@ TEST_F(TuneTest, SearchWritesTunedConfigReportAndCheckpointAndResumesWhereItStop
   std::ostringstream log2;
   const TuneResult b = RunTuner(spec, start_, second, runner, stop, log2);
   EXPECT_THAT(log2.str(), ::testing::HasSubstr("after generation 1 (12 matches)"));
+  EXPECT_EQ(b.generations[1].challenger_fitness, a.generations[1].challenger_fitness);
   ASSERT_EQ(b.generations.size(), 2u);
   EXPECT_EQ(b.matches, a.matches);
   for (int g = 0; g < 2; ++g) {

@@ -270,6 +270,8 @@ Json GenerationRecordToJson(const GenerationRecord& g) {
           {"incumbent_fitness", g.incumbent_fitness},
           {"incumbent_replaced", g.incumbent_replaced},
           {"best_fitness", g.best_fitness},
+          {"challenger_fitness", g.challenger_fitness ? Json(*g.challenger_fitness) : Json()},
+          {"next_challenger", g.challenger},
           {"incumbent", g.incumbent},
           {"wall_s", g.wall_s},
           {"cpu_s", g.cpu_s}};
@@ -285,6 +287,9 @@ GenerationRecord GenerationRecordFromJson(const Json& j) {
   g.incumbent_fitness = j.at("incumbent_fitness").get<double>();
   g.incumbent_replaced = j.at("incumbent_replaced").get<bool>();
   g.best_fitness = j.at("best_fitness").get<double>();
+  if (!j.at("challenger_fitness").is_null())
+    g.challenger_fitness = j.at("challenger_fitness").get<double>();
+  g.challenger = j.at("next_challenger").get<std::string>();
   g.incumbent = j.at("incumbent").get<std::vector<double>>();
   g.wall_s = j.at("wall_s").get<double>();
   g.cpu_s = j.at("cpu_s").get<double>();
@@ -319,6 +324,8 @@ TuneResult RunTuner(const TuningSpec& spec, const StrategyConfig& start, const T
   std::string incumbent_id = "start";
   double incumbent_fitness = 0;
   std::vector<std::pair<std::string, std::vector<double>>> bests;  // earlier incumbents
+  std::string challenger_id;                                       // "" when none
+  std::vector<double> challenger;
   int generation = 0;
   double elapsed_before = 0;
 
@@ -341,6 +348,8 @@ TuneResult RunTuner(const TuningSpec& spec, const StrategyConfig& start, const T
       incumbent = c.at("incumbent").get<std::vector<double>>();
       incumbent_id = c.at("incumbent_id").get<std::string>();
       incumbent_fitness = c.at("incumbent_fitness").get<double>();
+      challenger_id = c.at("challenger_id").get<std::string>();
+      challenger = c.at("challenger").get<std::vector<double>>();
       for (const Json& b : c.at("bests"))
         bests.emplace_back(b.at("id").get<std::string>(),
                            b.at("values").get<std::vector<double>>());
@@ -380,6 +389,8 @@ TuneResult RunTuner(const TuningSpec& spec, const StrategyConfig& start, const T
               {"incumbent", incumbent},
               {"incumbent_id", incumbent_id},
               {"incumbent_fitness", incumbent_fitness},
+              {"challenger_id", challenger_id},
+              {"challenger", challenger},
               {"bests", Json::array()},
               {"population", {{"x", Json::array()}, {"f", Json::array()}}},
               {"generations", Json::array()},
@@ -414,7 +425,8 @@ TuneResult RunTuner(const TuningSpec& spec, const StrategyConfig& start, const T
     }
     if (panel.empty()) throw Error("the panel has no opponent");
     const long generation_matches =
-        static_cast<long>(lambda + 1) * static_cast<long>(panel.size()) * o.matches_per_opponent;
+        static_cast<long>(lambda + 1 + (challenger_id.empty() ? 0 : 1)) *
+        static_cast<long>(panel.size()) * o.matches_per_opponent;
     if (o.budget_matches > 0 && result.matches + generation_matches > o.budget_matches) {
       stop_reason = "budget";
       break;
@@ -450,6 +462,11 @@ TuneResult RunTuner(const TuningSpec& spec, const StrategyConfig& start, const T
     }
     ids.push_back(incumbent_id);
     values.push_back(incumbent);
+    const bool has_challenger = !challenger_id.empty();
+    if (has_challenger) {
+      ids.push_back(challenger_id);
+      values.push_back(challenger);
+    }
     for (std::size_t c = 0; c < ids.size(); ++c)
       for (std::size_t i = 0; i < panel.size(); ++i)
         for (int k = 0; k < o.matches_per_opponent; ++k) {
@@ -512,21 +529,33 @@ TuneResult RunTuner(const TuningSpec& spec, const StrategyConfig& start, const T
       throw Error("CMA-ES asked for " + std::to_string(context->misses) +
                   " candidates it had not proposed (pagmo's cmaes changed?)");
 
-    // The incumbent gives way only to a candidate that beat it on these seeds.
+    // The generation's best candidate that beat the incumbent becomes the challenger; it
+    // replaces the incumbent only by beating it again on the next generation's fresh seeds, so
+    // the luck of being the best of many on one set of seeds does not crown it.
     const int best = static_cast<int>(std::min_element(fitness.begin(), fitness.begin() + lambda) -
                                       fitness.begin());
     record.fitness.assign(fitness.begin(), fitness.begin() + lambda);
     record.incumbent_fitness = fitness[lambda];
     incumbent_fitness = fitness[lambda];
-    if (fitness[best] < fitness[lambda]) {
-      bests.emplace_back(incumbent_id, incumbent);
-      if (static_cast<int>(bests.size()) > o.earlier_bests) bests.erase(bests.begin());
-      if (o.earlier_bests == 0) bests.clear();
-      incumbent = values[best];
-      incumbent_id = ids[best];
-      incumbent_fitness = fitness[best];
-      record.incumbent_replaced = true;
+    if (has_challenger) {
+      record.challenger_fitness = fitness[lambda + 1];
+      if (fitness[lambda + 1] < fitness[lambda]) {
+        bests.emplace_back(incumbent_id, incumbent);
+        if (static_cast<int>(bests.size()) > o.earlier_bests) bests.erase(bests.begin());
+        if (o.earlier_bests == 0) bests.clear();
+        incumbent = challenger;
+        incumbent_id = challenger_id;
+        incumbent_fitness = fitness[lambda + 1];
+        record.incumbent_replaced = true;
+      }
     }
+    challenger_id.clear();
+    challenger.clear();
+    if (fitness[best] < incumbent_fitness) {
+      challenger_id = ids[best];
+      challenger = values[best];
+    }
+    record.challenger = challenger_id;
     record.incumbent = incumbent;
     record.best_fitness = incumbent_fitness;
     result.matches += static_cast<long>(jobs.size());
@@ -539,7 +568,9 @@ TuneResult RunTuner(const TuningSpec& spec, const StrategyConfig& start, const T
     log << "generation " << generation << ": goal difference per match: candidates "
         << FormatNumber(-f.mean) << " +- " << FormatNumber(f.sd) << " (best "
         << FormatNumber(-fitness[best]) << "), incumbent " << FormatNumber(-fitness[lambda])
-        << (record.incumbent_replaced ? "; new incumbent " + incumbent_id : "") << "\n"
+        << (has_challenger ? ", challenger " + FormatNumber(-fitness[lambda + 1]) : "")
+        << (record.incumbent_replaced ? "; new incumbent " + incumbent_id : "")
+        << (challenger_id.empty() ? "" : "; next challenger " + challenger_id) << "\n"
         << std::flush;
   }
   log << "search ended (" << stop_reason << "): " << generation << " generations, "

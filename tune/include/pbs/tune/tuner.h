@@ -1,10 +1,11 @@
 // `pbs tune`'s search (docs/tuning.md): CMA-ES (pagmo2's cmaes) over a tuning spec's unit box.
-// Every generation, each candidate and the incumbent play the same matches — the same panel of
-// opponents (yardstick teams, the incumbent, earlier bests) on the same seeds — so a candidate
-// replaces the incumbent only by beating it on those seeds. A checkpoint is written after every
-// generation; a run resumes from it. At the end the incumbent is validated on held-out seeds
-// against the starting config, and the tuned config, the report (JSON and PNG) and the
-// checkpoint are in the output folder.
+// Every generation, each candidate, the incumbent and the challenger play the same matches —
+// the same panel of opponents (yardstick teams, the incumbent, earlier bests) on the same seeds.
+// The generation's best candidate, if it beat the incumbent, becomes the challenger; it
+// replaces the incumbent only by beating it again on the next generation's fresh seeds. A
+// checkpoint is written after every generation; a run resumes from it. At the end the incumbent is
+// validated on held-out seeds against the starting config, and the tuned config, the report (JSON
+// and PNG) and the checkpoint are in the output folder.
 //
 // Not for playing the matches (evaluate.h) nor for reading the spec (spec.h). The pagmo headers
 // stay in tuner.cpp.
@@ -13,6 +14,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -58,7 +60,11 @@ struct GenerationRecord {
   std::vector<double> fitness;   ///< each candidate's
   double incumbent_fitness = 0;  ///< the incumbent's that played, on this generation's seeds
   bool incumbent_replaced = false;
-  double best_fitness = 0;        ///< the incumbent's after this generation, on its seeds
+  double best_fitness = 0;  ///< the incumbent's after this generation, on its seeds
+  /// The challenger's, when one played (last generation's best candidate that beat the
+  /// incumbent: it replaces the incumbent when it beats it again here).
+  std::optional<double> challenger_fitness;
+  std::string challenger;         ///< the challenger of the next generation ("" for none)
   std::vector<double> incumbent;  ///< values (spec units) after this generation
   double wall_s = 0, cpu_s = 0;   ///< of this generation's matches
 };
