@@ -17,5 +17,7 @@ if(PBS_TUNE_MPI AND PBS_MPIEXEC)
   add_test(NAME tune_mpirun_matches_jobs_and_survives_a_killed_worker
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_tune.sh $<TARGET_FILE:pbs> ${PBS_MPIEXEC}
       ${CMAKE_CURRENT_BINARY_DIR}/mpi_tune)
-  set_tests_properties(tune_mpirun_matches_jobs_and_survives_a_killed_worker PROPERTIES TIMEOUT 900)
+  # Three processes on two cores: it takes both from ctest -j2.
+  set_tests_properties(tune_mpirun_matches_jobs_and_survives_a_killed_worker PROPERTIES
+    TIMEOUT 900 PROCESSORS 2)
 endif()
