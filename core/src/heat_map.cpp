@@ -11,9 +11,11 @@
 #include <thread>
 
 #include "heat_map_internal.h"
+#include "map_calls.h"
 #include "pbs/core/config.h"
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
+#include "pbs/core/plugin_faults.h"
 #include "pbs/core/plugin_host.h"
 
 namespace pbs {
@@ -37,30 +39,66 @@ bool IsValid(bool rule, float value) {
 std::string ParamsText(const sdk::Params& p) {
   std::string text;
   for (std::size_t i = 0; i < p.size(); ++i)
-    text += (i ? ", " : "") + p.decls()[i].name + " = " + FormatNumber(p[i]);
+    text += (i ? ", " : "") + p.decls()[i].name + " = " + FormatNumber(p.values()[i]);
   return text.empty() ? "no parameters" : text;
+}
+
+// A plugin call of the precompute that failed: which call, and how. A fault when the map is
+// added with a sink (SetFaults), a refusal (pbs::Error, Message()) otherwise.
+struct PrepareFault {
+  const char* call;
+  std::string what;
+
+  std::string Message(const std::string& name) const {
+    return "base map '" + name + "': " + call + "() " + what;
+  }
+};
+
+// A call into the map while precomputing: whatever it throws becomes a PrepareFault.
+template <class F>
+auto Call(const char* call, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (...) {
+    throw PrepareFault{call, DescribeCurrentException()};
+  }
+}
+
+// The shape of a map, asked when it is added: a throw there is the map's refusal, named like a
+// load error.
+template <class F>
+auto Ask(const std::string& name, const char* call, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (...) {
+    throw Error("base map '" + name + "': " + call + "() " + DescribeCurrentException());
+  }
 }
 
 // What a base map is asked while precomputing, with the checks on what it answers.
 struct MapToPrepare {
-  const std::string& name;
   const sdk::BaseMap& map;
   bool rule;
   const sdk::Params& params;
 
-  void Check(float value, const std::string& where) const {
+  void Check(float value, const char* call, const std::string& where) const {
     if (IsValid(rule, value)) return;
-    throw Error("base map '" + name + "': " + where + " = " + FormatNumber(value) + " is " +
-                (Finite(value) ? "outside [0, 1], the range of a rule" : "not a finite number") +
-                " (" + ParamsText(params) + ")");
+    throw PrepareFault{
+        call, "returned " + FormatNumber(value) + where + ", " +
+                  (Finite(value) ? "outside [0, 1], the range of a rule" : "not a finite number") +
+                  " (" + ParamsText(params) + ")"};
   }
 };
 
-void PrepareStamps(const MapToPrepare& m, const sdk::GridSpec& grid, Prepared& p) {
-  const double radius = m.map.StampRadius(m.params);
+void PrepareStamps(const MapToPrepare& m, double radius, const sdk::GridSpec& grid, Prepared& p) {
+  if (std::string why = detail::StampRadiusProblem(radius); !why.empty())
+    throw PrepareFault{"StampRadius", std::move(why)};
   p.half = std::min(grid.StampHalfCells(radius), std::max(grid.cols, grid.rows));
   p.side = 2 * p.half + 1;
-  p.variants = std::max(1, m.map.StampVariants(m.params));
+  p.variants = std::max(1, Call("StampVariants", [&] { return m.map.StampVariants(m.params); }));
+  if (p.variants > 3600)
+    throw PrepareFault{"StampVariants",
+                       "returned " + std::to_string(p.variants) + ", more than 3600"};
   const std::size_t area = static_cast<std::size_t>(p.side) * static_cast<std::size_t>(p.side);
   p.stamps.assign(area * static_cast<std::size_t>(p.variants), 0.0f);
   const float shift = m.rule ? 0.0f : p.background;
@@ -69,10 +107,12 @@ void PrepareStamps(const MapToPrepare& m, const sdk::GridSpec& grid, Prepared& p
     for (int j = -p.half; j <= p.half; ++j)
       for (int i = -p.half; i <= p.half; ++i) {
         const double dx = i * grid.cell_m, dy = j * grid.cell_m;
-        const float value = m.map.StampValue(dx, dy, v, m.params);
+        const float value =
+            Call("StampValue", [&] { return m.map.StampValue(dx, dy, v, m.params); });
         if (!IsValid(m.rule, value))
-          m.Check(value, "StampValue(" + FormatNumber(dx) + ", " + FormatNumber(dy) + ", " +
-                             std::to_string(v) + ")");
+          m.Check(value, "StampValue",
+                  " at (" + FormatNumber(dx) + ", " + FormatNumber(dy) + ") of variant " +
+                      std::to_string(v));
         *out++ = value - shift;
       }
   }
@@ -85,31 +125,47 @@ void PrepareStaticField(const MapToPrepare& m, const sdk::GridSpec& grid, const 
   sdk::MapContext ctx;
   ctx.field = &field;
   ctx.grid = &grid;
-  m.map.FillField(ctx, m.params, sdk::MapView{p.field.data(), &grid});
+  Call("FillField", [&] { m.map.FillField(ctx, m.params, sdk::MapView{p.field.data(), &grid}); });
   for (int i = 0; i < grid.size(); ++i) {
     const float value = p.field[static_cast<std::size_t>(i)];
     if (IsValid(m.rule, value)) continue;
     const sdk::Vec2 at = grid.CellCentre(i);
-    m.Check(value, "FillField() at (" + FormatNumber(at.x) + ", " + FormatNumber(at.y) + ")");
+    m.Check(value, "FillField", " at (" + FormatNumber(at.x) + ", " + FormatNumber(at.y) + ")");
   }
 }
 
 // Everything `map` precomputes at `params`: its stamps (with their tile bounds) or its static
-// field. Reads only its arguments, so it runs on any thread.
-std::shared_ptr<const Prepared> PrepareMap(const std::string& name, const sdk::BaseMap& map,
-                                           sdk::MapKind kind, sdk::Params params,
-                                           const sdk::GridSpec& grid, const sdk::Field& field) {
+// field. Reads only its arguments, so it runs on any thread. Throws PrepareFault when the map
+// throws or answers what the engine cannot use.
+std::shared_ptr<const Prepared> PrepareMap(const sdk::BaseMap& map, sdk::MapKind kind,
+                                           sdk::Params params, const sdk::GridSpec& grid,
+                                           const sdk::Field& field) {
+  try {
+    auto p = std::make_shared<Prepared>();
+    p->params = std::move(params);
+    const MapToPrepare m{map, kind == sdk::MapKind::kRule, p->params};
+    const double radius = Call("StampRadius", [&] { return map.StampRadius(p->params); });
+    p->is_stamp = radius > 0;
+    p->is_static = !p->is_stamp && Call("IsStatic", [&] { return map.IsStatic(); });
+    p->background = Call("Background", [&] { return map.Background(p->params); });
+    m.Check(p->background, "Background", "");
+    if (p->is_stamp)
+      PrepareStamps(m, radius, grid, *p);
+    else if (p->is_static)
+      PrepareStaticField(m, grid, field, *p);
+    return p;
+  } catch (const PrepareFault&) {
+    throw;
+  } catch (...) {  // what the engine itself could not do with the map's answers (memory)
+    throw PrepareFault{"precompute", DescribeCurrentException()};
+  }
+}
+
+// What is installed for a map whose precompute failed: its parameters, nothing to use.
+std::shared_ptr<const Prepared> Failed(sdk::Params params) {
   auto p = std::make_shared<Prepared>();
   p->params = std::move(params);
-  const MapToPrepare m{name, map, kind == sdk::MapKind::kRule, p->params};
-  p->is_stamp = map.StampRadius(p->params) > 0;
-  p->is_static = !p->is_stamp && map.IsStatic();
-  p->background = map.Background(p->params);
-  m.Check(p->background, "Background()");
-  if (p->is_stamp)
-    PrepareStamps(m, grid, *p);
-  else if (p->is_static)
-    PrepareStaticField(m, grid, field, *p);
+  p->failed = true;
   return p;
 }
 
@@ -123,9 +179,12 @@ struct HeatMapEngine::Slot {
   std::shared_ptr<const Prepared> prep;
   std::uint64_t serial = 0;       // of the latest parameters asked for (see Background)
   std::vector<double> requested;  // their values
+  // A precompute that failed when the map was added: reported in the next Compute().
+  std::string pending_call, pending_what;
 
   // This tick.
   bool used = false;
+  bool team_failed = false;  // this tick's team FillField() failed: the map sits the tick out
   std::vector<sdk::Placement> team_placements;
   std::vector<heat::Placed> team_placed;
   std::vector<float> team_field;
@@ -135,14 +194,18 @@ struct HeatMapEngine::Slot {
   bool team() const { return scope == sdk::MapScope::kTeam; }
   bool stamp() const { return prep->is_stamp; }
   bool is_static() const { return prep->is_static; }
+  bool failed() const { return prep->failed; }
 
-  // The engine's only calls into a base map during a tick.
-  void Placements(const sdk::MapContext& ctx, std::vector<sdk::Placement>& out) const {
-    out.clear();
-    map->Placements(ctx, prep->params, out);
+  // The engine's only calls into a base map during a tick, contained (map_calls.h): false, with
+  // a fault reported, when the call threw or gave what the engine cannot use (`out` empty).
+  bool Placements(PluginFaults* faults, const sdk::MapContext& ctx,
+                  std::vector<sdk::Placement>& out) const {
+    return detail::PlaceStamps(faults, name, *map, ctx, prep->params, out);
   }
-  void FillField(const sdk::MapContext& ctx, const sdk::GridSpec& grid, float* out) const {
-    map->FillField(ctx, prep->params, sdk::MapView{out, &grid});
+  bool FillField(PluginFaults* faults, const sdk::MapContext& ctx, const sdk::GridSpec& grid,
+                 float* out) const {
+    return detail::FillWholeField(faults, name, *map, rule(), ctx, prep->params,
+                                  sdk::MapView{out, &grid});
   }
 };
 
@@ -179,13 +242,10 @@ struct HeatMapEngine::Background {
       lock.unlock();
       Done d{job.index, job.serial, nullptr, {}};
       try {
-        d.prep =
-            PrepareMap(job.slot->name, *job.slot->map, job.slot->kind, job.params, grid, field);
+        d.prep = PrepareMap(*job.slot->map, job.slot->kind, job.params, grid, field);
         ++count;
-      } catch (const std::exception& e) {
-        d.error = e.what();
-      } catch (...) {
-        d.error = "base map '" + job.slot->name + "': precomputing threw a non-standard exception";
+      } catch (const PrepareFault& f) {
+        d.error = f.Message(job.slot->name);
       }
       lock.lock();
       done.push_back(std::move(d));
@@ -220,6 +280,7 @@ struct HeatMapEngine::Impl {
   std::vector<int> static_influences, static_rules;
   std::vector<std::unique_ptr<Cached>> influence_cache, rule_cache;
   std::atomic<int> precompute_count{0};
+  PluginFaults* faults = nullptr;  // where the tick's base-map faults go (SetFaults)
   std::uint64_t serial = 0;
   Background background;
   std::vector<std::string> param_errors;
@@ -251,6 +312,7 @@ struct HeatMapEngine::Impl {
   }
   void Install(int index, std::shared_ptr<const Prepared> prep);
   void SwapInFinished();
+  void ReportPending();
   const Cached& CachedStatic(bool rule, const MapWeights& w);
   const Cached& StaticInfluenceSum(const MapWeights& w);
   const Cached* StaticRuleProduct(const MapWeights& w);
@@ -298,6 +360,18 @@ void HeatMapEngine::Impl::SwapInFinished() {
   }
 }
 
+// The faults of precomputes that failed when their maps were added, in the tick's list.
+void HeatMapEngine::Impl::ReportPending() {
+  for (const auto& slot : slots) {
+    Slot& s = *slot;
+    if (s.pending_call.empty()) continue;
+    const std::string call = std::move(s.pending_call), what = std::move(s.pending_what);
+    s.pending_call.clear();
+    s.pending_what.clear();
+    ReportFault(faults, s.name, call, what);
+  }
+}
+
 HeatMapEngine::HeatMapEngine(const sdk::Field& field, double cell_m, double target_tolerance)
     : field_(field), tolerance_(static_cast<float>(target_tolerance)) {
   if (!sdk::GridSpec::Fits(field, cell_m))
@@ -328,16 +402,35 @@ int HeatMapEngine::AddMap(std::string name, std::shared_ptr<const sdk::BaseMap> 
   Impl& m = *impl_;
   auto slot = std::make_unique<Slot>();
   slot->name = std::move(name);
-  slot->scope = map->Scope();
-  slot->kind = map->Kind();
+  slot->scope = Ask(slot->name, "Scope", [&] { return map->Scope(); });
+  slot->kind = Ask(slot->name, "Kind", [&] { return map->Kind(); });
+  if (slot->scope != sdk::MapScope::kTeam && slot->scope != sdk::MapScope::kRobot)
+    throw Error("base map '" + slot->name + "': Scope() returned " +
+                std::to_string(static_cast<int>(slot->scope)) + ", neither kTeam nor kRobot");
+  if (slot->kind != sdk::MapKind::kInfluence && slot->kind != sdk::MapKind::kRule)
+    throw Error("base map '" + slot->name + "': Kind() returned " +
+                std::to_string(static_cast<int>(slot->kind)) + ", neither kInfluence nor kRule");
   slot->map = std::move(map);
   slot->requested = params.values();
   const int index = static_cast<int>(m.slots.size());
-  auto prep = PrepareMap(slot->name, *slot->map, slot->kind, std::move(params), grid_, field_);
+  std::shared_ptr<const Prepared> prep;
+  try {
+    prep = PrepareMap(*slot->map, slot->kind, params, grid_, field_);
+  } catch (const PrepareFault& f) {
+    // Contained: the map is there, left out until its parameters change; the first tick says so.
+    if (!m.faults) throw PluginError(f.Message(slot->name));
+    slot->pending_call = f.call;
+    slot->pending_what = f.what;
+    prep = Failed(std::move(params));
+  }
   ++m.precompute_count;
   m.slots.push_back(std::move(slot));
   m.Install(index, std::move(prep));
   return index;
+}
+
+void HeatMapEngine::SetFaults(PluginFaults* faults) {
+  impl_->faults = faults;
 }
 
 int HeatMapEngine::map_count() const {
@@ -375,7 +468,12 @@ void HeatMapEngine::SetParams(int index, sdk::Params params) {
     }
     return;
   }
-  auto prep = PrepareMap(s.name, *s.map, s.kind, std::move(params), grid_, field_);
+  std::shared_ptr<const Prepared> prep;
+  try {
+    prep = PrepareMap(*s.map, s.kind, std::move(params), grid_, field_);
+  } catch (const PrepareFault& f) {
+    throw Error(f.Message(s.name));
+  }
   ++m.precompute_count;
   s.serial = ++m.serial;  // a background result still to come is stale now
   s.requested = prep->params.values();
@@ -485,17 +583,19 @@ void HeatMapEngine::Impl::TeamWork() {
   for (std::size_t i = 0; i < slots.size(); ++i) {
     Slot& s = *slots[i];
     s.used = false;
+    s.team_failed = false;
+    s.team_placements.clear();
     for (std::size_t k = 0; k < count; ++k)
       if (robots[k].weights[i] != 0) s.used = true;
-    if (!s.used || !s.team() || s.is_static()) continue;
+    if (!s.used || s.failed() || !s.team() || s.is_static()) continue;
     if (s.stamp()) {
-      s.Placements(ctx, s.team_placements);
+      s.Placements(faults, ctx, s.team_placements);  // none on a fault
       heat::Resolve(*s.prep, s.team_placements, grid, s.team_placed);
       heat::StampTileBounds(*s.prep, s.rule(), s.team_placed, tiling, s.team_bounds);
     } else {
       s.team_field.resize(cells());
-      s.FillField(ctx, grid, s.team_field.data());
-      heat::FieldTileBounds(s.team_field.data(), tiling, s.team_bounds);
+      s.team_failed = !s.FillField(faults, ctx, grid, s.team_field.data());
+      if (!s.team_failed) heat::FieldTileBounds(s.team_field.data(), tiling, s.team_bounds);
     }
   }
 }
@@ -507,8 +607,7 @@ void HeatMapEngine::Impl::RobotTerm(const Slot& s, float weight, const sdk::MapC
   heat::Term term{s.prep.get(), weight, nullptr, nullptr, &bound_pool[pool]};
   if (s.stamp()) {
     std::vector<sdk::Placement>& placements = placement_pool[pool];
-    s.Placements(ctx, placements);
-    if (placements.empty()) return;
+    if (!s.Placements(faults, ctx, placements) || placements.empty()) return;
     heat::Resolve(*s.prep, placements, grid, placed_pool[pool]);
     term.placed = &placed_pool[pool];
     // A rule's bounds are a layer per tile; an influence's are added placement by placement.
@@ -521,7 +620,7 @@ void HeatMapEngine::Impl::RobotTerm(const Slot& s, float weight, const sdk::MapC
   } else {
     std::vector<float>& values = field_pool[pool];
     values.resize(cells());
-    s.FillField(ctx, grid, values.data());
+    if (!s.FillField(faults, ctx, grid, values.data())) return;  // the map sits this robot out
     if (with_bounds) heat::FieldTileBounds(values.data(), tiling, bound_pool[pool]);
     term.field = values.data();
   }
@@ -554,7 +653,8 @@ bool HeatMapEngine::Impl::BuildPlan(std::size_t k, bool with_bounds) {
   for (std::size_t i = 0; i < slots.size(); ++i) {
     const Slot& s = *slots[i];
     const float weight = w[i];
-    if (weight == 0 || s.rule() || !s.team() || s.is_static()) continue;
+    if (weight == 0 || s.rule() || !s.team() || s.is_static() || s.failed() || s.team_failed)
+      continue;
     if (s.stamp() && s.team_placements.empty()) continue;
     plan.influences.push_back({s.prep.get(), weight, s.stamp() ? &s.team_placed : nullptr,
                                s.stamp() ? nullptr : s.team_field.data(), &s.team_bounds});
@@ -566,17 +666,18 @@ bool HeatMapEngine::Impl::BuildPlan(std::size_t k, bool with_bounds) {
   std::size_t pool = 0;
   for (std::size_t i = 0; i < slots.size(); ++i) {
     const Slot& s = *slots[i];
-    if (w[i] != 0 && !s.rule() && !s.team()) RobotTerm(s, w[i], ctx, pool, with_bounds, false);
+    if (w[i] != 0 && !s.rule() && !s.team() && !s.failed())
+      RobotTerm(s, w[i], ctx, pool, with_bounds, false);
   }
   for (std::size_t i = 0; i < slots.size(); ++i) {
     const Slot& s = *slots[i];
     const float weight = w[i];
-    if (weight == 0 || !s.rule()) continue;
+    if (weight == 0 || !s.rule() || s.failed()) continue;
     bounded = bounded && weight >= 0 && weight <= 1;
     if (s.is_static()) continue;
     if (!s.team()) {
       RobotTerm(s, weight, ctx, pool, with_bounds, true);
-    } else if (!s.stamp() || !s.team_placements.empty()) {
+    } else if (s.stamp() ? !s.team_placements.empty() : !s.team_failed) {
       plan.rules.push_back({s.prep.get(), weight, s.stamp() ? &s.team_placed : nullptr,
                             s.stamp() ? nullptr : s.team_field.data(), &s.team_bounds});
     }
@@ -603,6 +704,7 @@ void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInp
       throw Error("heat maps: robot index " + std::to_string(r.robot_index) +
                   " is not in the team (" + std::to_string(world.team.size()) + " robots)");
   m.SwapInFinished();
+  m.ReportPending();
   // Cached sums are only dropped between ticks, so this tick's pointers stay valid.
   if (m.influence_cache.size() >= Impl::kCacheEntries) m.influence_cache.clear();
   if (m.rule_cache.size() >= Impl::kCacheEntries) m.rule_cache.clear();
@@ -684,8 +786,9 @@ void HeatMapEngine::Contribution(const sdk::World& world, const RobotMapInput& r
   const Slot& s = *m.slots.at(static_cast<std::size_t>(index));
   const Prepared& p = *s.prep;
   const float weight = robot.weights ? (*robot.weights)[static_cast<std::size_t>(index)] : 0.0f;
-  out.assign(m.cells(), s.rule() ? 1.0f : 0.0f);
-  if (weight == 0) return;
+  const float neutral = s.rule() ? 1.0f : 0.0f;
+  out.assign(m.cells(), neutral);
+  if (weight == 0 || s.failed()) return;
   sdk::MapContext ctx;
   ctx.world = &world;
   ctx.field = &field_;
@@ -698,9 +801,11 @@ void HeatMapEngine::Contribution(const sdk::World& world, const RobotMapInput& r
   std::vector<sdk::Placement> placements;
   std::vector<heat::Placed> placed;
   if (p.is_stamp) {
-    s.Placements(ctx, placements);
-    if (placements.empty()) return;
+    if (!s.Placements(m.faults, ctx, placements) || placements.empty()) return;
     heat::Resolve(p, placements, grid_, placed);
+  } else if (!p.is_static && !s.FillField(m.faults, ctx, grid_, out.data())) {
+    std::fill(out.begin(), out.end(), neutral);  // a failed map contributes nothing
+    return;
   }
   const heat::Rect all{0, 0, grid_.cols - 1, grid_.rows - 1};
   if (s.rule()) {
@@ -708,17 +813,12 @@ void HeatMapEngine::Contribution(const sdk::World& world, const RobotMapInput& r
       out = p.field;
     else if (p.is_stamp)
       heat::StampLayerRect(p, placed, all, out.data(), grid_.cols);
-    else
-      s.FillField(ctx, grid_, out.data());
     for (float& v : out) v = heat::EffectiveRule(weight, v);
   } else if (p.is_stamp) {
     std::fill(out.begin(), out.end(), weight * p.background);
     heat::AddStampsRect(p, placed, weight, all, out.data(), grid_.cols);
   } else {
-    if (p.is_static)
-      out = p.field;
-    else
-      s.FillField(ctx, grid_, out.data());
+    if (p.is_static) out = p.field;
     for (float& v : out) v *= weight;
   }
 }

@@ -14,13 +14,14 @@ namespace {
 
 class Wave : public pbs::sdk::Skill {
  public:
-  enum Param { kTurnRate, kSpeed };
-
-  // Declared in code: the manifest and the strategy config may only override these.
-  std::vector<pbs::sdk::ParamDecl> Parameters() const override {
-    return {pbs::sdk::Number("turn_rate_rad_s", 3.0, -6, 6, "rad/s", "R: how fast it turns"),
-            pbs::sdk::Number("speed_m_s", 1.5, 0.1, 4, "m/s", "top speed on the way")};
-  }
+  // Declared in code (checked when this compiles): the manifest and the strategy config may
+  // only override these. Each value is read by the key of its name.
+  static constexpr pbs::sdk::ParamTable kParams{
+      pbs::sdk::Number("turn_rate_rad_s", 3.0, -6, 6, "rad/s", "R: how fast it turns"),
+      pbs::sdk::Number("speed_m_s", 1.5, 0.1, 4, "m/s", "top speed on the way")};
+  static constexpr pbs::sdk::ParamKey kTurnRate = kParams.Key("turn_rate_rad_s");
+  static constexpr pbs::sdk::ParamKey kSpeed = kParams.Key("speed_m_s");
+  std::vector<pbs::sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
 
   pbs::sdk::SkillDecl Declare() const override {
     pbs::sdk::SkillMark ring;

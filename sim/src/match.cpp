@@ -13,6 +13,7 @@
 #include "pbs/core/link/robot_link.h"
 #include "pbs/core/link/robot_side.h"
 #include "pbs/core/link/transport.h"
+#include "pbs/core/percentile.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/recorder.h"
 #include "pbs/core/refbox/protocol.h"
@@ -30,7 +31,7 @@ namespace {
 constexpr const char* kTeamAddress[kTeams] = {refbox::kLoopbackTeam, "224.16.32.128"};
 
 link::NetworkConfig MatchNetwork(const std::string& codec) {
-  return link::ParseNetworkConfig(MatchNetworkJson(codec), "(match network)");
+  return link::ParseNetworkConfig(link::MatchNetworkJson(codec, kRobotsPerTeam), "(match network)");
 }
 
 double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
@@ -38,22 +39,6 @@ double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_cloc
 }
 
 }  // namespace
-
-// The in-memory network of a match: the loopback preset's robots and ports, with the codec of
-// the options (the memory network has no kernel, so the ports are just names).
-Json MatchNetworkJson(const std::string& codec) {
-  Json j = {{"codec", codec}, {"base_station", {{"address", "127.0.0.1"}}}};
-  Json robots = Json::array();
-  for (int id = 1; id <= kRobotsPerTeam; ++id)
-    robots.push_back({{"id", id},
-                      {"address", "127.0.0.1"},
-                      {"report_port", 23000 + 10 * id},
-                      {"command_port", 23100 + 10 * id},
-                      {"debug_port", 23200 + id},
-                      {"debug_robot_port", 23210 + id}});
-  j["robots"] = robots;
-  return j;
-}
 
 const char* ToString(OpponentKind kind) {
   switch (kind) {
@@ -350,10 +335,7 @@ struct Match::Impl {
       for (float v : tick_us) sum += v;
       stats.tick_mean_us = sum / static_cast<double>(tick_us.size());
       std::vector<float> sorted = tick_us;
-      const std::size_t k = std::min(sorted.size() - 1, sorted.size() * 99 / 100);
-      std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k),
-                       sorted.end());
-      stats.tick_p99_us = sorted[k];
+      stats.tick_p99_us = Percentile(sorted, 0.99);
       stats.tick_max_us = *std::max_element(tick_us.begin(), tick_us.end());
     }
   }

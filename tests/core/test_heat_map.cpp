@@ -25,7 +25,7 @@ class CountingMap : public sdk::BaseMap {
   }
   sdk::MapScope Scope() const override { return sdk::MapScope::kRobot; }
   sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
-  double StampRadius(const sdk::Params& p) const override { return p[0]; }
+  double StampRadius(const sdk::Params& p) const override { return p.Get("radius_m"); }
   float StampValue(double, double, int, const sdk::Params&) const override {
     ++values;
     return 0.25f;
@@ -261,7 +261,7 @@ class BadMap : public sdk::BaseMap {
   }
   sdk::MapScope Scope() const override { return sdk::MapScope::kTeam; }
   sdk::MapKind Kind() const override { return kind_; }
-  double StampRadius(const sdk::Params& p) const override { return p[0]; }
+  double StampRadius(const sdk::Params& p) const override { return p.Get("radius_m"); }
   float StampValue(double dx, double, int, const sdk::Params&) const override {
     return dx > 0.15 ? value_ : 0.5f;
   }
@@ -284,19 +284,21 @@ void ExpectRefused(sdk::MapKind kind, float value, const std::string& regex) {
   EXPECT_EQ(f.engine.IndexOf("bad"), -1);
   const int index = f.engine.AddMap("bad", map, sdk::Params(map->Parameters(), {0.1}));
   EXPECT_THROW_MSG(f.engine.SetParams(index, sdk::Params(map->Parameters(), {0.2})), Error, regex);
-  EXPECT_EQ(f.engine.params(index)[0], 0.1);  // kept what it had
+  EXPECT_EQ(f.engine.params(index).Get("radius_m"), 0.1);  // kept what it had
 }
 
 TEST(HeatMapEngine, RefusesPluginValuesItCannotUse) {
-  ExpectRefused(sdk::MapKind::kInfluence, std::numeric_limits<float>::quiet_NaN(),
-                "^base map 'bad': StampValue\\(0.2, -0.2, 0\\) = .* is not a finite number "
-                "\\(radius_m = 0.2\\)");
+  // An engine without a fault sink (the strategy's contains these, docs/plugins.md) throws.
+  ExpectRefused(
+      sdk::MapKind::kInfluence, std::numeric_limits<float>::quiet_NaN(),
+      "^base map 'bad': StampValue\\(\\) returned .* at \\(0.2, -0.2\\) of variant 0, not a "
+      "finite number \\(radius_m = 0.2\\)$");
   ExpectRefused(sdk::MapKind::kInfluence, std::numeric_limits<float>::infinity(),
-                "is not a finite number");
+                "not a finite number");
   ExpectRefused(sdk::MapKind::kRule, 1.5f,
-                "^base map 'bad': StampValue\\(0.2, -0.2, 0\\) = 1.5 is outside \\[0, 1\\], the "
-                "range of a rule");
-  ExpectRefused(sdk::MapKind::kRule, -0.5f, "= -0.5 is outside \\[0, 1\\]");
+                "^base map 'bad': StampValue\\(\\) returned 1.5 at \\(0.2, -0.2\\) of variant 0, "
+                "outside \\[0, 1\\], the range of a rule");
+  ExpectRefused(sdk::MapKind::kRule, -0.5f, "returned -0.5 at .*, outside \\[0, 1\\]");
   // An influence may leave [-1, 1] (the sum is clipped after weighting).
   test::MapFixture f;
   auto map = std::make_shared<BadMap>(sdk::MapKind::kInfluence, 3.0f);
@@ -321,9 +323,9 @@ class KeepOff : public sdk::BaseMap {
   }
   sdk::MapScope Scope() const override { return sdk::MapScope::kTeam; }
   sdk::MapKind Kind() const override { return sdk::MapKind::kRule; }
-  double StampRadius(const sdk::Params& p) const override { return p[0]; }
+  double StampRadius(const sdk::Params& p) const override { return p.Get("radius_m"); }
   float StampValue(double dx, double dy, int, const sdk::Params& p) const override {
-    return std::hypot(dx, dy) <= p[0] + 1e-9 ? 0.0f : 1.0f;
+    return std::hypot(dx, dy) <= p.Get("radius_m") + 1e-9 ? 0.0f : 1.0f;
   }
   void Placements(const sdk::MapContext& ctx, const sdk::Params&,
                   std::vector<sdk::Placement>& out) const override {

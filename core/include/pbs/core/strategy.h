@@ -21,6 +21,8 @@
 //     constraints (the distance at the opponent's restart, our taker behind the ball);
 //  7. skills and arguments: each skill plugin computes its robot's arguments and says where a
 //     kick is meant to go (7.10.3); the first touch of our restart is marked for it (slow).
+// Every call into a plugin is contained (plugin_faults.h): a fault is named, counted, listed in
+// the decision record and falls back (docs/plugins.md, "Faults"); the tick always completes.
 // Not for I/O: reports come in and commands go out as plain messages (robot link, simulator).
 #pragma once
 
@@ -35,6 +37,7 @@
 #include "pbs/core/game_state.h"
 #include "pbs/core/json.h"
 #include "pbs/core/messages.h"
+#include "pbs/core/plugin_faults.h"
 #include "pbs/sdk/base_map.h"
 #include "pbs/sdk/play.h"
 #include "pbs/sdk/world.h"
@@ -75,6 +78,8 @@ struct RobotDecision {
   int marked_opponent = -1;          ///< index into world.opponents a marking role assigned, or -1
   bool ball_outlier = false;         ///< its ball detection disagreed with the fusion
   bool restart_first_touch = false;  ///< it makes the first touch of our restart (slowly)
+  /// Its skill's Arguments() failed this tick: `command` is its last good one (or the halt).
+  bool skill_fault = false;
 };
 
 /// Microseconds per stage of the last tick: fusion (1, with the game state), play (3), trees
@@ -94,6 +99,7 @@ struct Decision {
   std::vector<std::string> game_skills;
   std::vector<RobotDecision> robots;  ///< in world.team order
   std::vector<int> ball_outliers;     ///< robot ids
+  std::vector<PluginFault> faults;    ///< the plugin faults of this tick (usually none)
   StageTimes timing;
 
   /// The robot at team index `index` (the tick's indices are ints).
@@ -167,6 +173,8 @@ class Strategy {
   Fusion& fusion() { return fusion_; }
   /// The skills this strategy hands out, shared with whoever draws or runs them.
   const std::shared_ptr<const SkillRegistry>& skills() const { return skills_; }
+  /// The plugin faults: this tick's and the counts since the start (Reset() keeps them).
+  const PluginFaults& faults() const { return faults_; }
 
  private:
   struct Impl;
@@ -179,6 +187,7 @@ class Strategy {
 
   StrategyConfig config_;
   PluginHost& host_;
+  PluginFaults faults_;  // before the parts that report into it
   std::shared_ptr<const SkillRegistry> skills_;
   std::unique_ptr<PlayGenerator> play_;
   std::unique_ptr<HeatMapEngine> maps_;
