@@ -18,8 +18,19 @@ add_executable(pbs-simulator
   pbs/dispatch.cpp
   pbs/cmd_match.cpp
   pbs/cmd_sim.cpp
+  pbs/cmd_tune.cpp
 )
 target_link_libraries(pbs-simulator PRIVATE pbs::core pbs::sim)
+# `pbs tune` plays matches, so it is the simulator's too (tune/); without pagmo2 it says what
+# was missing.
+if(TARGET pbs_tune)
+  target_link_libraries(pbs-simulator PRIVATE pbs::tune)
+  if(PBS_TUNE_MPI)
+    target_compile_definitions(pbs-simulator PRIVATE PBS_TUNE_MPI)
+  endif()
+else()
+  target_compile_definitions(pbs-simulator PRIVATE PBS_TUNE_MISSING="${PBS_TUNE_MISSING}")
+endif()
 # `pbs vision` (a client, in `pbs`) and the cameras `pbs sim` serves (in `pbs-simulator`);
 # without gRPC they say what was missing.
 foreach(exe pbs pbs-simulator)

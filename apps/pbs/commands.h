@@ -22,5 +22,6 @@ int RunVision(const Args& args);
 // In pbs-simulator only:
 int RunMatch(const Args& args);
 int RunSim(const Args& args);
+int RunTune(const Args& args);
 
 }  // namespace pbs::app

@@ -1,5 +1,5 @@
-// `pbs`: the base station's command line. The simulator's commands (match, sim) are listed here
-// but run by pbs-simulator, the one executable that links Simbody (commands.h).
+// `pbs`: the base station's command line. The simulator's commands (match, sim, tune) are listed
+// here but run by pbs-simulator, the one executable that links Simbody (commands.h).
 #include "dispatch.h"
 
 int main(int argc, char** argv) {
@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
       {"station", "the base station loop without a window: robots over UDP or the simulator",
        pbs::app::RunStation},
       {"sim", "the simulator as its own process, speaking the robots' UDP protocol", nullptr},
+      {"tune", "tune heat-map weights and thresholds by self-play (CMA-ES, on every core or MPI)",
+       nullptr},
       {"refbox", "a RefBox emulator (server), scripted from a file or standard input",
        pbs::app::RunRefbox},
       {"replay", "play a match log back; with --config, re-run the strategy on its inputs",

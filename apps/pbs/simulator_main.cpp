@@ -1,5 +1,5 @@
-// `pbs-simulator`: the simulator's commands of `pbs` (`pbs match`, `pbs sim`), in the one
-// executable that links Simbody; `pbs` execs it for them, so it speaks as `pbs`.
+// `pbs-simulator`: the simulator's commands of `pbs` (`pbs match`, `pbs sim`, `pbs tune`), in the
+// one executable that links Simbody; `pbs` execs it for them, so it speaks as `pbs`.
 #include "dispatch.h"
 
 int main(int argc, char** argv) {
@@ -9,6 +9,8 @@ int main(int argc, char** argv) {
        pbs::app::RunMatch},
       {"sim", "the simulator as its own process, speaking the robots' UDP protocol",
        pbs::app::RunSim},
+      {"tune", "tune heat-map weights and thresholds by self-play (CMA-ES, on every core or MPI)",
+       pbs::app::RunTune},
   };
   return pbs::app::Dispatch(commands, "pbs", argc, argv);
 }
