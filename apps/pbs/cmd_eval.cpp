@@ -27,10 +27,12 @@ std::string ReadInput(const std::string& path) {
 }  // namespace
 
 int RunEval(const Args& args) {
-  ArgParser p(
-      "pbs eval", "Runs one strategy tick on a situation and prints the decision as JSON.",
-      "SITUATION.json|SITUATIONS.jsonl|- [--config FILE] [--explain] [--repeat N] [--pretty]");
-  p.Option("--config", "FILE", "strategy config")
+  ArgParser p("pbs eval", "Runs one strategy tick on a situation and prints the decision as JSON.",
+              "SITUATION.json|SITUATIONS.jsonl|- [--config FILE] [--explain] [--repeat N] "
+              "[--maps DIR [--maps-detail]] [--pretty] | [--config FILE] --explain-config");
+  p.Option("--config", "FILE", "strategy config, layered over the shipped one (docs/formats.md)")
+      .Switch("--explain-config",
+              "print the effective strategy config, each key with the file it came from, and exit")
       .Switch("--explain", "add per-edge opponent influences")
       .Option("--repeat", "N", "evaluate each situation N times and add the mean tick time")
       .Option("--maps", "DIR", "write every field robot's heat map (CSV, JSON sidecar, PNG)")
@@ -42,8 +44,18 @@ int RunEval(const Args& args) {
           "situation, one per line. Each situation is decided on its own (no memory of the one\n"
           "before). timing_us: each stage of the tick and the total, after an untimed warm-up\n"
           "tick; with --repeat N also mean_us (the mean total over N ticks) and repeat.")
-      .Positionals(1, 1);
+      .Positionals(0, 1);
   if (!p.Parse(args)) return 0;
+  if (p.Has("--explain-config")) {
+    if (!p.positionals().empty())
+      throw UsageError("pbs eval: --explain-config takes no situation (it decides nothing)");
+    std::cout << ExplainStrategyConfig(LoadStrategyConfigOrDefault(p.Value("--config")));
+    return 0;
+  }
+  if (p.positionals().empty())
+    throw UsageError(
+        "pbs eval: missing argument (usage: pbs eval SITUATION.json|"
+        "SITUATIONS.jsonl|- [FLAGS...]; see pbs eval --help)");
   const long repeat = p.Integer("--repeat", 1);
   if (repeat < 1 || repeat > 1000000)
     throw UsageError(

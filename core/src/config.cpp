@@ -1,5 +1,6 @@
 #include "pbs/core/config.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "pbs/core/error.h"
@@ -36,6 +37,47 @@ std::string ResolveExisting(const std::string& config, const std::string& pointe
   return resolved;
 }
 
+// Every leaf of `j` by JSON pointer; arrays are one leaf (a layer's list replaces or adds whole).
+void Flatten(const Json& j, const std::string& pointer,
+             std::vector<std::pair<std::string, Json>>& out) {
+  if (j.is_object() && !j.empty()) {
+    for (auto it = j.begin(); it != j.end(); ++it)
+      Flatten(it.value(), JoinPointer(pointer, it.key()), out);
+  } else {
+    out.emplace_back(pointer, j);
+  }
+}
+
+Json StrategyConfigToJson(const StrategyConfig& c) {
+  Json plugins = Json::object();
+  for (const auto& [name, overrides] : c.plugin_params) {
+    Json params = Json::object();
+    for (const ParamOverride& ov : overrides) {
+      if (ov.is_boolean)
+        params[ov.name] = ov.value != 0;
+      else if (ov.is_integer)
+        params[ov.name] = static_cast<long long>(ov.value);
+      else
+        params[ov.name] = ov.value;
+    }
+    plugins[name] = params;
+  }
+  Json j = Json::object();
+  if (!c.name.empty()) j["name"] = c.name;
+  j["plugin_paths"] = c.plugin_paths;
+  j["formulas"] = {{"pass", c.pass_formula}, {"goal", c.goal_formula}};
+  j["plugins"] = plugins;
+  j["field"] = FieldToJson(c.field);
+  j["grid"] = {{"cell_m", c.cell_m}, {"target_tolerance", c.target_tolerance}};
+  j["trees"] = {{"game", c.game_tree}, {"player", c.player_tree}};
+  j["formations"] = c.formations;
+  j["tick"] = {{"taker_distance_m", c.tick.taker_distance_m},
+               {"park_margin_m", c.tick.park_margin_m},
+               {"goalkeeper_receives", c.tick.goalkeeper_receives},
+               {"attacker_margin_m", c.tick.attacker_margin_m}};
+  return j;
+}
+
 }  // namespace
 
 const std::vector<ParamOverride>& StrategyConfig::OverridesFor(const std::string& plugin) const {
@@ -45,12 +87,37 @@ const std::vector<ParamOverride>& StrategyConfig::OverridesFor(const std::string
 }
 
 StrategyConfig LoadStrategyConfig(const std::string& path) {
+  return LoadStrategyConfigOver(path, StrategyConfig{});
+}
+
+StrategyConfig LoadStrategyConfigOver(const std::string& path, StrategyConfig c) {
   const Json doc = LoadJsonFile(path);
   JsonObject o(doc, path, "");
-  StrategyConfig c;
   c.file = path;
+  c.name.clear();  // a name is the top layer's own
+  c.layers.push_back(path);
+  if (doc.is_object()) {
+    std::vector<std::pair<std::string, Json>> leaves;
+    Flatten(doc, "", leaves);
+    for (const auto& [pointer, value] : leaves) c.sources[pointer] = path;
+  }
+  if (o.Has("base")) {
+    const std::string b = o.String("base");
+    if (b != "shipped" && b != "none")
+      o.Fail("base",
+             "expected \"shipped\" (layer over the shipped config, the default) or "
+             "\"none\" (over the built-in defaults), got '" +
+                 b + "'");
+  }
   const std::string base = fs::path(path).parent_path().string();
 
+  if (o.Has("name")) {
+    c.name = o.String("name");
+    if (c.name.empty() || c.name.size() > 40 ||
+        c.name.find_first_of(" \t\r\n\"") != std::string::npos)
+      o.Fail("name", "expected a team name of 1 to 40 characters without spaces or quotes, got '" +
+                         c.name + "'");
+  }
   if (const Json* paths = o.Find("plugin_paths")) {
     if (!paths->is_array())
       o.Fail("plugin_paths", "expected an array of folders, got " + JsonTypeName(*paths));
@@ -89,10 +156,27 @@ StrategyConfig LoadStrategyConfig(const std::string& path) {
         }
         list.push_back(std::move(ov));
       }
-      c.plugin_params[name] = std::move(list);
+      // Parameter by parameter over the layer below: an override this layer names replaces it.
+      std::vector<ParamOverride>& merged = c.plugin_params[name];
+      for (ParamOverride& ov : list) {
+        auto same = std::find_if(merged.begin(), merged.end(),
+                                 [&](const ParamOverride& m) { return m.name == ov.name; });
+        if (same != merged.end())
+          *same = std::move(ov);
+        else
+          merged.push_back(std::move(ov));
+      }
     }
   }
-  if (const Json* f = o.Find("field")) c.field = FieldFromJson(JsonObject(*f, path, "/field"));
+  if (const Json* f = o.Find("field")) {
+    // Key by key over the layer below; FieldFromJson checks the merged field as one.
+    Json merged = FieldToJson(c.field);
+    if (f->is_object())
+      for (auto it = f->begin(); it != f->end(); ++it) merged[it.key()] = it.value();
+    else
+      merged = *f;  // not an object: JsonObject reports it
+    c.field = FieldFromJson(JsonObject(merged, path, "/field"));
+  }
   if (const Json* g = o.Find("grid")) {
     JsonObject go(*g, path, "/grid");
     c.cell_m = go.Number("cell_m", c.cell_m, 0.02, 1.0);
@@ -127,11 +211,44 @@ StrategyConfig LoadStrategyConfig(const std::string& path) {
 }
 
 StrategyConfig LoadStrategyConfigOrDefault(const std::string& path) {
-  if (!path.empty()) return LoadStrategyConfig(path);
   const std::string def = DefaultConfigPath();
   std::error_code ec;
-  if (fs::exists(def, ec)) return LoadStrategyConfig(def);
-  return StrategyConfig{};
+  const bool shipped = fs::exists(def, ec);
+  if (path.empty()) return shipped ? LoadStrategyConfig(def) : StrategyConfig{};
+  if (!shipped || fs::equivalent(path, def, ec)) return LoadStrategyConfig(path);
+  // Peek at "base" before layering: "none" keeps the built-in defaults below the file.
+  const Json doc = LoadJsonFile(path);
+  if (doc.is_object() && doc.contains("base") && doc["base"] == "none")
+    return LoadStrategyConfig(path);
+  return LoadStrategyConfigOver(path, LoadStrategyConfig(def));
+}
+
+std::string ExplainStrategyConfig(const StrategyConfig& config) {
+  std::string out = "layers (bottom first): built-in defaults";
+  for (const std::string& f : config.layers) out += ", " + f;
+  out += "\n";
+  std::vector<std::pair<std::string, Json>> leaves;
+  Flatten(StrategyConfigToJson(config), "", leaves);
+  std::size_t width = 0;
+  for (const auto& [pointer, value] : leaves)
+    width = std::max(width, pointer.size() + 3 + value.dump().size());
+  for (const auto& [pointer, value] : leaves) {
+    std::string line = pointer + " = " + value.dump();
+    // plugin_paths gathers every layer's folders; it names the top layer that added some.
+    auto it = config.sources.find(pointer);
+    const std::string from = it == config.sources.end() ? "built-in default" : it->second;
+    line.resize(std::max(line.size() + 3, std::min<std::size_t>(width + 3, 72)), ' ');
+    out += line + from + "\n";
+  }
+  return out;
+}
+
+std::string StrategyConfigName(const StrategyConfig& config) {
+  if (!config.name.empty()) return config.name;
+  if (config.file.empty()) return "built-in";
+  std::error_code ec;
+  if (fs::equivalent(config.file, DefaultConfigPath(), ec)) return "shipped";
+  return fs::path(config.file).stem().string();
 }
 
 std::string ShareDir() {

@@ -27,7 +27,14 @@ struct TickParams {
 };
 
 struct StrategyConfig {
-  std::string file;                       ///< where it was read ("" for the built-in defaults)
+  std::string file;  ///< where it was read ("" for the built-in defaults)
+  std::string name;  ///< the "name" key ("" when the config has none)
+  /// The files this config was layered from, bottom first: the shipped config, then the user's
+  /// (LoadStrategyConfigOrDefault); one file for LoadStrategyConfig; none for the built-in one.
+  std::vector<std::string> layers;
+  /// The file each value came from, by JSON pointer ("/formulas/goal"); a key no layer sets is
+  /// the built-in default.
+  std::map<std::string, std::string> sources;
   std::vector<std::string> plugin_paths;  ///< extra plugin folders, resolved to absolute paths
   std::string pass_formula = "pass_probability";
   std::string goal_formula = "goal_probability";
@@ -44,12 +51,28 @@ struct StrategyConfig {
   const std::vector<ParamOverride>& OverridesFor(const std::string& plugin) const;
 };
 
-/// Reads a strategy config; relative paths inside it are relative to its folder.
+/// Reads a strategy config over the built-in defaults; relative paths inside it are relative to
+/// its folder.
 StrategyConfig LoadStrategyConfig(const std::string& path);
 
-/// The config at `path`, or when `path` is empty the default config (DefaultConfigPath()) if it
-/// exists, else the built-in defaults.
+/// Reads the strategy config at `path` layered over `base`: each key `path` sets replaces the
+/// base's (objects key by key, "plugins" parameter by parameter; "plugin_paths" adds folders).
+StrategyConfig LoadStrategyConfigOver(const std::string& path, StrategyConfig base);
+
+/// What the commands' --config does. Without `path`: the shipped config (DefaultConfigPath()) if
+/// it exists, else the built-in defaults. With `path`: that config layered over the shipped one
+/// (so a partial config changes only what it names), unless it says "base": "none" (then over
+/// the built-in defaults) or it is the shipped config itself.
 StrategyConfig LoadStrategyConfigOrDefault(const std::string& path);
+
+/// The effective config (every key, the built-in defaults included) one key a line, with the file
+/// each value came from:
+/// `/formulas/goal = "goal_open_angle"   config/strategy.json`.
+std::string ExplainStrategyConfig(const StrategyConfig& config);
+
+/// What outputs call a team playing this config: its "name" key, else the file's name without
+/// its extension, "shipped" for the shipped config and "built-in" for the built-in defaults.
+std::string StrategyConfigName(const StrategyConfig& config);
 
 /// `<folder of the executable>/../share/pbs`: config/, trees/ of the build or the install.
 std::string ShareDir();
