@@ -29,6 +29,11 @@ target_compile_definitions(pbs_unit_tests PRIVATE
   PBS_BUILD_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   PBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pbs_unit_tests pbs_all_plugins pbs_test_plugins pbs)
+if(TARGET pbs-gui)
+  # The command-line tests check the window's flags and messages too.
+  add_dependencies(pbs_unit_tests pbs-gui)
+  target_compile_definitions(pbs_unit_tests PRIVATE PBS_TEST_HAS_GUI=1)
+endif()
 gtest_discover_tests(pbs_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # The SDK as a plugin author gets it: install PBS into a scratch prefix, build the tutorial base

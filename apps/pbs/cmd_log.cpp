@@ -22,15 +22,18 @@ int RunLogStats(const Args& args) {
       .Option("--gap-ms", "MS", "a silence longer than this is a gap (default 100)")
       .Positionals(1, 1)
       .Epilog(
-          "Loss is estimated from the received rate; counting it from sequence numbers needs\n"
-          "the codec that decodes the packets (not in this build yet). 'dropped' counts the\n"
-          "datagrams the link refused (the log's drops records); 'out of world' is the time a\n"
-          "robot was missing from the strategy's world (its decision records).");
+          "'loss' is estimated from the received rate. 'seq loss' counts the sequence numbers\n"
+          "never received, from the reports decoded with the codec the log's header names (its\n"
+          "network config); a log without one (written by hand, or by a build before headers\n"
+          "kept it) has the rate estimate only. 'dropped' counts the datagrams the link refused\n"
+          "(the log's drops records); 'out of world' is the time a robot was missing from the\n"
+          "strategy's world (its decision records).");
   if (!p.Parse(args)) return 0;
   LogStatsOptions options;
   options.expected_rate_hz = p.Number("--rate", 25, 0.1, 1000, "a rate in Hz");
   options.gap_threshold_s = p.Number("--gap-ms", 100, 1, 1e6, "milliseconds") / 1000.0;
   LogReader reader(p.positionals()[0]);
+  UseHeaderCodec(reader.header(), options);
   const LogStats stats = ComputeLogStats(reader, options);
   if (p.Has("--json"))
     std::cout << LogStatsToJson(stats, options).dump() << "\n";

@@ -35,7 +35,8 @@ int RunRefbox(const Args& args) {
   ArgParser p("pbs refbox",
               "A RefBox emulator (server) speaking the MSL protocol, scripted from a file or "
               "standard input.",
-              "[SCRIPT|-] [--port N] [--team ADDR] [--opponent ADDR] [--clients N] [--json]");
+              "[SCRIPT|-] [--port N] [--bind ADDR] [--team ADDR] [--opponent ADDR] [--clients N] "
+              "[--linger SECONDS] [--json]");
   p.Option("--port", "N", "TCP port to listen on (default 28097; 0 picks a free one)")
       .Option("--bind", "ADDR", "address to listen on (default 127.0.0.1; 0.0.0.0 for a network)")
       .Option("--team", "ADDR", "the team 'ours' means (default 224.16.32.127, the loopback team)")

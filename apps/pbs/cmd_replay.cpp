@@ -152,7 +152,8 @@ int RunReplay(const Args& args) {
   ArgParser p("pbs replay",
               "Plays a match log back without a window and prints the recorded decisions, one JSON "
               "line per tick; with --config, re-runs the strategy on the recorded inputs.",
-              "LOG [--speed X] [--from S] [--to S] [--records] [--config FILE]");
+              "LOG [--speed X] [--from S] [--to S] [--records] [--config FILE [--network FILE]] "
+              "[--json]");
   p.Option("--config", "FILE", "strategy config to re-run the recorded inputs with")
       .Option("--network", "FILE",
               "network config for a re-run (default: the one in the log header)")

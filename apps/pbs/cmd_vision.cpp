@@ -84,7 +84,7 @@ int RunVision(const Args& args) {
               "A robot's cameras over the vision service (gRPC, docs/vision.md): list them, or "
               "grab one frame into a PNG or JPEG file.",
               "[--network FILE | --address HOST:PORT] --robot N (--list [--json] | --camera NAME "
-              "[--overlay A,B] --out FRAME.png|.jpg)");
+              "[--overlay A,B] --out FRAME.png|.jpg) [--timeout S]");
   p.Option("--network", "FILE",
            "network config naming each robot's vision_address and vision_port (default "
            "config/network/loopback.json)")

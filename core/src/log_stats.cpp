@@ -5,10 +5,13 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "pbs/core/error.h"
+#include "pbs/core/link/codec.h"
 #include "pbs/core/link/network_config.h"
+#include "pbs/core/messages.h"
 
 namespace pbs {
 
@@ -134,6 +137,26 @@ std::string Fixed(double v, int decimals) {
 }
 
 }  // namespace
+
+std::string UseHeaderCodec(const LogHeader& header, LogStatsOptions& options) {
+  if (header.network_config_text.empty()) return "";
+  Json net;
+  if (!TryParseJson(header.network_config_text, net)) return "";
+  std::shared_ptr<const link::Codec> codec;
+  try {
+    codec = link::MakeCodec(link::ParseNetworkConfig(net, "(log header)").codec);
+  } catch (const Error&) {
+    return "";  // a config or codec this build does not know: the rate estimate stays
+  }
+  options.sequence_modulus = codec->sequence_modulus();
+  options.decode_sequence = [codec](std::string_view bytes) -> std::optional<std::uint32_t> {
+    RobotReport report;
+    const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
+    if (!codec->DecodeReport({data, bytes.size()}, report).ok()) return std::nullopt;
+    return report.sequence;
+  };
+  return std::string(codec->name());
+}
 
 LogStats ComputeLogStats(LogReader& reader, const LogStatsOptions& options) {
   reader.Rewind();

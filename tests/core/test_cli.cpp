@@ -1,6 +1,9 @@
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "pbs/core/cli.h"
 #include "pbs/core/error.h"
@@ -78,6 +81,98 @@ TEST(PbsCommand, EveryCommandExplainsItself) {
   }
   EXPECT_EQ(RunPbs("--help", &err), 0);
 }
+
+// The names listed under `heading:` in a --help text ("commands:", "subcommands:").
+std::vector<std::string> ListedNames(const std::string& help, const std::string& heading) {
+  std::vector<std::string> names;
+  bool in = false;
+  for (const std::string& line : test::CliRun::Lines(help)) {
+    if (line == heading) {
+      in = true;
+    } else if (in && line.rfind("  ", 0) == 0) {
+      std::istringstream words(line);
+      std::string name;
+      words >> name;
+      names.push_back(name);
+    } else if (in) {
+      break;
+    }
+  }
+  return names;
+}
+
+// The flags a --help text lists that its usage line (the first line) leaves out. A flag counts as
+// named when it appears whole: "--log" is not named by "--log-dir".
+std::vector<std::string> FlagsMissingFromUsage(const std::string& help) {
+  const std::vector<std::string> lines = test::CliRun::Lines(help);
+  if (lines.empty()) return {"<no help text>"};
+  const std::string usage = lines[0] + " ";
+  std::vector<std::string> missing;
+  for (const std::string& line : lines) {
+    if (line.rfind("  --", 0) != 0) continue;
+    std::istringstream words(line);
+    std::string flag;
+    words >> flag;
+    if (flag == "--help") continue;
+    bool named = false;
+    for (std::size_t at = usage.find(flag); at != std::string::npos && !named;
+         at = usage.find(flag, at + 1)) {
+      const char next = usage[at + flag.size()];
+      named = !(std::isalnum(static_cast<unsigned char>(next)) || next == '-' || next == '_');
+    }
+    if (!named) missing.push_back(flag);
+  }
+  return missing;
+}
+
+TEST(PbsCommand, EveryUsageLineNamesEveryFlag) {
+  const test::CliRun top = test::RunPbs("--help");
+  ASSERT_EQ(top.status, 0);
+  std::vector<std::string> commands = ListedNames(top.out, "commands:");
+  ASSERT_GE(commands.size(), 8u) << top.out;
+  std::vector<std::string> with_subs;
+  for (const std::string& c : commands) {
+    const test::CliRun help = test::RunPbs(c + " --help");
+    for (const std::string& sub : ListedNames(help.out, "subcommands:"))
+      with_subs.push_back(c + " " + sub);
+  }
+  ASSERT_FALSE(with_subs.empty()) << "pbs log lists its subcommands";
+  commands.insert(commands.end(), with_subs.begin(), with_subs.end());
+  for (const std::string& c : commands) {
+    const test::CliRun help = test::RunPbs(c + " --help");
+    EXPECT_EQ(help.status, 0) << c;
+    EXPECT_THAT(FlagsMissingFromUsage(help.out), ::testing::IsEmpty()) << "pbs " << c;
+  }
+#ifdef PBS_TEST_HAS_GUI
+  const test::CliRun gui = test::RunBuilt("pbs-gui", "--help");
+  EXPECT_EQ(gui.status, 0);
+  EXPECT_THAT(gui.out, ::testing::StartsWith("usage: pbs-gui "));
+  EXPECT_THAT(FlagsMissingFromUsage(gui.out), ::testing::IsEmpty()) << "pbs-gui";
+#endif
+}
+
+// The check itself: a flag the usage line leaves out, or names only as a prefix, is found.
+TEST(PbsCommand, UsageCheckFindsAFlagLeftOut) {
+  EXPECT_THAT(FlagsMissingFromUsage("usage: pbs x [--log-dir DIR] [--json]\n\nflags:\n"
+                                    "  --log FILE   a\n  --log-dir DIR   b\n  --json   c\n"
+                                    "  --help   this text\n"),
+              ::testing::ElementsAre("--log"));
+}
+
+#ifdef PBS_TEST_HAS_GUI
+// The window's errors carry its name once.
+TEST(PbsCommand, GuiErrorsNameTheProgramOnce) {
+  const test::CliRun r = test::RunBuilt("pbs-gui", "--frobnicate");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "pbs-gui: unknown flag '--frobnicate' (see pbs-gui --help)\n");
+  const test::CliRun s = test::RunBuilt("pbs-gui", "--speed 0.001");
+  EXPECT_EQ(s.status, 2);
+  EXPECT_EQ(s.err, "pbs-gui: --speed expects 0 or a factor in [0.01, 1000], got '0.001'\n");
+  const test::CliRun b = test::RunBuilt("pbs-gui", "--backend upd");
+  EXPECT_EQ(b.status, 2);
+  EXPECT_EQ(b.err, "pbs-gui: --backend: expected sim or udp, not 'upd' (did you mean 'udp'?)\n");
+}
+#endif
 
 TEST(PbsCommand, PluginsListsBuiltInsAsJson) {
   const std::string file = ::testing::TempDir() + "/plugins_list.json";

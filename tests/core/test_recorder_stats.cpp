@@ -5,7 +5,9 @@
 #include <fstream>
 
 #include "pbs/core/json.h"
+#include "pbs/core/link/codec.h"
 #include "pbs/core/log_stats.h"
+#include "pbs/core/messages.h"
 #include "pbs/core/recorder.h"
 #include "pbs/core/replay.h"
 #include "test_util.h"
@@ -251,6 +253,45 @@ TEST(PbsReplay, PrintsOneDecisionLinePerTickAndNeedsAReadableConfigToRerun) {
   EXPECT_THAT(err, ::testing::MatchesRegex(
                        "pbs replay: .*cli_cut.pbslog: the log ends early: torn record at byte "
                        "[0-9]+ .*; [0-9]+ bytes ignored\n"));
+}
+
+// A station's log names its network config in the header: `pbs log stats` decodes the reports
+// with that config's codec and counts loss from their sequence numbers as well. Robot 1 (lar-text,
+// ids 0..127) skips 30 ids once and wraps twice in 300 reports.
+TEST(PbsLogStats, SequenceLossFromTheHeadersCodec) {
+  const std::string path = Fresh("lar.pbslog");
+  {
+    LogHeader h;
+    h.network_config_text = R"({"codec": "lar-text", "robots": [{"id": 1, "address": "127.0.0.1",
+        "report_port": 23010, "command_port": 23110, "debug_port": 23201,
+        "debug_robot_port": 23211}]})";
+    Recorder rec({.path = path}, h);
+    auto codec = link::MakeCodec("lar-text");
+    std::vector<std::uint8_t> bytes;
+    std::uint32_t id = 0;
+    for (int k = 0; k < 300; ++k) {
+      RobotReport r;
+      r.robot_id = 1;
+      id = (id + (k == 100 ? 31 : 1)) % 128;
+      r.sequence = id;
+      codec->EncodeReport(r, bytes);
+      rec.Packet(LogDirection::kIn, LogChannel::kGame, 1, std::string(bytes.begin(), bytes.end()),
+                 k * 0.04);
+    }
+  }
+  std::string out, err;
+  ASSERT_EQ(RunPbs("log stats " + path, &out, &err), 0) << err;
+  EXPECT_THAT(out, ::testing::HasSubstr("  seq loss "));
+  EXPECT_THAT(out, ::testing::HasSubstr("  9.1% "));  // 30 / (30 + 300)
+  ASSERT_EQ(RunPbs("log stats " + path + " --json", &out, &err), 0) << err;
+  const Json j = Json::parse(out);
+  EXPECT_EQ(j["robots"][0]["sequence_lost"], 30);
+  EXPECT_NEAR(j["robots"][0]["loss_from_sequence"].get<double>(), 30.0 / 330.0, 1e-9);
+  // The match log of the tests above has no network config: the rate estimate only.
+  ASSERT_EQ(RunPbs("log stats " + MatchLog(), &out, &err), 0) << err;
+  EXPECT_THAT(out, ::testing::Not(::testing::HasSubstr("seq loss")));
+  ASSERT_EQ(RunPbs("log stats --help", &out, &err), 0);
+  EXPECT_THAT(out, ::testing::Not(::testing::HasSubstr("not in this build")));
 }
 
 }  // namespace

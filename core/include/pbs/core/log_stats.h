@@ -75,6 +75,12 @@ struct LogStats {
   bool has_sequence = false;
 };
 
+/// Sets `options`' sequence decoder and modulus from the codec the log's header names (its network
+/// config's "codec"), so loss is also counted from the reports' sequence numbers. Returns the
+/// codec's name, or "" (options unchanged) when the header carries no network config this build
+/// can read: loss is then estimated from the rate only.
+std::string UseHeaderCodec(const LogHeader& header, LogStatsOptions& options);
+
 /// Reads the log from its first record on.
 LogStats ComputeLogStats(LogReader& reader, const LogStatsOptions& options = {});
 Json LogStatsToJson(const LogStats& stats, const LogStatsOptions& options);
