@@ -442,12 +442,19 @@ const sdk::SkillCommand& Match::command(int team, int id) const {
   return impl_->runner.command(team, id);
 }
 
+std::string TeamName(const MatchOptions& o, int team) {
+  const std::string& name = o.names[static_cast<std::size_t>(team)];
+  if (!name.empty()) return name;
+  return team == 0 ? "pbs" : ToString(o.opponent);
+}
+
 Json MatchStatsToJson(const MatchStats& s, const MatchOptions& o) {
   Json teams = Json::array();
   for (int t = 0; t < kTeams; ++t) {
     const TeamStats& ts = s.teams[static_cast<std::size_t>(t)];
     teams.push_back({{"team", t},
                      {"player", t == 0 ? "pbs" : ToString(o.opponent)},
+                     {"name", TeamName(o, t)},
                      {"goals", ts.goals},
                      {"possession_pct", s.possession_pct(t)},
                      {"possession_s", ts.possession_s},
@@ -492,12 +499,17 @@ Json MatchStatsToJson(const MatchStats& s, const MatchOptions& o) {
 std::string FormatMatchStats(const MatchStats& s, const MatchOptions& o) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(1);
-  out << "PBS " << s.teams[0].goals << " : " << s.teams[1].goals << " " << ToString(o.opponent)
+  const std::string ours = TeamName(o, 0), theirs = TeamName(o, 1);
+  out << ours << " " << s.teams[0].goals << " : " << s.teams[1].goals << " " << theirs
       << "   (seed " << o.seed << ", " << s.sim_s << " s simulated, codec " << o.codec << ")\n";
-  out << "                     PBS   " << ToString(o.opponent) << "\n";
+  // The columns are as wide as the names (at least the figures' 6 and 8).
+  const int w0 = std::max<int>(6, static_cast<int>(ours.size()));
+  const int w1 = std::max<int>(8, static_cast<int>(theirs.size()) + 2);
+  out << "  " << std::setw(18) << "" << std::right << std::setw(w0) << ours << std::setw(w1)
+      << theirs << "\n";
   auto row = [&](const char* name, auto f) {
-    out << "  " << std::left << std::setw(18) << name << std::right << std::setw(6) << f(0)
-        << std::setw(8) << f(1) << "\n";
+    out << "  " << std::left << std::setw(18) << name << std::right << std::setw(w0) << f(0)
+        << std::setw(w1) << f(1) << "\n";
   };
   row("possession %", [&](int t) { return s.possession_pct(t); });
   row("shots", [&](int t) { return s.teams[static_cast<std::size_t>(t)].shots; });
@@ -510,9 +522,9 @@ std::string FormatMatchStats(const MatchStats& s, const MatchOptions& o) {
   out << "  restarts: " << s.throw_ins << " throw-ins, " << s.corners << " corners, "
       << s.goal_kicks << " goal kicks, " << s.drop_balls << " dropped balls; in play "
       << s.in_play_s << " s\n";
-  out << "  PBS time per game phase:";
+  out << "  " << ours << " time per game phase:";
   for (const auto& [k, v] : s.phase_s) out << " " << k << " " << v << " s;";
-  out << "\n  PBS time per game-tree leaf:";
+  out << "\n  " << ours << " time per game-tree leaf:";
   for (const auto& [k, v] : s.leaf_s) out << " " << k << " " << v << " s;";
   out << "\n  strategy tick: mean " << s.tick_mean_us << " us, p99 " << s.tick_p99_us << " us ("
       << s.ticks << " ticks)\n";

@@ -3,6 +3,7 @@
 // link, and `pbs match` on the command line.
 #include "pbs/sim/match.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -219,7 +220,47 @@ TEST(MatchCli, JsonTotalsOfSeededMatches) {
   for (const Json& m : j["matches"]) gf += m["score"][0].get<int>();
   EXPECT_EQ(t["goals_for"], gf);
   EXPECT_EQ(t["goal_difference"], t["goals_for"].get<int>() - t["goals_against"].get<int>());
+  // The mean difference per match and its 95 % interval (t with 1 degree of freedom: 12.706).
+  const double d0 = j["matches"][0]["score"][0].get<int>() - j["matches"][0]["score"][1].get<int>();
+  const double d1 = j["matches"][1]["score"][0].get<int>() - j["matches"][1]["score"][1].get<int>();
+  const double mean = (d0 + d1) / 2, half = 12.706 * std::abs(d0 - d1) / 2;
+  EXPECT_DOUBLE_EQ(t["goal_difference_per_match"].get<double>(), mean);
+  EXPECT_NEAR(t["goal_difference_ci95"][0].get<double>(), mean - half, 1e-9);
+  EXPECT_NEAR(t["goal_difference_ci95"][1].get<double>(), mean + half, 1e-9);
   EXPECT_GT(t["real_time_factor"].get<double>(), 0);
+}
+
+// Each PBS team is named by its config: the "name" key, else the file name; and a user's
+// --config plays against the shipped config, not against itself.
+TEST(MatchCli, TeamsAreNamedByTheirConfigsAndTheOpponentIsTheShippedOne) {
+  const std::filesystem::path dir = test::FreshDir("pbs_match_names", "configs");
+  std::ofstream(dir / "alpha.json") << R"({"grid": {"cell_m": 0.1}})";
+  std::ofstream(dir / "beta.json") << R"({"name": "B-team", "tick": {"park_margin_m": 0.6}})";
+  CliRun r = Pbs("match --duration 4 --json --config " + (dir / "alpha.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  Json j = Json::parse(r.out);
+  EXPECT_EQ(j["teams"][0]["name"], "alpha");
+  EXPECT_EQ(j["teams"][1]["name"], "shipped");
+  EXPECT_EQ(j["teams"][1]["player"], "pbs");
+  r = Pbs("match --duration 4 --config " + (dir / "alpha.json").string() + " --opponent " +
+          (dir / "beta.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("^alpha [0-9]+ : [0-9]+ B-team   \\(seed 1,"));
+  EXPECT_THAT(r.out, ::testing::HasSubstr("\n                     alpha  B-team\n"));
+  r = Pbs("match --duration 4 --opponent static --matches 2 --config " +
+          (dir / "beta.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("seed 2: B-team "));
+  EXPECT_THAT(r.out, ::testing::HasSubstr("2 matches, B-team against static: "));
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("\ngoal difference per match [-+][0-9.]+, 95% "
+                                              "confidence interval [-+][0-9.]+ \\.\\. "
+                                              "[-+][0-9.]+: "));
+  // Without --config both sides play the shipped config.
+  r = Pbs("match --duration 4 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = Json::parse(r.out);
+  EXPECT_EQ(j["teams"][0]["name"], "shipped");
+  EXPECT_EQ(j["teams"][1]["name"], "shipped");
 }
 
 }  // namespace

@@ -73,6 +73,9 @@ struct MatchOptions {
   OpponentKind opponent = OpponentKind::kPbs;
   StrategyConfig ours;
   StrategyConfig theirs;  ///< used when opponent == kPbs
+  /// What the output calls each team ("" : "pbs" for ours, the opponent's kind for theirs);
+  /// `pbs match` names a PBS team by its config (StrategyConfigName).
+  std::array<std::string, 2> names;
   bool perception_noise = true;
   RefereeConfig referee;  ///< duration and half are taken from above
   /// Records team 0's packets (codec bytes), the RefBox messages of both teams and team 0's
@@ -116,6 +119,8 @@ struct MatchStats {
 };
 
 /// The statistics as JSON (key names in docs/simulator.md).
+/// The name the output gives team `team` (0 ours, 1 theirs): MatchOptions::names, or the default.
+std::string TeamName(const MatchOptions& o, int team);
 Json MatchStatsToJson(const MatchStats& stats, const MatchOptions& options);
 /// The human summary `pbs match` prints.
 std::string FormatMatchStats(const MatchStats& stats, const MatchOptions& options);
