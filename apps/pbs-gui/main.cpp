@@ -20,6 +20,7 @@
 
 #include "pbs/core/cli.h"
 #include "pbs/core/error.h"
+#include "pbs/core/recorder.h"
 #include "pbs/gui/main_window.h"
 #include "pbs/gui/replay.h"
 #include "pbs/gui/replay_bar.h"
@@ -62,8 +63,8 @@ int Run(int argc, char** argv) {
       "The base station window: the match on the field, the robots' information boxes, the "
       "strategy's trees and heat maps with live tuning, skills and PID by hand, the local RefBox.",
       "[--backend sim|udp | --replay LOG] [--config FILE] [--network FILE] [--refbox HOST:PORT] "
-      "[--seed N] "
-      "[--opponent KIND] [--log-dir DIR | --no-log] [--size WxH] [--screenshots DIR]");
+      "[--seed N] [--opponent KIND] [--duration S] [--speed X] [--log-dir DIR | --no-log] "
+      "[--robot-commit HASH] [--mute] [--robot N] [--size WxH] [--screenshots DIR [--at S]]");
   p.Option("--backend", "KIND",
            "sim (default): the embedded simulated match; udp: robots or `pbs sim` over UDP")
       .Option("--replay", "LOG",
@@ -79,7 +80,9 @@ int Run(int argc, char** argv) {
       .Option("--duration", "S", "length of the embedded match in simulated seconds (default 1200)")
       .Option("--speed", "X",
               "embedded match or replay speed, 1 = real time (default 1; 0 as fast as it goes)")
-      .Option("--log-dir", "DIR", "record the match into a new dated log in DIR (default: .)")
+      .Option("--log-dir", "DIR",
+              "record the match into a new dated log in DIR (default: ~/.local/state/pbs/logs, "
+              "or $XDG_STATE_HOME/pbs/logs)")
       .Switch("--no-log", "do not record")
       .Option("--robot-commit", "HASH",
               "the code version the robots should run (default: the one most robots report)")
@@ -122,7 +125,8 @@ int Run(int argc, char** argv) {
     o.duration_s = p.Number("--duration", 1200, 1, 1e6, "simulated seconds");
     o.config_path = p.Value("--config");
     o.record = !p.Has("--no-log") && !screenshots;
-    o.log_folder = p.Value("--log-dir", ".");
+    if (o.record)
+      o.log_folder = p.Has("--log-dir") ? p.Value("--log-dir") : pbs::DefaultLogFolder();
     source = pbs::gui::MakeSimSource(o);
   } else {
     if (p.Has("--opponent") || p.Has("--seed") || screenshots)
@@ -132,7 +136,8 @@ int Run(int argc, char** argv) {
     o.network_path = p.Value("--network");
     o.refbox = p.Value("--refbox");
     o.record = !p.Has("--no-log");
-    o.log_folder = p.Value("--log-dir", ".");
+    if (o.record)
+      o.log_folder = p.Has("--log-dir") ? p.Value("--log-dir") : pbs::DefaultLogFolder();
     source = pbs::gui::MakeStationSource(o);
   }
 

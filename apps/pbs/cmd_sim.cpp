@@ -1,4 +1,7 @@
+#include <array>
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -22,26 +25,40 @@
 
 namespace pbs::app {
 
+namespace {
+std::atomic<bool> g_sim_stop{false};
+extern "C" void OnSimStopSignal(int) {
+  g_sim_stop.store(true);
+}
+}  // namespace
+
 int RunSim(const Args& args) {
   ArgParser p("pbs sim",
               "The simulator as its own process, in real time: our five robots speak the robot "
               "link over UDP where the network config puts real robots, so `pbs station` drives "
               "them as it would drive real ones; the opponent team is driven in-process.",
-              "[--network FILE] [--config FILE] [--seed N] [--opponent ball-chaser|static] "
+              "[--network FILE [--port-offset N]] [--config FILE] [--seed N] "
+              "[--opponent ball-chaser|static] "
               "[--duration SECONDS] [--referee] [--json]");
   p.Option("--network", "FILE", "network config (default config/network/loopback.json)")
+      .Option("--port-offset", "N",
+              "add N to every port of the network config (a second simulator on this machine: "
+              "1000; give its pbs station the same)")
       .Option("--config", "FILE",
               "strategy config whose plugin folders and skill parameters our robots use "
               "(default: the built-in one)")
       .Option("--seed", "N", "random seed (default 1)")
       .Option("--opponent", "KIND", "ball-chaser (default) or static")
-      .Option("--duration", "SECONDS", "stop after this long (default: run until killed)")
+      .Option("--duration", "SECONDS",
+              "stop after this long (default: until Ctrl-C or SIGTERM; either way the score "
+              "and figures are printed)")
       .Switch("--referee",
               "run the automatic referee and serve its commands as a RefBox (TCP, the network "
               "config's refbox port) to the base stations that connect")
       .Switch("--json", "print the closing figures as JSON");
   if (!p.Parse(args)) return 0;
   link::NetworkConfig net = link::LoadNetworkConfigOrDefault(p.Value("--network"));
+  link::ApplyPortOffset(net, static_cast<int>(p.Integer("--port-offset", 0, -65535, 65535)));
   link::ResolveHosts(net);
   sim::SimSessionOptions o;
   o.seed = static_cast<std::uint32_t>(p.Integer("--seed", 1, 0, 0xFFFFFFFFL));
@@ -114,8 +131,15 @@ int RunSim(const Args& args) {
   std::vector<RobotReport> reports;
   std::vector<RobotCommand> commands;
   std::uint64_t sent = 0, received = 0, calls_sent = 0;
+  // The score as the world saw the ball cross a goal line (ours first), for the closing summary.
+  std::array<int, 2> score{};
+  int goals_seen = 0;
   const double slice_s = 0.005;
-  while (duration_s <= 0 || session.now_s() < duration_s - 1e-9) {
+  // Ctrl-C or SIGTERM ends the run as --duration does: the summary is printed.
+  g_sim_stop.store(false);
+  std::signal(SIGINT, OnSimStopSignal);
+  std::signal(SIGTERM, OnSimStopSignal);
+  while ((duration_s <= 0 || session.now_s() < duration_s - 1e-9) && !g_sim_stop.load()) {
     const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
     if (session.now_s() + slice_s > wall_s) {
       udp.Wait(session.now_s() + slice_s - wall_s);
@@ -137,6 +161,12 @@ int RunSim(const Args& args) {
         robots[static_cast<std::size_t>(r.robot_id - 1)]->SendReport(r);
         ++sent;
       }
+      const sim::GoalEvent& goal = session.state().last_goal;
+      if (goal.count > goals_seen) {
+        goals_seen = goal.count;
+        if (goal.scoring_team == 0 || goal.scoring_team == 1)
+          ++score[static_cast<std::size_t>(goal.scoring_team)];
+      }
       for (const sim::RefereeCall& call : session.TakeRefereeCalls()) {
         const std::string target = call.team < 0    ? ""
                                    : call.team == 0 ? our_team
@@ -146,6 +176,8 @@ int RunSim(const Args& args) {
       }
     }
   }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   if (refbox_server) refbox_server->Stop();
 #ifdef PBS_HAVE_VISION
   if (vision_server) vision_server->Stop();
@@ -160,6 +192,8 @@ int RunSim(const Args& args) {
   const sim::SimState& s = session.state();
   if (p.Has("--json")) {
     Json j = {{"sim_s", s.time_s},
+              {"score", {score[0], score[1]}},
+              {"opponent", opponent},
               {"reports_sent", sent},
               {"commands_received", received},
               {"undecodable_received", drops},
@@ -168,6 +202,8 @@ int RunSim(const Args& args) {
               {"codec", net.codec}};
     std::cout << j.dump() << "\n";
   } else {
+    std::cout << "pbs sim: score " << score[0] << " : " << score[1] << " (ours : " << opponent
+              << ")\n";
     std::cout << "pbs sim: " << s.time_s << " s simulated; " << sent << " reports sent, "
               << received << " commands received, " << drops << " undecodable datagrams"
               << (o.referee ? ", " + std::to_string(calls_sent) + " RefBox commands sent" : "")

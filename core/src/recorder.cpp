@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -136,25 +137,47 @@ std::string LogFileName(double unix_s) {
   return buf;
 }
 
+std::string DefaultLogFolder() {
+  std::filesystem::path folder;
+  const char* state = std::getenv("XDG_STATE_HOME");
+  const char* home = std::getenv("HOME");
+  if (state && *state == '/')
+    folder = std::filesystem::path(state) / "pbs" / "logs";
+  else if (home && *home == '/')
+    folder = std::filesystem::path(home) / ".local" / "state" / "pbs" / "logs";
+  else
+    return ".";
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw Error(folder.string() + ": cannot create the log folder: " + ec.message());
+  return folder.string();
+}
+
 Recorder::Recorder(const RecorderOptions& options, LogHeader header)
     : header_(std::move(header)), flush_every_(std::max(1, options.flush_every_records)) {
   if (header_.pbs_version.empty()) header_.pbs_version = PbsVersion();
   if (header_.git_commit.empty()) header_.git_commit = GitCommit();
   if (header_.started_utc.empty()) header_.started_utc = UtcNow();
-  std::string path = options.path;
-  if (path.empty()) {
+  std::filesystem::path base = options.path;
+  if (base.empty()) {
     const double now =
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-    std::filesystem::path base = std::filesystem::path(options.folder) / LogFileName(now);
-    path = base.string();
-    for (int k = 2; std::filesystem::exists(path); ++k)
-      path = (base.parent_path() / (base.stem().string() + "-" + std::to_string(k) + ".pbslog"))
-                 .string();
+    base = std::filesystem::path(options.folder) / LogFileName(now);
   }
-  path_ = path;
-  // "x": never overwrite an existing log.
-  file_ = std::fopen(path_.c_str(), "wbx");
-  if (!file_) throw Error(path_ + ": cannot create the log: " + std::strerror(errno));
+  // "x": never overwrite an existing log. A taken name, given or dated, gets -2, -3, ... before
+  // its extension; creating with O_EXCL and trying the next name is race-free between two
+  // recorders starting in the same second.
+  path_ = base.string();
+  int error = 0;
+  for (int k = 2;; ++k) {
+    file_ = std::fopen(path_.c_str(), "wbx");
+    error = errno;
+    if (file_ || error != EEXIST || k > 9999) break;
+    path_ = (base.parent_path() /
+             (base.stem().string() + "-" + std::to_string(k) + base.extension().string()))
+                .string();
+  }
+  if (!file_) throw Error(path_ + ": cannot create the log: " + std::strerror(error));
   std::string magic(kMagic, sizeof kMagic);
   PutU16(&magic, kFormatVersion);
   if (std::fwrite(magic.data(), 1, magic.size(), file_) != magic.size()) {

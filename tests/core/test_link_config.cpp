@@ -93,6 +93,35 @@ TEST(NetworkConfig, StrictErrorsNameFilePointerAndWhatWasExpected) {
   EXPECT_THROW_MSG(LoadNetworkConfig(Bad("missing.json")), Error, "missing.json: cannot open");
 }
 
+// "port_offset" (and --port-offset) moves every port, so a second team or simulator on the same
+// machine takes ports of its own; a port the offset moves off 1..65535 is refused by name.
+TEST(NetworkConfig, PortOffsetMovesEveryPort) {
+  Json j = Json::parse(R"({"refbox": {"port": 28097}, "port_offset": 1000, "robots": [
+      {"id": 1, "address": "127.0.0.1", "report_port": 23010, "command_port": 23110,
+       "debug_port": 23201, "debug_robot_port": 23211, "vision_port": 23301}]})");
+  NetworkConfig c = ParseNetworkConfig(j, "net.json");
+  EXPECT_EQ(c.port_offset, 1000);
+  EXPECT_EQ(c.refbox_port, 29097);
+  const RobotAddress& r = *c.Find(1);
+  EXPECT_EQ(r.report_port, 24010);
+  EXPECT_EQ(r.command_port, 24110);
+  EXPECT_EQ(r.debug_port, 24201);
+  EXPECT_EQ(r.debug_robot_port, 24211);
+  EXPECT_EQ(r.vision_port, 24301);
+  EXPECT_EQ(r.report_source_port, 0) << "0, any port, stays any";
+  ApplyPortOffset(c, 500);
+  EXPECT_EQ(c.port_offset, 1500);
+  EXPECT_EQ(c.Find(1)->report_port, 24510);
+  EXPECT_THROW_MSG(ApplyPortOffset(c, 40000), Error,
+                   "^port offset 40000 moves the RefBox port 29597 to 69597, outside 1..65535$");
+  j["port_offset"] = 42000;
+  EXPECT_THROW_MSG(ParseNetworkConfig(j, "net.json"), Error,
+                   "^net.json: /port_offset: port offset 42000 moves the RefBox port 28097 to "
+                   "70097, outside 1..65535$");
+  j["port_offset"] = "1000";
+  EXPECT_THROW_MSG(ParseNetworkConfig(j, "net.json"), Error, "^net.json: /port_offset: ");
+}
+
 TEST(NetworkConfig, Ipv4Parsing) {
   EXPECT_EQ(ParseIpv4("127.0.0.2"), 0x7F000002u);
   EXPECT_EQ(ParseIpv4("255.255.255.255"), 0xFFFFFFFFu);

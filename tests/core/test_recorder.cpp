@@ -272,7 +272,44 @@ TEST(Recorder, NamesLogsByDateAndTimeAndNeverOverwrites) {
   EXPECT_TRUE(std::regex_match(fs::path(first).filename().string(), name)) << first;
   EXPECT_TRUE(std::regex_match(fs::path(second).filename().string(), name)) << second;
   EXPECT_NE(first, second);
-  EXPECT_THROW_MSG(Recorder r({.path = first}, {}), Error, "cannot create the log: File exists");
+  // A taken name, given with --log or dated, gets -2, -3, ...; the taken file is left alone.
+  const std::string given = (dir / "final.pbslog").string();
+  { Recorder taken({.path = given}, {}); }
+  const auto size = fs::file_size(given);
+  {
+    Recorder again({.path = given}, {});
+    Recorder third({.path = given}, {});
+    EXPECT_EQ(again.path(), (dir / "final-2.pbslog").string());
+    EXPECT_EQ(third.path(), (dir / "final-3.pbslog").string());
+  }
+  EXPECT_EQ(fs::file_size(given), size);
+  EXPECT_THROW_MSG(Recorder r({.path = (dir / "no" / "such.pbslog").string()}, {}), Error,
+                   "such.pbslog: cannot create the log: No such file or directory");
+}
+
+// Without --log or --log-dir the station and the GUI record into the user's own folder.
+TEST(Recorder, DefaultLogFolderIsTheUsersOwn) {
+  const char* state = std::getenv("XDG_STATE_HOME");
+  const char* home = std::getenv("HOME");
+  const std::string saved_state = state ? state : "", saved_home = home ? home : "";
+  const fs::path dir = fs::path(::testing::TempDir()) / "pbs_default_log_folder";
+  fs::remove_all(dir);
+  setenv("XDG_STATE_HOME", (dir / "state").c_str(), 1);
+  EXPECT_EQ(DefaultLogFolder(), (dir / "state" / "pbs" / "logs").string());
+  EXPECT_TRUE(fs::is_directory(dir / "state" / "pbs" / "logs"));
+  unsetenv("XDG_STATE_HOME");
+  setenv("HOME", (dir / "home").c_str(), 1);
+  EXPECT_EQ(DefaultLogFolder(), (dir / "home" / ".local" / "state" / "pbs" / "logs").string());
+  std::ofstream(dir / "file") << "x";
+  setenv("HOME", (dir / "file").c_str(), 1);
+  EXPECT_THROW_MSG(DefaultLogFolder(), Error,
+                   "/file/.local/state/pbs/logs: cannot create the log "
+                   "folder: ");
+  if (state) setenv("XDG_STATE_HOME", saved_state.c_str(), 1);
+  if (home)
+    setenv("HOME", saved_home.c_str(), 1);
+  else
+    unsetenv("HOME");
 }
 
 TEST(Recorder, EveryTickIsOnDiskBeforeTheNextOneStarts) {

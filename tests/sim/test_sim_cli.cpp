@@ -4,7 +4,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "pbs/core/json.h"
 #include "pbs/core/link/network_config.h"
@@ -104,6 +107,54 @@ TEST(SimCliFlags, BadFlagsExitTwo) {
   EXPECT_EQ(WEXITSTATUS(std::system((bin + " sim --opponent pbs 2>/dev/null").c_str())), 2);
   EXPECT_EQ(WEXITSTATUS(std::system((bin + " sim --seeed 1 2>/dev/null").c_str())), 2);
   EXPECT_EQ(WEXITSTATUS(std::system((bin + " sim --help >/dev/null").c_str())), 0);
+}
+
+// Two simulators on one machine, each with its base station, on the loopback preset's ports moved
+// by --port-offset: nothing collides, and each prints its closing summary (the score, the link).
+TEST(SimCliFlags, PortOffsetsLetTwoSimulatorsAndStationsShareAMachine) {
+  const std::string bin = std::string(PBS_BUILD_BIN_DIR) + "/pbs ";
+  const std::string dir = ::testing::TempDir();
+  std::vector<std::string> outs;
+  std::vector<FILE*> pipes;
+  for (int offset : {4000, 4500}) {
+    const std::string o = std::to_string(offset);
+    const std::string sim_out = dir + "/offset_sim_" + o + ".txt";
+    const std::string station_out = dir + "/offset_station_" + o + ".txt";
+    outs.push_back(sim_out);
+    outs.push_back(station_out);
+    pipes.push_back(popen(
+        (bin + "sim --duration 3 --port-offset " + o + " >" + sim_out + " 2>&1; echo $?").c_str(),
+        "r"));
+    pipes.push_back(popen((bin + "station --duration 2.5 --no-refbox --no-log --loopback-only " +
+                           "--port-offset " + o + " >" + station_out + " 2>&1; echo $?")
+                              .c_str(),
+                          "r"));
+  }
+  for (FILE* p : pipes) {
+    ASSERT_NE(p, nullptr);
+    char status[16] = {0};
+    ASSERT_NE(std::fgets(status, sizeof status, p), nullptr);
+    pclose(p);
+    EXPECT_STREQ(status, "0\n");
+  }
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  for (std::size_t i = 0; i < outs.size(); i += 2) {
+    const std::string sim = slurp(outs[i]), station = slurp(outs[i + 1]);
+    EXPECT_THAT(sim, ::testing::ContainsRegex("pbs sim: score [0-9]+ : [0-9]+ \\(ours : "
+                                              "ball-chaser\\)\n"))
+        << sim;
+    EXPECT_THAT(sim, ::testing::Not(::testing::HasSubstr("cannot bind"))) << sim;
+    EXPECT_THAT(station, ::testing::HasSubstr(i == 0 ? "(ports +4000)" : "(ports +4500)"));
+    EXPECT_THAT(station, ::testing::ContainsRegex("pbs station: stopped after [0-9.]+ s, [0-9]+ "
+                                                  "ticks \\([0-9]+ late\\); score 0 : 0"))
+        << station;
+    EXPECT_THAT(station, ::testing::HasSubstr("  robot 1: connected, ")) << station;
+    EXPECT_THAT(station, ::testing::HasSubstr("  log: none\n")) << station;
+  }
+  EXPECT_EQ(WEXITSTATUS(std::system((bin + "sim --port-offset 60000 2>/dev/null").c_str())), 2);
 }
 
 }  // namespace

@@ -258,8 +258,40 @@ NetworkConfig ParseNetworkConfig(const Json& json, const std::string& file) {
     claim(host, a.debug_robot_port, r.PointerTo("debug_robot_port"));
     c.robots.push_back(a);
   }
+  if (root.Has("port_offset")) {
+    const long offset = root.Integer("port_offset", 0, -65535, 65535);
+    try {
+      ApplyPortOffset(c, static_cast<int>(offset));
+    } catch (const Error& e) {
+      root.Fail("port_offset", e.what());
+    }
+  }
   root.Finish();
   return c;
+}
+
+void ApplyPortOffset(NetworkConfig& c, int offset) {
+  if (offset == 0) return;
+  auto shift = [&](std::uint16_t& port, const std::string& what) {
+    if (port == 0) return;
+    const long moved = static_cast<long>(port) + offset;
+    if (moved < 1 || moved > 65535)
+      throw Error("port offset " + std::to_string(offset) + " moves " + what + " " +
+                  std::to_string(port) + " to " + std::to_string(moved) + ", outside 1..65535");
+    port = static_cast<std::uint16_t>(moved);
+  };
+  shift(c.refbox_port, "the RefBox port");
+  for (RobotAddress& a : c.robots) {
+    const std::string robot = "robot " + std::to_string(a.id) + "'s ";
+    shift(a.report_port, robot + "report_port");
+    shift(a.report_source_port, robot + "report_source_port");
+    shift(a.command_port, robot + "command_port");
+    shift(a.command_source_port, robot + "command_source_port");
+    shift(a.debug_port, robot + "debug_port");
+    shift(a.debug_robot_port, robot + "debug_robot_port");
+    shift(a.vision_port, robot + "vision_port");
+  }
+  c.port_offset += offset;
 }
 
 void ResolveHosts(NetworkConfig& c, bool offline) {

@@ -76,6 +76,11 @@ const char* GitCommit();
 /// "pbs-YYYYMMDD-HHMMSS.pbslog" for the local time `unix_s`.
 std::string LogFileName(double unix_s);
 
+/// Where `pbs station` and the GUI put their dated logs without --log or --log-dir: the user's own
+/// folder `$XDG_STATE_HOME/pbs/logs`, else `$HOME/.local/state/pbs/logs` ("." without either),
+/// created when missing. Throws pbs::Error naming the folder when it cannot be created.
+std::string DefaultLogFolder();
+
 struct RecorderOptions {
   /// The log file to create. When empty, a new file LogFileName(now) in `folder`.
   std::string path{};

@@ -57,6 +57,9 @@ struct NetworkConfig {
   std::vector<std::string> refbox_team_addresses;
   LinkTiming timing;
   std::vector<RobotAddress> robots;
+  /// What was added to every port (the file's "port_offset" plus ApplyPortOffset's): two teams
+  /// or simulators on one machine each take their own.
+  int port_offset = 0;
 
   /// The robot with this id, or nullptr.
   const RobotAddress* Find(int id) const;
@@ -76,6 +79,10 @@ std::vector<std::string> SeedTeamAddresses();
 NetworkConfig ParseNetworkConfig(const Json& json, const std::string& file);
 /// Reads and parses a file.
 NetworkConfig LoadNetworkConfig(const std::string& path);
+/// Adds `offset` to every port the config names (the robots' sockets and cameras, the RefBox's;
+/// a port 0, "any", stays 0): what `--port-offset N` does. Throws pbs::Error naming the first
+/// port the offset moves out of 1..65535.
+void ApplyPortOffset(NetworkConfig& config, int offset);
 /// ShareDir()/config/network/loopback.json.
 std::string DefaultNetworkConfigPath();
 /// `path`, or the default preset when `path` is empty.
