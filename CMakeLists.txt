@@ -53,6 +53,8 @@ endif()
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
+# zlib: CRC-32 (robot link, logs, PNG), Adler-32 and deflate (compressed PNG heat maps).
+find_package(ZLIB REQUIRED)
 
 include(cmake/PbsPlugin.cmake)
 
@@ -62,7 +64,9 @@ foreach(data_dir config trees)
   if(NOT EXISTS ${PBS_SHARE_BUILD_DIR}/${data_dir})
     file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${data_dir} ${PBS_SHARE_BUILD_DIR}/${data_dir} SYMBOLIC)
   endif()
-  install(DIRECTORY ${data_dir}/ DESTINATION ${PBS_SHARE_INSTALL_DIR}/${data_dir})
+  # Only the data: trees/ also holds the CMakeLists.txt that builds its conditions.
+  install(DIRECTORY ${data_dir}/ DESTINATION ${PBS_SHARE_INSTALL_DIR}/${data_dir}
+    PATTERN "CMakeLists.txt" EXCLUDE)
 endforeach()
 
 add_subdirectory(plugins/sdk)

@@ -6,7 +6,7 @@ add_library(pbs::core ALIAS pbs_core)
 target_include_directories(pbs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pbs_core PUBLIC pbs::sdk nlohmann_json::nlohmann_json
-  PRIVATE Boost::headers ${CMAKE_DL_LIBS} Threads::Threads)
+  PRIVATE Boost::headers ${CMAKE_DL_LIBS} Threads::Threads ZLIB::ZLIB)
 target_compile_definitions(pbs_core PUBLIC PBS_VERSION="${PROJECT_VERSION}")
 # The heat maps' fused clip / rule / max pass only vectorises with these (no errno from math,
 # no NaN or inf in the maps: the engine refuses non-finite plugin values).

@@ -7,6 +7,11 @@ build=$1 example=$2 work=$3
 rm -rf "$work"
 mkdir -p "$work"
 cmake --install "$build" --prefix "$work/prefix" >"$work/install.log"
+# The share folder holds data only: no build file of the source tree's data folders.
+[ -f "$work/prefix/share/pbs/trees/game.json" ] || { echo "trees not installed"; exit 1; }
+if [ -e "$work/prefix/share/pbs/trees/CMakeLists.txt" ]; then
+  echo "the install put trees/CMakeLists.txt into share/pbs/trees"; exit 1
+fi
 cmake -S "$example" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >"$work/configure.log"
 cmake --build "$work/build" >"$work/build.log"
 before=$(stat -c %Y "$work/prefix/bin/pbs")

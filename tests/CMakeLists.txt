@@ -20,7 +20,7 @@ file(GLOB_RECURSE unit_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/maps/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/trees/*.cpp)
 add_executable(pbs_unit_tests ${unit_sources})
 target_link_libraries(pbs_unit_tests PRIVATE pbs::core pbs::plugins pbs::maps pbs::trees
-  GTest::gtest GTest::gmock GTest::gtest_main)
+  GTest::gtest GTest::gmock GTest::gtest_main ZLIB::ZLIB)
 target_include_directories(pbs_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
 target_compile_definitions(pbs_unit_tests PRIVATE
   PBS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -1,7 +1,6 @@
 #include "pbs/core/png.h"
 
-#include <algorithm>
-#include <array>
+#include <zlib.h>
 
 #include "pbs/core/error.h"
 
@@ -27,12 +26,7 @@ void Chunk(std::string& out, const char type[4], const std::string& data) {
 }  // namespace
 
 std::uint32_t Adler32(const std::uint8_t* data, std::size_t size) {
-  std::uint32_t a = 1, b = 0;
-  for (std::size_t i = 0; i < size; ++i) {
-    a = (a + data[i]) % 65521u;
-    b = (b + a) % 65521u;
-  }
-  return (b << 16) | a;
+  return static_cast<std::uint32_t>(adler32_z(adler32_z(0, nullptr, 0), data, size));
 }
 
 std::string EncodePngRgb(int width, int height, const std::vector<std::uint8_t>& rgb) {
@@ -40,7 +34,8 @@ std::string EncodePngRgb(int width, int height, const std::vector<std::uint8_t>&
       rgb.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3)
     throw Error("PNG: " + std::to_string(rgb.size()) + " bytes do not make " +
                 std::to_string(width) + " x " + std::to_string(height) + " RGB pixels");
-  // Raw image data: each scanline starts with filter type 0 (none).
+  // Raw image data: each scanline starts with filter type 0 (none); heat maps are smooth or flat
+  // over whole regions, which deflate alone compresses well.
   std::vector<std::uint8_t> raw;
   const std::size_t line = static_cast<std::size_t>(width) * 3;
   raw.reserve((line + 1) * static_cast<std::size_t>(height));
@@ -49,23 +44,14 @@ std::string EncodePngRgb(int width, int height, const std::vector<std::uint8_t>&
     const auto* row = rgb.data() + line * static_cast<std::size_t>(r);
     raw.insert(raw.end(), row, row + line);
   }
-  // zlib stream (RFC 1950) of stored deflate blocks (RFC 1951 3.2.4), at most 65535 bytes each.
-  std::string z;
-  z.push_back(0x78);
-  z.push_back(0x01);
-  std::size_t pos = 0;
-  do {
-    const std::size_t len = std::min<std::size_t>(65535, raw.size() - pos);
-    const bool last = pos + len == raw.size();
-    z.push_back(last ? 1 : 0);
-    z.push_back(static_cast<char>(len & 0xFF));
-    z.push_back(static_cast<char>(len >> 8));
-    z.push_back(static_cast<char>(~len & 0xFF));
-    z.push_back(static_cast<char>((~len >> 8) & 0xFF));
-    z.append(reinterpret_cast<const char*>(raw.data() + pos), len);
-    pos += len;
-  } while (pos < raw.size());
-  PutU32(z, Adler32(raw.data(), raw.size()));
+  // The zlib stream (RFC 1950: header, deflate, Adler-32) PNG's IDAT holds.
+  uLongf z_size = compressBound(static_cast<uLong>(raw.size()));
+  std::string z(z_size, '\0');
+  const int rc = compress2(reinterpret_cast<Bytef*>(z.data()), &z_size, raw.data(),
+                           static_cast<uLong>(raw.size()), Z_BEST_SPEED);
+  if (rc != Z_OK)
+    throw Error("PNG: zlib could not compress the image (" + std::to_string(rc) + ")");
+  z.resize(z_size);
 
   std::string ihdr;
   PutU32(ihdr, static_cast<std::uint32_t>(width));

@@ -1,6 +1,7 @@
-// Heat-map files: eq 8.1 colours, the PNG container (chunks, CRCs, stored deflate blocks,
+// Heat-map files: eq 8.1 colours, the PNG container (chunks, CRCs, the deflated image data,
 // Adler-32), the CSV layout and the sidecar, and `pbs eval --maps` end to end.
 #include <unistd.h>
+#include <zlib.h>
 
 #include <array>
 #include <cstdio>
@@ -25,10 +26,11 @@ std::uint32_t U32(const std::string& s, std::size_t at) {
          (std::uint32_t(std::uint8_t(s[at + 2])) << 8) | std::uint32_t(std::uint8_t(s[at + 3]));
 }
 
-// Reads our PNGs back: checks every chunk's CRC and un-stores the deflate blocks.
+// Reads our PNGs back: checks every chunk's CRC and inflates the image data.
 struct DecodedPng {
   std::uint32_t width = 0, height = 0;
   std::string raw;  // filter byte + RGB per scanline
+  std::size_t compressed_bytes = 0;
 };
 DecodedPng Decode(const std::string& png) {
   DecodedPng d;
@@ -53,20 +55,18 @@ DecodedPng Decode(const std::string& png) {
   }
   EXPECT_EQ(types, (std::vector<std::string>{"IHDR", "IDAT", "IEND"}));
   EXPECT_EQ(std::uint8_t(idat[0]), 0x78);
-  std::size_t pos = 2;
-  bool last = false;
-  while (!last) {
-    last = idat[pos] & 1;
-    EXPECT_EQ(idat[pos] & 6, 0) << "not a stored block";
-    const unsigned len = std::uint8_t(idat[pos + 1]) | (std::uint8_t(idat[pos + 2]) << 8);
-    const unsigned nlen = std::uint8_t(idat[pos + 3]) | (std::uint8_t(idat[pos + 4]) << 8);
-    EXPECT_EQ(len ^ 0xFFFFu, nlen);
-    d.raw += idat.substr(pos + 5, len);
-    pos += 5 + len;
-  }
-  EXPECT_EQ(U32(idat, pos),
+  // Inflated by zlib (the same library that deflated it, but it checks the stream as any PNG
+  // reader would: the header, every block, and the Adler-32 at its end).
+  d.raw.resize(static_cast<std::size_t>(d.height) * (1 + 3 * static_cast<std::size_t>(d.width)));
+  uLongf size = static_cast<uLongf>(d.raw.size());
+  EXPECT_EQ(
+      uncompress(reinterpret_cast<Bytef*>(d.raw.data()), &size,
+                 reinterpret_cast<const Bytef*>(idat.data()), static_cast<uLong>(idat.size())),
+      Z_OK);
+  EXPECT_EQ(size, d.raw.size());
+  EXPECT_EQ(U32(idat, idat.size() - 4),
             Adler32(reinterpret_cast<const std::uint8_t*>(d.raw.data()), d.raw.size()));
-  EXPECT_EQ(pos + 4, idat.size());
+  d.compressed_bytes = idat.size();
   return d;
 }
 
@@ -90,7 +90,7 @@ TEST(HeatMapExport, PngHoldsThePixelsWithPlusYUp) {
   sdk::GridSpec g;
   g.cell_m = 0.1;
   g.cols = 200;
-  g.rows = 150;  // 90 KB of pixels: more than one stored block
+  g.rows = 150;  // 90 KB of pixels
   std::vector<float> v(static_cast<std::size_t>(g.size()), 0.0f);
   v[static_cast<std::size_t>(g.Index(0, 0))] = 1.0f;       // bottom-left of the field
   v[static_cast<std::size_t>(g.Index(199, 149))] = -1.0f;  // top-right
@@ -107,6 +107,8 @@ TEST(HeatMapExport, PngHoldsThePixelsWithPlusYUp) {
   EXPECT_EQ(pixel(199, 0), HeatColour(-1.0f));
   EXPECT_EQ(pixel(5, 5), HeatColour(0.0f));
   for (int y = 0; y < 150; ++y) EXPECT_EQ(d.raw[static_cast<std::size_t>(y) * 601], 0);
+  // A map flat but for two cells compresses to a small fraction of its pixels.
+  EXPECT_LT(d.compressed_bytes, d.raw.size() / 20);
   EXPECT_THROW_MSG(EncodePngRgb(2, 2, std::vector<std::uint8_t>(5)), Error,
                    "5 bytes do not make 2 x 2");
 }

@@ -1,6 +1,5 @@
-// A minimal PNG writer for heat-map images: 8-bit RGB, no filtering, deflate "stored" blocks
-// (no compression), so core needs no zlib. Files are about 3 bytes per pixel. Not for reading
-// PNGs or for large photographs.
+// A minimal PNG writer for heat-map images: 8-bit RGB, no filtering, compressed with zlib's
+// deflate. Not for reading PNGs or for large photographs.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +10,7 @@
 
 namespace pbs {
 
-/// Adler-32 (RFC 1950, as the zlib stream uses it) of `size` bytes.
+/// Adler-32 (RFC 1950, as the zlib stream uses it) of `size` bytes (zlib's).
 std::uint32_t Adler32(const std::uint8_t* data, std::size_t size);
 
 /// The bytes of a PNG of `width` x `height` pixels from `rgb` (3 bytes per pixel, rows top to
