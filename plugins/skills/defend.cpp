@@ -13,17 +13,20 @@ namespace pbs::skills {
 
 class Defend : public sdk::Skill {
  public:
-  enum Param { kArcRadius, kSpeed, kClearRadius, kHold };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("arc_radius_m", 0.6, 0.3, 2, "m",
-                        "distance of the keeper from the goal's centre"),
-            sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "top speed"),
-            sdk::Number("clear_radius_m", 2.5, 0, 6, "m",
-                        "a loose ball this near the goal's centre and near the keeper is taken "
-                        "(0: never)"),
-            sdk::Number("hold_s", 1.0, 0, 10, "s",
-                        "holding the ball this long under Defend, the keeper kicks it out")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("arc_radius_m", 0.6, 0.3, 2, "m",
+                  "distance of the keeper from the goal's centre"),
+      sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "top speed"),
+      sdk::Number("clear_radius_m", 2.5, 0, 6, "m",
+                  "a loose ball this near the goal's centre and near the keeper is taken "
+                  "(0: never)"),
+      sdk::Number("hold_s", 1.0, 0, 10, "s",
+                  "holding the ball this long under Defend, the keeper kicks it out")};
+  static constexpr sdk::ParamKey kArcRadius = kParams.Key("arc_radius_m");
+  static constexpr sdk::ParamKey kSpeed = kParams.Key("speed_m_s");
+  static constexpr sdk::ParamKey kClearRadius = kParams.Key("clear_radius_m");
+  static constexpr sdk::ParamKey kHold = kParams.Key("hold_s");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   sdk::SkillDecl Declare() const override {
     sdk::SkillMark ring;
     ring.shape = sdk::SkillMark::Shape::kRing;

@@ -149,15 +149,16 @@ class GatedMap : public sdk::BaseMap {
   static inline std::thread::id thread;
   static inline std::atomic<int> gated_values{0};
 
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("radius_m", 1.0, 0.1, 5.0, "m", "stamp radius")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("radius_m", 1.0, 0.1, 5.0, "m", "stamp radius")};
+  static constexpr sdk::ParamKey kRadius = kParams.Key("radius_m");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   sdk::MapScope Scope() const override { return sdk::MapScope::kRobot; }
   sdk::MapKind Kind() const override { return sdk::MapKind::kInfluence; }
-  double StampRadius(const sdk::Params& p) const override { return p[0]; }
+  double StampRadius(const sdk::Params& p) const override { return p[kRadius]; }
   float StampValue(double dx, double dy, int, const sdk::Params& p) const override {
-    if (p[0] == 0.3) return dx > 0.25 ? std::numeric_limits<float>::quiet_NaN() : 0.0f;
-    if (p[0] != 2.0) return 0.25f;
+    if (p[kRadius] == 0.3) return dx > 0.25 ? std::numeric_limits<float>::quiet_NaN() : 0.0f;
+    if (p[kRadius] != 2.0) return 0.25f;
     std::unique_lock lock(mutex);
     if (!entered) {
       entered = true;
@@ -204,7 +205,7 @@ TEST(HeatMapEngine, ParametersArePrecomputedOffTheTickAndSwappedInAfter) {
   EXPECT_EQ(GatedMap::gated_values, 0);  // no tick waited for the precomputation
   EXPECT_FLOAT_EQ(f.At(0, {0.55, 0.05}), 0.25f);
   EXPECT_FLOAT_EQ(f.At(0, {1.55, 0.05}), 0.0f);
-  EXPECT_EQ(f.engine.params(index)[0], 1.0);
+  EXPECT_EQ(f.engine.params(index).Get("radius_m"), 1.0);
   EXPECT_TRUE(f.engine.params_pending());
 
   {
@@ -215,7 +216,7 @@ TEST(HeatMapEngine, ParametersArePrecomputedOffTheTickAndSwappedInAfter) {
   f.engine.WaitForParams();
   EXPECT_FALSE(f.engine.params_pending());
   f.Compute();  // the first tick after it swaps the new stamps in
-  EXPECT_EQ(f.engine.params(index)[0], 2.0);
+  EXPECT_EQ(f.engine.params(index).Get("radius_m"), 2.0);
   EXPECT_FLOAT_EQ(f.At(0, {0.55, 0.05}), 0.5f);
   EXPECT_FLOAT_EQ(f.At(0, {1.55, 0.05}), 0.5f);
   EXPECT_TRUE(f.engine.TakeParamErrors().empty());
@@ -231,18 +232,19 @@ TEST(HeatMapEngine, ABackgroundPrecomputationThatFailsKeepsTheOldParameters) {
   f.engine.WaitForParams();
   const std::vector<std::string> errors = f.engine.TakeParamErrors();
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_THAT(errors[0], ::testing::ContainsRegex(
-                             "^base map 'gated': StampValue\\(0.3, -0.3, 0\\) = .* is not a finite "
-                             "number \\(radius_m = 0.3\\)"));
+  EXPECT_THAT(errors[0],
+              ::testing::ContainsRegex(
+                  "^base map 'gated': StampValue\\(\\) returned .* at \\(0.3, -0.3\\) of "
+                  "variant 0, not a finite number \\(radius_m = 0.3\\)$"));
   f.Compute();
-  EXPECT_EQ(f.engine.params(index)[0], 1.0);
+  EXPECT_EQ(f.engine.params(index).Get("radius_m"), 1.0);
   EXPECT_FLOAT_EQ(f.At(0, {0.55, 0.05}), 0.25f);
   // A request superseded by a newer one before it is swapped in never shows.
   f.engine.SetParamsInBackground(index, sdk::Params(map->Parameters(), {1.5}));
   f.engine.SetParams(index, sdk::Params(map->Parameters(), {0.5}));
   f.engine.WaitForParams();
   f.Compute();
-  EXPECT_EQ(f.engine.params(index)[0], 0.5);
+  EXPECT_EQ(f.engine.params(index).Get("radius_m"), 0.5);
   EXPECT_FLOAT_EQ(f.At(0, {0.55, 0.05}), 0.25f);
   EXPECT_FLOAT_EQ(f.At(0, {0.65, 0.05}), 0.0f);  // beyond the 0.5 m stamp
 }

@@ -88,6 +88,12 @@ std::string DefaultNetworkConfigPath();
 /// `path`, or the default preset when `path` is empty.
 NetworkConfig LoadNetworkConfigOrDefault(const std::string& path);
 
+/// The network of a simulated match on an in-memory network (`pbs match`, the GUI's embedded
+/// match, and the logs they write): the loopback preset's robots 1 to `robots` and their ports,
+/// with `codec` (the memory network has no kernel, so the ports are just names). Its text goes
+/// into a match log's header, so that a re-run reads the log as a station's.
+Json MatchNetworkJson(const std::string& codec, int robots = 5);
+
 /// Gives every robot (and the RefBox) named by host name an address: each of its `address`
 /// entries in turn, the first that resolves to IPv4 wins. Throws pbs::Error
 /// "FILE: /robots/0/address: none of 'robot1', 'robot1.local' resolves to an IPv4 address
