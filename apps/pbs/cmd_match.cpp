@@ -89,7 +89,7 @@ int RunMatch(const Args& args) {
   const bool self_play = opponent_config.empty() && !p.Has("--config");
   o.theirs = self_play                 ? o.ours
              : opponent_config.empty() ? LoadStrategyConfigOrDefault("")
-                                       : LoadStrategyConfig(opponent_config);
+                                       : LoadStrategyConfigOrDefault(opponent_config);
   o.names[0] = StrategyConfigName(o.ours);
   if (o.opponent == sim::OpponentKind::kPbs) o.names[1] = StrategyConfigName(o.theirs);
   PluginHost ours, theirs_host;

@@ -59,7 +59,7 @@ void ReportDamage(const std::string& path, const ReplaySummary& s) {
 
 // --config: the strategy re-run on the recorded inputs, and where it decides otherwise.
 int Rerun(LogReader& reader, const ReplayOptions& options, const ArgParser& p) {
-  const StrategyConfig config = LoadStrategyConfig(p.Value("--config"));
+  const StrategyConfig config = LoadStrategyConfigOrDefault(p.Value("--config"));
   PluginHost host;
   PreparePluginHost(host, config);
   Strategy strategy(config, host);
