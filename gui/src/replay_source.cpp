@@ -57,7 +57,7 @@ std::array<int, 2> ScoreOf(const Json& d) {
 /// The strategy config of the re-run: the option's, else the one the header names (with a note
 /// when it changed or is gone since), else the default one.
 StrategyConfig ConfigFor(const ReplaySourceOptions& o, const LogHeader& h, std::string& note) {
-  if (!o.config_path.empty()) return LoadStrategyConfig(o.config_path);
+  if (!o.config_path.empty()) return LoadStrategyConfigOrDefault(o.config_path);
   const std::string& recorded = h.strategy_config_path;
   if (recorded.empty()) return LoadStrategyConfigOrDefault("");
   if (!std::filesystem::exists(recorded)) {
@@ -68,7 +68,7 @@ StrategyConfig ConfigFor(const ReplaySourceOptions& o, const LogHeader& h, std::
   if (ReadText(recorded) != h.strategy_config_text)
     AddNote(note,
             recorded + " changed since the log was recorded: the re-run uses it as it is now");
-  return LoadStrategyConfig(recorded);
+  return LoadStrategyConfigOrDefault(recorded);  // layered, as it was when recorded
 }
 
 }  // namespace
