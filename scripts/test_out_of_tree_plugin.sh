@@ -4,6 +4,11 @@
 # usage: test_out_of_tree_plugin.sh BUILD_DIR EXAMPLE_DIR WORK_DIR
 set -euo pipefail
 source "$(dirname "$0")/out_of_tree_build.sh" "$@"
+# The share folder holds data only: no build file of the source tree's data folders.
+[ -f "$work/prefix/share/pbs/trees/game.json" ] || { echo "trees not installed"; exit 1; }
+if [ -e "$work/prefix/share/pbs/trees/CMakeLists.txt" ]; then
+  echo "the install put trees/CMakeLists.txt into share/pbs/trees"; exit 1
+fi
 before=$(stat -c %Y "$work/prefix/bin/pbs")
 PBS_PLUGIN_PATH="$work/build/plugins" "$work/prefix/bin/pbs" plugins --json >"$work/plugins.json"
 grep -q '"name": "ring_map"' "$work/plugins.json" || { echo "ring_map not listed by the installed pbs"; exit 1; }

@@ -23,7 +23,7 @@ file(GLOB_RECURSE unit_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/maps/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/trees/*.cpp)
 add_executable(pbs_unit_tests ${unit_sources})
 target_link_libraries(pbs_unit_tests PRIVATE pbs::core pbs::plugins pbs::maps pbs::trees
-  GTest::gtest GTest::gmock GTest::gtest_main)
+  GTest::gtest GTest::gmock GTest::gtest_main ZLIB::ZLIB)
 target_include_directories(pbs_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
 target_compile_definitions(pbs_unit_tests PRIVATE
   PBS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -32,6 +32,11 @@ target_compile_definitions(pbs_unit_tests PRIVATE
   PBS_BUILD_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   PBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pbs_unit_tests pbs_all_plugins pbs_test_plugins pbs)
+if(TARGET pbs-gui)
+  # The command-line tests check the window's flags and messages too.
+  add_dependencies(pbs_unit_tests pbs-gui)
+  target_compile_definitions(pbs_unit_tests PRIVATE PBS_TEST_HAS_GUI=1)
+endif()
 gtest_discover_tests(pbs_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # The SDK as a plugin author gets it: install PBS into a scratch prefix, build the tutorial base
