@@ -7,6 +7,10 @@ target_include_directories(pbs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pbs_core PUBLIC pbs::sdk nlohmann_json::nlohmann_json
   PRIVATE Boost::headers ${CMAKE_DL_LIBS} Threads::Threads)
+# NLopt fits the probability formulae's parameters to logged outcomes (calibration.cpp,
+# docs/calibration.md): a derivative-free, bound-constrained local optimiser, nothing else uses it.
+find_package(NLopt CONFIG REQUIRED)
+target_link_libraries(pbs_core PRIVATE NLopt::nlopt)
 target_compile_definitions(pbs_core PUBLIC PBS_VERSION="${PROJECT_VERSION}")
 # The heat maps' fused clip / rule / max pass only vectorises with these (no errno from math,
 # no NaN or inf in the maps: the engine refuses non-finite plugin values).

@@ -14,6 +14,7 @@ packages=(
   qt6-speech-flite-plugin libxkbcommon-dev fonts-dejavu-core xvfb xauth
   libsimbody-dev liblapack-dev libblas-dev python3
   libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler libpng-dev libjpeg-dev
+  libnlopt-cxx-dev
 )
 missing=()
 for p in "${packages[@]}"; do

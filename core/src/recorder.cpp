@@ -71,6 +71,7 @@ std::string UtcNow() {
 Json HeaderToJson(const LogHeader& h) {
   return Json{
       {"format", h.format_version},
+      {"format_minor", h.format_minor},
       {"pbs_version", h.pbs_version},
       {"git_commit", h.git_commit},
       {"started_utc", h.started_utc},
@@ -88,6 +89,7 @@ LogHeader HeaderFromJson(const std::string& text, const std::string& file) {
     o.Fail("format", "the header says format " + std::to_string(h.format_version) +
                          ", the preamble says " + std::to_string(kFormatVersion) +
                          " (this build reads format " + std::to_string(kFormatVersion) + ")");
+  h.format_minor = o.Integer("format_minor", 0, 0, 65535);
   h.pbs_version = o.String("pbs_version");
   h.git_commit = o.String("git_commit");
   h.started_utc = o.String("started_utc", "");
@@ -138,6 +140,7 @@ std::string LogFileName(double unix_s) {
 
 Recorder::Recorder(const RecorderOptions& options, LogHeader header)
     : header_(std::move(header)), flush_every_(std::max(1, options.flush_every_records)) {
+  header_.format_minor = kLogFormatMinor;
   if (header_.pbs_version.empty()) header_.pbs_version = PbsVersion();
   if (header_.git_commit.empty()) header_.git_commit = GitCommit();
   if (header_.started_utc.empty()) header_.started_utc = UtcNow();
@@ -223,6 +226,11 @@ void Recorder::Decision(std::string_view json_text, double time_s) {
 void Recorder::Drops(LogChannel channel, int robot_id, std::string_view json_counts,
                      double time_s) {
   Append(LogRecordType::kDrops, LogDirection::kIn, channel, robot_id, time_s, json_counts, false);
+}
+
+void Recorder::Kick(int robot_id, std::string_view json_event, double time_s) {
+  Append(LogRecordType::kKick, LogDirection::kNone, LogChannel::kNone, robot_id, time_s, json_event,
+         false);
 }
 
 void Recorder::Flush() {

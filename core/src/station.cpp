@@ -177,6 +177,8 @@ const Decision& Station::Step() {
     Json j = DecisionToJson(d, strategy_);
     j[kRefboxEventsKey] = events;
     recorder_->Decision(j.dump(-1, ' ', false, Json::error_handler_t::replace), Now());
+    for (const Json& k : kicks_.Observe(d, strategy_))
+      recorder_->Kick(k["kicker"].get<int>(), k.dump(), Now());
   }
   ++ticks_;
   ++period_ticks_;

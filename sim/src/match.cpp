@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "pbs/core/calibration.h"
 #include "pbs/core/error.h"
 #include "pbs/core/link/clock.h"
 #include "pbs/core/link/codec.h"
@@ -78,6 +79,7 @@ double MatchStats::possession_pct(int team) const {
 }
 
 struct Match::Impl {
+  KickEventLog kicks;  // our kicks for the log's kick records (calibration)
   struct PendingPass {
     bool active = false;
     int team = 0, receiver = 0;
@@ -262,7 +264,11 @@ struct Match::Impl {
     const double dt = 1.0 / options.tick_hz;
     stats.phase_s[ToString(d.phase)] += dt;
     stats.leaf_s[d.game_leaf.empty() ? "(none)" : d.game_leaf] += dt;
-    if (options.recorder) options.recorder->Decision(DecisionToJson(d, *strategies[0]).dump(), t);
+    if (options.recorder) {
+      options.recorder->Decision(DecisionToJson(d, *strategies[0]).dump(), t);
+      for (const Json& k : kicks.Observe(d, *strategies[0]))
+        options.recorder->Kick(k["kicker"].get<int>(), k.dump(), t);
+    }
     for (RobotCommand c : strategies[0]->Commands()) {
       if (c.robot_id >= 1 && c.robot_id <= kRobotsPerTeam) {
         if (const auto& m = manual[0][static_cast<std::size_t>(c.robot_id - 1)]) c.command = *m;

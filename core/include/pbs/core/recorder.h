@@ -30,7 +30,15 @@ enum class LogRecordType : std::uint8_t {
   /// JSON object: datagrams of one robot and channel the link dropped since the previous such
   /// record, by reason ({"bad_checksum": 412, "wrong_sender": 3}); names are link::DropReasonName.
   kDrops = 5,
+  /// JSON object: one kick of ours as the strategy decided it (calibration.h, KickEventLog): the
+  /// kicker, the kind and intended target, the formula, its parameters and inputs, and the
+  /// probability it returned. Written from format minor version 1 on.
+  kKick = 6,
 };
+
+/// The minor format version this build writes into headers: 1 adds kick records. Minor versions
+/// only add record types or header keys, so every reader of format 1 reads every minor version.
+inline constexpr int kLogFormatMinor = 1;
 
 /// A record time beyond this (about 116 days) is not a match's: the reader refuses it.
 inline constexpr double kMaxLogTimeS = 1e7;
@@ -55,6 +63,8 @@ struct LogRecord {
 /// What the header says.
 struct LogHeader {
   int format_version = 1;
+  /// 0 in logs written before minor versions existed; kLogFormatMinor for this build's logs.
+  int format_minor = 0;
   std::string pbs_version;  ///< PBS_VERSION of the writer
   std::string git_commit;   ///< the writer's commit at configure time, or "unknown"
   std::string started_utc;  ///< "2026-12-13T08:30:00Z"
@@ -115,6 +125,8 @@ class Recorder {
   void Decision(std::string_view json_text, double time_s);
   /// Appends a drop-count record (LogRecordType::kDrops): `json_counts` is the JSON object.
   void Drops(LogChannel channel, int robot_id, std::string_view json_counts, double time_s);
+  /// Appends a kick record (LogRecordType::kKick): `json_event` is the JSON object.
+  void Kick(int robot_id, std::string_view json_event, double time_s);
   void Flush();
 
   std::uint64_t records() const;

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "pbs/core/calibration.h"
 #include "pbs/core/json.h"
 #include "pbs/core/link/network_config.h"
 #include "pbs/core/link/robot_link.h"
@@ -139,6 +140,7 @@ class Station {
   Strategy& strategy_;
   double start_steady_s_ = 0;
   std::unique_ptr<Recorder> recorder_;
+  KickEventLog kicks_;  // our kicks for the log's kick records (calibration)
   std::unique_ptr<link::RobotLink> link_;
   std::unique_ptr<refbox::Client> client_;
   std::vector<RobotReport> reports_;
