@@ -41,7 +41,10 @@ std::vector<sdk::ParamDecl> GoalOpenAngle::Parameters() const {
           sdk::Number("deviation_m", 8, 0.1, 50, "m",
                       "spread of the normal curve around the best distance"),
           sdk::Number("robot_size_m", 0.5, 0, 2, "m",
-                      "radius of the disc an opponent shadows the goal mouth with")};
+                      "radius of the disc an opponent shadows the goal mouth with"),
+          sdk::Number("peak", 1, 0.01, 1, "1",
+                      "the success of the best action (the curve's top; 1 as in eq 7.2), "
+                      "what calibration fits to the outcomes")};
 }
 
 double GoalOpenAngle::OpenFraction(const sdk::ActionQuery& q, double r,
@@ -86,7 +89,8 @@ double GoalOpenAngle::OpenFraction(const sdk::ActionQuery& q, double r,
 
 double GoalOpenAngle::Probability(const sdk::ActionQuery& q, const sdk::Params& p,
                                   std::vector<sdk::Influence>* explain) const {
-  const double tp = sdk::IdealDistanceCurve(sdk::ActionLength(q), p[kBestDistance], p[kDeviation]);
+  const double tp =
+      p[kPeak] * sdk::IdealDistanceCurve(sdk::ActionLength(q), p[kBestDistance], p[kDeviation]);
   return tp * OpenFraction(q, p[kRobotSize], explain);
 }
 

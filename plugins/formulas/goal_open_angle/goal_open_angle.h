@@ -25,7 +25,7 @@ namespace pbs::formulas {
 
 class GoalOpenAngle : public sdk::Formula {
  public:
-  enum Param { kBestDistance, kDeviation, kRobotSize };
+  enum Param { kBestDistance, kDeviation, kRobotSize, kPeak };
   std::vector<sdk::ParamDecl> Parameters() const override;
   double Probability(const sdk::ActionQuery& query, const sdk::Params& params,
                      std::vector<sdk::Influence>* explain) const override;

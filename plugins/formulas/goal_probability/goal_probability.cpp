@@ -10,12 +10,16 @@ std::vector<sdk::ParamDecl> GoalProbability::Parameters() const {
                       "an opponent nearer than this to the line of the shot blocks it (S_robot)"),
           sdk::Number("influence_factor", 2, 1, 10, "1",
                       "opponents within robot_size_m times this of the line weaken the shot "
-                      "(dist_start_infl)")};
+                      "(dist_start_infl)"),
+          sdk::Number("peak", 1, 0.01, 1, "1",
+                      "the success of the best action (the curve's top; 1 as in eq 7.2), "
+                      "what calibration fits to the outcomes")};
 }
 
 double GoalProbability::Probability(const sdk::ActionQuery& q, const sdk::Params& p,
                                     std::vector<sdk::Influence>* explain) const {
-  const double tp = sdk::IdealDistanceCurve(sdk::ActionLength(q), p[kBestDistance], p[kDeviation]);
+  const double tp =
+      p[kPeak] * sdk::IdealDistanceCurve(sdk::ActionLength(q), p[kBestDistance], p[kDeviation]);
   return tp * sdk::LineInfluence(q, p[kRobotSize], p[kInfluenceFactor], explain);
 }
 

@@ -18,7 +18,7 @@ namespace pbs::formulas {
 
 class PassProbability : public sdk::Formula {
  public:
-  enum Param { kBestDistance, kDeviation, kRobotSize, kInfluenceFactor };
+  enum Param { kBestDistance, kDeviation, kRobotSize, kInfluenceFactor, kPeak };
   std::vector<sdk::ParamDecl> Parameters() const override;
   double Probability(const sdk::ActionQuery& query, const sdk::Params& params,
                      std::vector<sdk::Influence>* explain) const override;
