@@ -10,6 +10,7 @@ add_executable(pbs
   pbs/cmd_replay.cpp
   pbs/cmd_log.cpp
   pbs/cmd_vision.cpp
+  pbs/cmd_calibrate.cpp
 )
 target_link_libraries(pbs PRIVATE pbs::core pbs::sim)
 # `pbs vision` and the cameras `pbs sim` serves; without gRPC they say what was missing.

@@ -18,5 +18,6 @@ int RunRefbox(const Args& args);
 int RunReplay(const Args& args);
 int RunLog(const Args& args);
 int RunVision(const Args& args);
+int RunCalibrate(const Args& args);
 
 }  // namespace pbs::app

@@ -31,6 +31,8 @@ const Command kCommands[] = {
      pbs::app::RunReplay},
     {"log", "look into match logs: 'pbs log stats LOG' for per-robot link statistics",
      pbs::app::RunLog},
+    {"calibrate", "fit the probability formulae to what happened in match logs",
+     pbs::app::RunCalibrate},
     {"plugins", "every plugin found, with its parameters, defaults, ranges and units",
      pbs::app::RunPlugins},
     {"vision", "a robot's cameras over gRPC: list them, or grab one frame as PNG or JPEG",

@@ -131,7 +131,8 @@ int Outcome(const Kick& k, const std::vector<Tick>& ticks) {
 
 }  // namespace
 
-void ExtractSamples(LogReader& reader, SampleSet& out, const std::function<void(double)>& progress) {
+void ExtractSamples(LogReader& reader, SampleSet& out,
+                    const std::function<void(double)>& progress) {
   const std::string& path = reader.path();
   if (out.logs == 0) out.field = FieldOf(reader.header());
   ++out.logs;
@@ -276,9 +277,8 @@ double Thunk(const std::vector<double>& x, std::vector<double>& grad, void* data
 
 }  // namespace
 
-FitResult FitFormula(const std::string& name, const sdk::Formula& formula,
-                     const sdk::Params& start, const std::vector<CalibrationSample>& samples,
-                     const sdk::Field& field) {
+FitResult FitFormula(const std::string& name, const sdk::Formula& formula, const sdk::Params& start,
+                     const std::vector<CalibrationSample>& samples, const sdk::Field& field) {
   if (samples.empty()) throw Error(name + ": no samples to fit (no pass or shot it scored)");
   Objective obj{&formula, start, {}, &samples, &field};
   FitResult r;

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "pbs/core/config.h"
 #include "pbs/core/json.h"
 #include "pbs/core/recorder.h"
 #include "pbs/sdk/formula.h"
@@ -134,6 +135,46 @@ double Rescore(const sdk::Formula& formula, const sdk::Params& params,
 /// the last round(holdout * n) held out.
 void SplitSamples(std::size_t n, double holdout, unsigned seed, std::vector<std::size_t>& train,
                   std::vector<std::size_t>& test);
+
+struct CalibrationOptions {
+  std::string formula = "all";  ///< "pass", "goal" or "all"
+  double holdout = 0.3;         ///< the held-out fraction of each formula's samples
+  unsigned seed = 1;            ///< of the split
+  int bins = 10;                ///< reliability bins
+};
+
+/// One formula's calibration: its samples, the fit on the training part and the scores on the
+/// held-out part, before (the probabilities the logs recorded) and after (the fitted values).
+struct FormulaCalibration {
+  std::string name;  ///< the manifest name
+  SampleKind kind = SampleKind::kPass;
+  int samples = 0, train = 0, test = 0;
+  double success_rate = 0;
+  Scores before, after;
+  FitResult fit;
+};
+
+struct CalibrationReport {
+  std::vector<FormulaCalibration> formulas;
+  int logs = 0, kick_records = 0, unresolved = 0, bad_records = 0;
+  std::vector<std::string> problems;
+};
+
+/// Fits every formula the samples name (filtered by options.formula), creating each from `host`
+/// with `config`'s overrides and the recorded values as the start. Throws pbs::Error when there
+/// is no sample at all (naming each log's problem), when a formula has too few samples to hold
+/// some out, or when it declares no number parameter.
+CalibrationReport Calibrate(const SampleSet& set, PluginHost& host, const StrategyConfig& config,
+                            const CalibrationOptions& options);
+
+Json CalibrationToJson(const CalibrationReport& report);
+/// The table `pbs calibrate` prints.
+std::string FormatCalibration(const CalibrationReport& report);
+
+/// The strategy config at `base_path` (a JSON file) with the fitted parameters in its
+/// "plugins" section and its relative paths made absolute, so it loads with --config from
+/// anywhere. Throws pbs::Error naming the file when it cannot be read.
+Json CalibratedConfig(const std::string& base_path, const CalibrationReport& report);
 
 /// A reliability diagram (predicted on x, observed on y, both 0..1): the diagonal, one dot per
 /// bin with its Wilson interval as a vertical bar, bins' counts as grey bars along the bottom
