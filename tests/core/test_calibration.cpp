@@ -319,7 +319,7 @@ TEST(CalibrationCli, LogWithoutKicksIsOneClearLine) {
     rec.Decision(Tick(0.025, true, 0, 2), 0.025);
   }
   const test::CliRun r = test::RunPbs("calibrate " + path);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);  // a bad file is the user's to fix, like a bad flag
   EXPECT_THAT(r.err, ::testing::HasSubstr("no pass or shot samples in 1 log"));
   EXPECT_THAT(r.err, ::testing::HasSubstr("no kick records (nobody of ours passed or shot)"));
   const test::CliRun bad = test::RunPbs("calibrate " + path + " --formula kick");
