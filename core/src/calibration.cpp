@@ -285,13 +285,13 @@ FitResult FitFormula(const std::string& name, const sdk::Formula& formula, const
   std::vector<double> lo, hi, x0;
   for (std::size_t i = 0; i < start.size(); ++i) {
     const sdk::ParamDecl& d = start.decls()[i];
-    FittedParam fp{d.name, start[i], start[i], d.min, d.max, false};
+    FittedParam fp{d.name, start.values()[i], start.values()[i], d.min, d.max, false};
     if (d.type == sdk::ParamType::kNumber && d.max > d.min) {
       fp.fitted = true;
       obj.free.push_back(i);
       lo.push_back(d.min);
       hi.push_back(d.max);
-      x0.push_back(std::clamp(start[i], d.min, d.max));
+      x0.push_back(std::clamp(start.values()[i], d.min, d.max));
     }
     r.params.push_back(fp);
   }

@@ -21,7 +21,7 @@ Json Point(sdk::Vec2 p) {
 
 Json ParamsJson(const sdk::Params& p) {
   Json j = Json::object();
-  for (std::size_t i = 0; i < p.size(); ++i) j[p.decls()[i].name] = p[i];
+  for (std::size_t i = 0; i < p.size(); ++i) j[p.decls()[i].name] = p.values()[i];
   return j;
 }
 

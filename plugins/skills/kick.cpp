@@ -18,42 +18,39 @@ namespace pbs::skills {
 
 class Kick : public sdk::Skill {
  public:
-  enum Param {
-    kMaxMove,
-    kAimTolerance,
-    kPassStrengthPerM,
-    kSpeed,
-    kMaxKickSpeed,
-    kLobAngle,
-    kLobLanding,
-    kMaxMoveTime,
-    kPressRadius,
-    kClearBelow,
-    kClearLane,
-    kClearAim
-  };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("max_move_m", 3.0, 0, 3, "m", "longest move with the ball (MSL: 3 m)"),
-            sdk::Number("aim_tolerance_rad", 0.06, 0.005, 0.5, "rad",
-                        "aim error accepted before kicking"),
-            sdk::Number("pass_strength_per_m", 0.06, 0.01, 0.5, "1/m",
-                        "pass strength per metre of pass"),
-            sdk::Number("speed_m_s", 1.2, 0.1, 3, "m/s", "speed while moving with the ball"),
-            sdk::Number("max_kick_speed_m_s", 9.0, 1, 20, "m/s",
-                        "ball speed of a full-strength kick (the kicker's calibration)"),
-            sdk::Number("lob_angle_rad", 0.87, 0.1, 1.4, "rad", "elevation of a lobbed kick"),
-            sdk::Number("lob_landing", 0.8, 0.3, 1.0, "1",
-                        "a lob's first bounce, as a fraction of the distance to the target"),
-            sdk::Number("max_move_s", 1.5, 0, 5, "s", "longest move with the ball before kicking"),
-            sdk::Number("press_radius_m", 1.2, 0, 5, "m",
-                        "an opponent this near the holder: kick at once, no move"),
-            sdk::Number("clear_below", 0.3, 0, 1, "1",
-                        "keeper or own third: clear when the play's next action is less likely"),
-            sdk::Number("clear_lane_m", 1.0, 0, 5, "m",
-                        "a clearance lane this free of opponents is kicked flat, else lobbed"),
-            sdk::Number("clear_aim_tolerance_rad", 0.35, 0.005, 1, "rad",
-                        "aim error accepted before a clearance (it need not be precise)")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("max_move_m", 3.0, 0, 3, "m", "longest move with the ball (MSL: 3 m)"),
+      sdk::Number("aim_tolerance_rad", 0.06, 0.005, 0.5, "rad",
+                  "aim error accepted before kicking"),
+      sdk::Number("pass_strength_per_m", 0.06, 0.01, 0.5, "1/m", "pass strength per metre of pass"),
+      sdk::Number("speed_m_s", 1.2, 0.1, 3, "m/s", "speed while moving with the ball"),
+      sdk::Number("max_kick_speed_m_s", 9.0, 1, 20, "m/s",
+                  "ball speed of a full-strength kick (the kicker's calibration)"),
+      sdk::Number("lob_angle_rad", 0.87, 0.1, 1.4, "rad", "elevation of a lobbed kick"),
+      sdk::Number("lob_landing", 0.8, 0.3, 1.0, "1",
+                  "a lob's first bounce, as a fraction of the distance to the target"),
+      sdk::Number("max_move_s", 1.5, 0, 5, "s", "longest move with the ball before kicking"),
+      sdk::Number("press_radius_m", 1.2, 0, 5, "m",
+                  "an opponent this near the holder: kick at once, no move"),
+      sdk::Number("clear_below", 0.3, 0, 1, "1",
+                  "keeper or own third: clear when the play's next action is less likely"),
+      sdk::Number("clear_lane_m", 1.0, 0, 5, "m",
+                  "a clearance lane this free of opponents is kicked flat, else lobbed"),
+      sdk::Number("clear_aim_tolerance_rad", 0.35, 0.005, 1, "rad",
+                  "aim error accepted before a clearance (it need not be precise)")};
+  static constexpr sdk::ParamKey kMaxMove = kParams.Key("max_move_m");
+  static constexpr sdk::ParamKey kAimTolerance = kParams.Key("aim_tolerance_rad");
+  static constexpr sdk::ParamKey kPassStrengthPerM = kParams.Key("pass_strength_per_m");
+  static constexpr sdk::ParamKey kSpeed = kParams.Key("speed_m_s");
+  static constexpr sdk::ParamKey kMaxKickSpeed = kParams.Key("max_kick_speed_m_s");
+  static constexpr sdk::ParamKey kLobAngle = kParams.Key("lob_angle_rad");
+  static constexpr sdk::ParamKey kLobLanding = kParams.Key("lob_landing");
+  static constexpr sdk::ParamKey kMaxMoveTime = kParams.Key("max_move_s");
+  static constexpr sdk::ParamKey kPressRadius = kParams.Key("press_radius_m");
+  static constexpr sdk::ParamKey kClearBelow = kParams.Key("clear_below");
+  static constexpr sdk::ParamKey kClearLane = kParams.Key("clear_lane_m");
+  static constexpr sdk::ParamKey kClearAim = kParams.Key("clear_aim_tolerance_rad");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   sdk::SkillDecl Declare() const override {
     constexpr std::uint32_t kColour = 0x28aaff;
     return {sdk::kSkillKick,

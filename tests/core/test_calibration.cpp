@@ -177,7 +177,8 @@ class Curve : public sdk::Formula {
   }
   double Probability(const sdk::ActionQuery& q, const sdk::Params& p,
                      std::vector<sdk::Influence>*) const override {
-    return p[3] * sdk::IdealDistanceCurve(sdk::ActionLength(q), p[0], p[1]);
+    const std::vector<double>& v = p.values();
+    return v[3] * sdk::IdealDistanceCurve(sdk::ActionLength(q), v[0], v[1]);
   }
 };
 

@@ -16,7 +16,7 @@
 // the line to the centre only shadows its own part of the mouth, so a shot past it still counts.
 //
 // Parameters: best_distance_m (m, default 5), deviation_m (m, 8), robot_size_m (m, 0.5, the
-// radius of an opponent's disc).
+// radius of an opponent's disc), peak (1, 1: the curve's top, which calibration may lower).
 #pragma once
 
 #include "pbs/sdk/formula.h"
@@ -25,8 +25,20 @@ namespace pbs::formulas {
 
 class GoalOpenAngle : public sdk::Formula {
  public:
-  enum Param { kBestDistance, kDeviation, kRobotSize, kPeak };
-  std::vector<sdk::ParamDecl> Parameters() const override;
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("best_distance_m", 5, 0, 30, "m", "shot distance with the highest success"),
+      sdk::Number("deviation_m", 8, 0.1, 50, "m",
+                  "spread of the normal curve around the best distance"),
+      sdk::Number("robot_size_m", 0.5, 0, 2, "m",
+                  "radius of the disc an opponent shadows the goal mouth with"),
+      sdk::Number("peak", 1, 0.01, 1, "1",
+                  "the success of the best action (the curve's top; 1 as in eq 7.2), what "
+                  "calibration fits to the outcomes")};
+  static constexpr sdk::ParamKey kBestDistance = kParams.Key("best_distance_m");
+  static constexpr sdk::ParamKey kDeviation = kParams.Key("deviation_m");
+  static constexpr sdk::ParamKey kRobotSize = kParams.Key("robot_size_m");
+  static constexpr sdk::ParamKey kPeak = kParams.Key("peak");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   double Probability(const sdk::ActionQuery& query, const sdk::Params& params,
                      std::vector<sdk::Influence>* explain) const override;
   /// The uncovered fraction of the mouth alone, in [0, 1] (for tests and the docs).
