@@ -11,6 +11,7 @@ add_executable(pbs
   pbs/cmd_replay.cpp
   pbs/cmd_log.cpp
   pbs/cmd_vision.cpp
+  pbs/cmd_calibrate.cpp
 )
 target_link_libraries(pbs PRIVATE pbs::core)
 add_executable(pbs-simulator

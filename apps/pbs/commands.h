@@ -19,6 +19,7 @@ int RunRefbox(const Args& args);
 int RunReplay(const Args& args);
 int RunLog(const Args& args);
 int RunVision(const Args& args);
+int RunCalibrate(const Args& args);
 // In pbs-simulator only:
 int RunMatch(const Args& args);
 int RunSim(const Args& args);

@@ -78,7 +78,8 @@ double GoalOpenAngle::OpenFraction(const sdk::ActionQuery& q, double r,
 
 double GoalOpenAngle::Probability(const sdk::ActionQuery& q, const sdk::Params& p,
                                   std::vector<sdk::Influence>* explain) const {
-  const double tp = sdk::IdealDistanceCurve(sdk::ActionLength(q), p[kBestDistance], p[kDeviation]);
+  const double tp =
+      p[kPeak] * sdk::IdealDistanceCurve(sdk::ActionLength(q), p[kBestDistance], p[kDeviation]);
   return tp * OpenFraction(q, p[kRobotSize], explain);
 }
 
