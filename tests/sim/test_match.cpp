@@ -224,19 +224,19 @@ TEST(MatchCli, TeamsAreNamedByTheirConfigsAndTheOpponentIsTheShippedOne) {
   const std::filesystem::path dir = test::FreshDir("pbs_match_names", "configs");
   std::ofstream(dir / "alpha.json") << R"({"grid": {"cell_m": 0.1}})";
   std::ofstream(dir / "beta.json") << R"({"name": "B-team", "tick": {"park_margin_m": 0.6}})";
-  CliRun r = Pbs("match --duration 4 --json --config " + (dir / "alpha.json").string());
+  CliRun r = test::RunPbs("match --duration 4 --json --config " + (dir / "alpha.json").string());
   ASSERT_EQ(r.status, 0) << r.err;
   Json j = Json::parse(r.out);
   EXPECT_EQ(j["teams"][0]["name"], "alpha");
   EXPECT_EQ(j["teams"][1]["name"], "shipped");
   EXPECT_EQ(j["teams"][1]["player"], "pbs");
-  r = Pbs("match --duration 4 --config " + (dir / "alpha.json").string() + " --opponent " +
-          (dir / "beta.json").string());
+  r = test::RunPbs("match --duration 4 --config " + (dir / "alpha.json").string() + " --opponent " +
+                   (dir / "beta.json").string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.out, ::testing::ContainsRegex("^alpha [0-9]+ : [0-9]+ B-team   \\(seed 1,"));
   EXPECT_THAT(r.out, ::testing::HasSubstr("\n                     alpha  B-team\n"));
-  r = Pbs("match --duration 4 --opponent static --matches 2 --config " +
-          (dir / "beta.json").string());
+  r = test::RunPbs("match --duration 4 --opponent static --matches 2 --config " +
+                   (dir / "beta.json").string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.out, ::testing::HasSubstr("seed 2: B-team "));
   EXPECT_THAT(r.out, ::testing::HasSubstr("2 matches, B-team against static: "));
@@ -244,7 +244,7 @@ TEST(MatchCli, TeamsAreNamedByTheirConfigsAndTheOpponentIsTheShippedOne) {
                                               "confidence interval [-+][0-9.]+ \\.\\. "
                                               "[-+][0-9.]+: "));
   // Without --config both sides play the shipped config.
-  r = Pbs("match --duration 4 --json");
+  r = test::RunPbs("match --duration 4 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   j = Json::parse(r.out);
   EXPECT_EQ(j["teams"][0]["name"], "shipped");
