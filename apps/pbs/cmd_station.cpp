@@ -131,16 +131,17 @@ int RunStation(const Args& args) {
                         {"accepted", r.accepted},
                         {"loss_pct", r.loss_pct},
                         {"lost_s", r.lost_s}});
-    std::cout << Json{{"summary",
-                       {{"time_s", last.time_s},
-                        {"ticks", last.ticks},
-                        {"late_ticks", last.late_ticks},
-                        {"score", {game.score_ours(), game.score_theirs()}},
-                        {"refbox_events", last.refbox_events},
-                        {"robots", robots},
-                        {"log", log}}}}
-                     .dump()
-              << std::endl;
+    // The last line stays a status (readers take the last line as the final status), with the
+    // summary added to it.
+    Json closing = StatusToJson(last);
+    closing["summary"] = {{"time_s", last.time_s},
+                          {"ticks", last.ticks},
+                          {"late_ticks", last.late_ticks},
+                          {"score", {game.score_ours(), game.score_theirs()}},
+                          {"refbox_events", last.refbox_events},
+                          {"robots", robots},
+                          {"log", log}};
+    std::cout << closing.dump() << std::endl;
   } else {
     std::ostringstream out;
     out << std::fixed << std::setprecision(1);

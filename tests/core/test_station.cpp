@@ -591,6 +591,10 @@ TEST(PbsStation, StopsOnSigtermWithAWholeLogAndPrintsJsonStatus) {
   EXPECT_EQ(lines[0]["robots"][0]["state"], "never_seen");
   EXPECT_EQ(lines[0]["log"]["path"], log);
   EXPECT_GT(lines.back()["ticks"].get<int>(), 50);
+  // The last line is the final status with the closing summary added.
+  ASSERT_TRUE(lines.back().contains("summary"));
+  EXPECT_EQ(lines.back()["summary"]["ticks"], lines.back()["ticks"]);
+  EXPECT_EQ(lines.back()["summary"]["log"], log);
   LogReader reader(log);
   std::uint64_t decisions = 0;
   for (LogRecord r; reader.Next(&r);) decisions += r.type == LogRecordType::kDecision;
