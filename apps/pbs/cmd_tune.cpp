@@ -162,7 +162,7 @@ int RunTune(const Args& args) {
   tune::PlayerSetup setup;
   setup.spec = &spec;
   setup.start = start;
-  setup.work_dir = (std::filesystem::path(o.out_dir) / "work").string();
+  setup.work_dir = (std::filesystem::path(o.out_dir) / "candidates").string();
   setup.prepare_host = [](PluginHost& h, const StrategyConfig& c) { PreparePluginHost(h, c); };
 
   std::signal(SIGINT, OnInterrupt);

@@ -45,11 +45,11 @@ cmp -s "$dir/jobs/tuned/player.json" "$dir/mpi/tuned/player.json" || fail "tuned
   2>"$dir/kill.log" &
 run=$!
 for _ in $(seq 600); do
-  [[ -f "$dir/kill/checkpoint.json" && -f "$dir/kill/work/rank-2/pid" ]] && break
+  [[ -f "$dir/kill/checkpoint.json" && -f "$dir/kill/candidates/rank-2/pid" ]] && break
   sleep 0.1
 done
 [[ -f "$dir/kill/checkpoint.json" ]] || { kill "$run"; fail "no checkpoint after 60 s"; }
-victim=$(cat "$dir/kill/work/rank-2/pid")
+victim=$(cat "$dir/kill/candidates/rank-2/pid")
 kill -KILL "$victim"
 status=0
 wait "$run" || status=$?

@@ -222,7 +222,7 @@ TEST_F(TuneTest, SearchWritesTunedConfigReportAndCheckpointAndResumesWhereItStop
       Parse(R"({"parameters": [{"weights": "non-zero", "except_maps": ["outside_field"]},
       {"plugin": "goal", "param": "threshold"}]})");
   std::atomic<bool> stop{false};
-  LocalRunner runner(Setup(spec, test::FreshDir("tune", "work").string()), 2);
+  LocalRunner runner(Setup(spec, test::FreshDir("tune", "candidates").string()), 2);
   std::ostringstream log;
 
   // Two generations in one go ...
@@ -295,7 +295,7 @@ TEST_F(TuneTest, BudgetAndCtrlCStopTheSearchAndStillWriteTheOutputs) {
   const TuningSpec spec = Parse(R"({"parameters": [{"plugin": "goal", "param": "threshold"},
       {"plugin": "pass", "param": "threshold"}]})");
   std::atomic<bool> stop{false};
-  LocalRunner runner(Setup(spec, test::FreshDir("tune", "work").string()), 2);
+  LocalRunner runner(Setup(spec, test::FreshDir("tune", "candidates").string()), 2);
   std::ostringstream log;
   const fs::path out = test::FreshDir("tune", "budget");
   TuneOptions o = Small(out);
