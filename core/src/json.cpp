@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "pbs/core/error.h"
+#include "pbs/core/text_file.h"
 
 namespace pbs {
 
@@ -288,6 +289,27 @@ std::string ReadStream(std::istream& in, const std::string& name, std::size_t ma
   }
   if (in.bad()) throw Error(name + ": cannot read: " + std::strerror(errno));
   return out;
+}
+
+void WriteTextFileAtomically(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  const fs::path temp = path + ".tmp";
+  std::error_code ec;
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.close();
+    if (!out) {
+      fs::remove(temp, ec);
+      throw Error(path + ": cannot write: cannot write " + temp.string());
+    }
+  }
+  fs::rename(temp, path, ec);
+  if (ec) {
+    const std::string why = ec.message();
+    fs::remove(temp, ec);
+    throw Error(path + ": cannot write: " + why);
+  }
 }
 
 std::string ReadTextFile(const std::string& path, std::size_t max_bytes) {

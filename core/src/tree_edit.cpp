@@ -8,6 +8,7 @@
 
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
+#include "pbs/core/text_file.h"
 #include "pbs/core/trees.h"
 
 namespace pbs {
@@ -105,26 +106,12 @@ std::string TreeWeightEditor::Text() const {
 }
 
 void TreeWeightEditor::Save() {
-  namespace fs = std::filesystem;
-  const fs::path target(path());
-  const fs::path temp = target.string() + ".pbs-save.tmp";
-  const std::string text = Text();
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temp, ignored);
-      throw Error(path() + ": cannot save: cannot write " + temp.string());
-    }
-  }
-  std::error_code ec;
-  fs::rename(temp, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw Error(path() + ": cannot save: " + ec.message());
+  try {
+    WriteTextFileAtomically(path(), Text());
+  } catch (const Error& e) {
+    std::string why = e.what();  // "PATH: cannot write: REASON"
+    if (why.starts_with(path() + ": ")) why.erase(0, path().size() + 2);
+    throw Error(path() + ": cannot save: " + why);
   }
   stamp_ = StampOf();
   dirty_ = false;

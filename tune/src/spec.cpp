@@ -9,6 +9,7 @@
 
 #include "pbs/core/error.h"
 #include "pbs/core/strategy.h"
+#include "pbs/core/text_file.h"
 #include "pbs/core/trees.h"
 
 namespace pbs::tune {
@@ -243,18 +244,6 @@ std::string RelativeTo(const std::string& path, const fs::path& dir) {
   return ec || rel.empty() ? fs::absolute(path).string() : rel.string();
 }
 
-void WriteFileAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.flush()) throw Error(tmp.string() + ": cannot write");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw Error(path.string() + ": cannot write: " + ec.message());
-}
-
 }  // namespace
 
 StrategyConfig CandidateWriter::Write(const std::vector<double>& values,
@@ -288,8 +277,8 @@ StrategyConfig CandidateWriter::Write(const std::vector<double>& values,
     for (const std::string& p : s.plugin_paths) paths.push_back(RelativeTo(p, out));
     config["plugin_paths"] = paths;
   }
-  WriteFileAtomically(out / "player.json", tree.dump(2) + "\n");
-  WriteFileAtomically(out / "strategy.json", config.dump(2) + "\n");
+  WriteTextFileAtomically((out / "player.json").string(), tree.dump(2) + "\n");
+  WriteTextFileAtomically((out / "strategy.json").string(), config.dump(2) + "\n");
   return LoadStrategyConfig((out / "strategy.json").string());
 }
 

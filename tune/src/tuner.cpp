@@ -19,6 +19,7 @@
 
 #include "pbs/core/error.h"
 #include "pbs/core/png.h"
+#include "pbs/core/text_file.h"
 #include "pbs/sim/opponents.h"
 
 namespace pbs::tune {
@@ -87,18 +88,6 @@ std::string Duration(double s) {
   else
     o << t << " s";
   return o.str();
-}
-
-void WriteText(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.flush()) throw Error(tmp.string() + ": cannot write");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw Error(path.string() + ": cannot write: " + ec.message());
 }
 
 std::string SaveAlgorithm(const pagmo::algorithm& algo) {
@@ -402,7 +391,7 @@ TuneResult RunTuner(const TuningSpec& spec, const StrategyConfig& start, const T
     }
     for (const GenerationRecord& g : result.generations)
       c["generations"].push_back(GenerationRecordToJson(g));
-    WriteText(checkpoint_path, c.dump(1) + "\n");
+    WriteTextFileAtomically(checkpoint_path.string(), c.dump(1) + "\n");
   };
 
   double last_generation_wall = 0;
@@ -668,8 +657,8 @@ TuneResult RunTuner(const TuningSpec& spec, const StrategyConfig& start, const T
   }
   for (const GenerationRecord& g : result.generations)
     report["generations"].push_back(GenerationRecordToJson(g));
-  WriteText(out / "report.json", report.dump(2) + "\n");
-  WriteText(out / "report.png", ReportPng(spec, result.generations));
+  WriteTextFileAtomically((out / "report.json").string(), report.dump(2) + "\n");
+  WriteTextFileAtomically((out / "report.png").string(), ReportPng(spec, result.generations));
   log << "wrote " << (out / "tuned/strategy.json").string() << ", "
       << (out / "report.json").string() << ", " << (out / "report.png").string() << "\n";
   return result;
