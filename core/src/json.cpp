@@ -293,7 +293,7 @@ std::string ReadStream(std::istream& in, const std::string& name, std::size_t ma
 
 void WriteTextFileAtomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
-  const fs::path temp = path + ".tmp";
+  const fs::path temp = path + ".pbs-save.tmp";
   std::error_code ec;
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
