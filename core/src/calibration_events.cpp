@@ -31,6 +31,22 @@ const char* ToString(SampleKind kind) {
   return kind == SampleKind::kShot ? "shot" : "pass";
 }
 
+Json KickEventLog::ToJson(int kicker_id, const Armed& a, double kick_s) {
+  Json opponents = Json::array();
+  for (const sdk::Vec2& o : a.opponents) opponents.push_back(Point(o));
+  Json e{{"kicker", kicker_id},
+         {"kind", a.shot ? "shot" : "pass"},
+         {"decided_s", a.decided_s},
+         {"intent_point", Point(a.intent_point)},
+         {"formula", a.formula},
+         {"params", ParamsJson(a.params)},
+         {"query", {{"from", Point(a.from)}, {"to", Point(a.to)}, {"opponents", opponents}}},
+         {"probability", a.probability}};
+  if (!a.shot) e["receiver"] = a.receiver_id;
+  e["kick_s"] = kick_s;
+  return e;
+}
+
 std::vector<Json> KickEventLog::Observe(const Decision& d, Strategy& strategy) {
   std::vector<Json> out;
   const sdk::BallHistory& h = strategy.fusion().last().history;
@@ -40,10 +56,8 @@ std::vector<Json> KickEventLog::Observe(const Decision& d, Strategy& strategy) {
                            ? d.world.team[static_cast<std::size_t>(h.kicker)].id
                            : -1;
     if (auto it = armed_.find(kicker); it != armed_.end()) {
-      if (d.time_s - it->second["decided_s"].get<double>() <= kMaxArmedAgeS) {
-        it->second["kick_s"] = d.time_s;
-        out.push_back(std::move(it->second));
-      }
+      if (d.time_s - it->second.decided_s <= kMaxArmedAgeS)
+        out.push_back(ToJson(kicker, it->second, d.time_s));
       armed_.erase(it);
     }
   }
@@ -58,28 +72,22 @@ std::vector<Json> KickEventLog::Observe(const Decision& d, Strategy& strategy) {
                     intent.receiver != play.holder;
   if (!shot && !pass) return out;
 
-  PlayGenerator& gen = strategy.play_generator();
-  const FormulaInUse& f = shot ? gen.formulas().goal : gen.formulas().pass;
-  const int to_index = shot ? sdk::kGoalNode : intent.receiver;
-  double p = gen.Explain(play.holder, to_index, nullptr);
-  if (!(p > 0)) p = 0;  // NaN too, as the play generator takes it
-  if (p > 1) p = 1;
-  const sdk::Vec2 from = d.world.team[static_cast<std::size_t>(play.holder)].pose.position();
-  const sdk::Vec2 to =
-      shot ? strategy.config().field.their_goal()
-           : d.world.team[static_cast<std::size_t>(intent.receiver)].pose.position();
-  Json opponents = Json::array();
-  for (const auto& o : d.world.opponents) opponents.push_back(Point(o.position));
-  Json e{{"kicker", r.id},
-         {"kind", shot ? "shot" : "pass"},
-         {"decided_s", d.time_s},
-         {"intent_point", Point(intent.point)},
-         {"formula", f.name},
-         {"params", ParamsJson(f.params)},
-         {"query", {{"from", Point(from)}, {"to", Point(to)}, {"opponents", opponents}}},
-         {"probability", p}};
-  if (pass) e["receiver"] = d.world.team[static_cast<std::size_t>(intent.receiver)].id;
-  armed_[r.id] = std::move(e);
+  // The formula's answer is the play's edge of this tick (already in [0, 1], a fault 0).
+  const FormulaInUse& f =
+      shot ? strategy.play_generator().formulas().goal : strategy.play_generator().formulas().pass;
+  Armed& a = armed_[r.id];
+  a.shot = shot;
+  a.receiver_id = pass ? d.world.team[static_cast<std::size_t>(intent.receiver)].id : -1;
+  a.decided_s = d.time_s;
+  a.intent_point = intent.point;
+  a.from = d.world.team[static_cast<std::size_t>(play.holder)].pose.position();
+  a.to = shot ? strategy.config().field.their_goal()
+              : d.world.team[static_cast<std::size_t>(intent.receiver)].pose.position();
+  a.formula = f.name;
+  a.params = f.params;
+  a.opponents.clear();
+  for (const auto& o : d.world.opponents) a.opponents.push_back(o.position);
+  a.probability = play.Edge(play.holder, shot ? sdk::kGoalNode : intent.receiver);
   return out;
 }
 

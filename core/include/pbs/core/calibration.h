@@ -48,7 +48,21 @@ class KickEventLog {
   std::vector<Json> Observe(const Decision& decision, Strategy& strategy);
 
  private:
-  std::map<int, Json> armed_;  // robot id -> its evaluation in the last tick it held the ball
+  /// What one kicker's formula saw and said in the last tick it held the ball. Kept as plain
+  /// values (reused tick to tick); the JSON is made only when the kick happens.
+  struct Armed {
+    bool shot = false;
+    int receiver_id = -1;
+    double decided_s = 0;
+    sdk::Vec2 intent_point, from, to;
+    std::string formula;
+    sdk::Params params;
+    std::vector<sdk::Vec2> opponents;
+    double probability = 0;
+  };
+  static Json ToJson(int kicker_id, const Armed& a, double kick_s);
+
+  std::map<int, Armed> armed_;  // by robot id
   double last_kick_s_ = -1e9;
 };
 
