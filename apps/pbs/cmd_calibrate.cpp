@@ -69,7 +69,10 @@ int RunCalibrate(const Args& args) {
           "Samples come from the logs' kick records (pbs match --log, pbs station --log): the\n"
           "formula's inputs and probability when the kick was decided, the outcome from the\n"
           "decision records after it. The fit is maximum likelihood with NLopt (Subplex) within\n"
-          "each parameter's declared range. docs/calibration.md.");
+          "each parameter's declared range. Exit status: 0 when every formula was fitted;\n"
+          "3 when --formula all skipped one with too few samples (the others are reported and\n"
+          "written, the skipped one is named on stderr); 2 for bad input (no samples at all, a\n"
+          "log that is not one, a formula without parameters). docs/calibration.md.");
   if (!p.Parse(args)) return 0;
   CalibrationOptions options;
   options.formula = p.Value("--formula", "all");
@@ -111,7 +114,11 @@ int RunCalibrate(const Args& args) {
     std::cout << CalibrationToJson(report).dump() << "\n";
   else
     std::cout << FormatCalibration(report);
-  return 0;
+  // A formula left out (--formula all, too few samples): the others are reported and written,
+  // the status says the result is partial.
+  for (const SkippedFormula& s : report.skipped)
+    std::cerr << "pbs calibrate: skipped " << s.reason << "\n";
+  return report.skipped.empty() ? 0 : 3;
 }
 
 }  // namespace pbs::app

@@ -350,6 +350,13 @@ void SplitSamples(std::size_t n, double holdout, unsigned seed, std::vector<std:
   train.assign(order.begin(), order.end() - static_cast<std::ptrdiff_t>(std::min(held, n)));
 }
 
+int SamplesNeeded(double holdout, int min_part) {
+  for (int n = 2 * min_part;; ++n) {
+    const auto held = static_cast<int>(std::lround(holdout * n));
+    if (held >= min_part && n - held >= min_part) return n;
+  }
+}
+
 namespace {
 
 struct Canvas {

@@ -1,9 +1,11 @@
 // `pbs calibrate`'s run over the samples: per formula the split, the fit, the scores, the report
 // and the calibrated config (pbs/core/calibration.h).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <numeric>
 #include <sstream>
 
 #include "pbs/core/calibration.h"
@@ -48,6 +50,34 @@ std::string Fixed(double v, int digits) {
 
 }  // namespace
 
+std::vector<FormulaSamples> GroupByFormula(const SampleSet& set, const std::string& formula) {
+  std::vector<FormulaSamples> groups;
+  for (const CalibrationSample& s : set.samples) {
+    if (formula == "pass" && s.kind != SampleKind::kPass) continue;
+    if (formula == "goal" && s.kind != SampleKind::kShot) continue;
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const FormulaSamples& g) {
+      return g.name == s.formula && g.kind == s.kind;
+    });
+    if (it == groups.end()) {
+      groups.push_back(FormulaSamples{s.formula, s.kind, {}});
+      it = std::prev(groups.end());
+    }
+    it->samples.push_back(s);
+  }
+  return groups;
+}
+
+std::vector<RecordedReliability> RecordedReliabilities(const SampleSet& set, int bins) {
+  std::vector<RecordedReliability> out;
+  for (const FormulaSamples& g : GroupByFormula(set)) {
+    std::vector<std::size_t> all(g.samples.size());
+    std::iota(all.begin(), all.end(), 0);
+    out.push_back(
+        {g.name, g.kind, Evaluate(Recorded(g.samples, all), Outcomes(g.samples, all), bins)});
+  }
+  return out;
+}
+
 CalibrationReport Calibrate(const SampleSet& set, PluginHost& host, const StrategyConfig& config,
                             const CalibrationOptions& options) {
   CalibrationReport report;
@@ -58,17 +88,8 @@ CalibrationReport Calibrate(const SampleSet& set, PluginHost& host, const Strate
   report.problems = set.problems;
   if (options.formula != "all" && options.formula != "pass" && options.formula != "goal")
     throw Error("--formula: expected pass, goal or all, not '" + options.formula + "'");
-  // Group by formula and kind, in the order first seen.
-  std::vector<std::pair<std::string, SampleKind>> keys;
-  std::map<std::pair<std::string, SampleKind>, std::vector<CalibrationSample>> groups;
-  for (const CalibrationSample& s : set.samples) {
-    if (options.formula == "pass" && s.kind != SampleKind::kPass) continue;
-    if (options.formula == "goal" && s.kind != SampleKind::kShot) continue;
-    const auto key = std::make_pair(s.formula, s.kind);
-    if (!groups.count(key)) keys.push_back(key);
-    groups[key].push_back(s);
-  }
-  if (keys.empty()) {
+  const std::vector<FormulaSamples> groups = GroupByFormula(set, options.formula);
+  if (groups.empty()) {
     std::string why = "no " +
                       std::string(options.formula == "pass"   ? "pass "
                                   : options.formula == "goal" ? "shot "
@@ -77,18 +98,24 @@ CalibrationReport Calibrate(const SampleSet& set, PluginHost& host, const Strate
     for (const std::string& p : set.problems) why += "\n  " + p;
     throw Error(why);
   }
-  for (const auto& key : keys) {
-    const std::vector<CalibrationSample>& samples = groups[key];
+  for (const FormulaSamples& group : groups) {
+    const std::vector<CalibrationSample>& samples = group.samples;
     FormulaCalibration f;
-    f.name = key.first;
-    f.kind = key.second;
+    f.name = group.name;
+    f.kind = group.kind;
     f.samples = static_cast<int>(samples.size());
     std::vector<std::size_t> train, test;
     SplitSamples(samples.size(), options.holdout, options.seed, train, test);
-    if (train.size() < 2 || test.size() < 2)
-      throw Error(f.name + ": " + std::to_string(samples.size()) + " " + ToString(f.kind) +
-                  " samples are too few to hold " + Fixed(options.holdout * 100, 0) +
-                  " % out (each part needs at least 2)");
+    if (train.size() < 2 || test.size() < 2) {
+      const int needed = SamplesNeeded(options.holdout);
+      const std::string why = f.name + ": " + std::to_string(samples.size()) + " " +
+                              ToString(f.kind) + " samples are too few to hold " +
+                              Fixed(options.holdout * 100, 0) + " % out (" +
+                              std::to_string(needed) + " needed, each part at least 2)";
+      if (options.formula != "all") throw Error(why);
+      report.skipped.push_back({f.name, f.kind, f.samples, needed, why});
+      continue;
+    }
     f.train = static_cast<int>(train.size());
     f.test = static_cast<int>(test.size());
     for (const auto& s : samples) f.success_rate += s.success ? 1 : 0;
@@ -111,6 +138,11 @@ CalibrationReport Calibrate(const SampleSet& set, PluginHost& host, const Strate
     for (std::size_t i : test) after.push_back(Rescore(*formula, fitted, samples[i], set.field));
     f.after = Evaluate(after, Outcomes(samples, test), options.bins);
     report.formulas.push_back(std::move(f));
+  }
+  if (report.formulas.empty()) {
+    std::string why = "no formula has enough samples to calibrate";
+    for (const SkippedFormula& s : report.skipped) why += "\n  " + s.reason;
+    throw Error(why);
   }
   return report;
 }
@@ -141,12 +173,20 @@ Json CalibrationToJson(const CalibrationReport& r) {
                           {"train_log_loss_before", f.fit.train_log_loss_before},
                           {"train_log_loss_after", f.fit.train_log_loss_after}}}});
   }
+  Json skipped = Json::array();
+  for (const SkippedFormula& s : r.skipped)
+    skipped.push_back({{"formula", s.name},
+                       {"kind", ToString(s.kind)},
+                       {"samples", s.samples},
+                       {"needed", s.needed},
+                       {"reason", s.reason}});
   return {{"logs", r.logs},
           {"kick_records", r.kick_records},
           {"unresolved", r.unresolved},
           {"bad_records", r.bad_records},
           {"problems", r.problems},
-          {"formulas", formulas}};
+          {"formulas", formulas},
+          {"skipped", skipped}};
 }
 
 std::string FormatCalibration(const CalibrationReport& r) {
@@ -155,6 +195,7 @@ std::string FormatCalibration(const CalibrationReport& r) {
     << r.unresolved << " without an outcome before the log ended, " << r.bad_records
     << " dropped)\n";
   for (const auto& p : r.problems) o << "  note: " << p << "\n";
+  for (const auto& s : r.skipped) o << "  skipped " << s.reason << "\n";
   for (const auto& f : r.formulas) {
     o << "\n"
       << f.name << " (" << ToString(f.kind) << "): " << f.samples << " samples, "

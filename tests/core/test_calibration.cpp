@@ -1,8 +1,11 @@
 // Calibration: samples from a scripted log with known outcomes, the fit recovering known
 // parameters, the scores, the calibrated config, and bad input with clear errors.
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <sstream>
 
+#include "core/calibration_log.h"
 #include "pbs/core/calibration.h"
 #include "pbs/core/config.h"
 #include "pbs/core/crc32.h"
@@ -15,72 +18,9 @@
 namespace pbs {
 namespace {
 
-/// A decision record with what the outcome needs: phase, our score, the ball's owner.
-std::string Tick(double t, bool playing, int score, const Json& owner) {
-  return Json{{"time", t},
-              {"phase", playing ? "playing" : "stopped"},
-              {"world",
-               {{"refbox", {{"score_ours", score}, {"score_theirs", 0}}},
-                {"ball", {{"x", 0}, {"y", 0}, {"owner", owner}}}}}}
-      .dump();
-}
-
-std::string KickJson(const char* kind, int kicker, int receiver, double p, const char* formula) {
-  Json k{{"kicker", kicker},
-         {"kind", kind},
-         {"decided_s", 0.0},
-         {"formula", formula},
-         {"params", {{"deviation_m", 6.0}}},
-         {"query", {{"from", {1.0, 2.0}}, {"to", {4.0, 2.0}}, {"opponents", {{2.0, 2.5}}}}},
-         {"probability", p}};
-  if (receiver > 0) k["receiver"] = receiver;
-  return k.dump();
-}
-
-/// Six kicks with known outcomes, one that the log's end leaves open, one damaged kick record.
-std::string ScriptedLog() {
-  const std::string path = test::FreshPath("pbs_calibration", "scripted.pbslog");
-  Recorder rec({.path = path}, {});
-  double t = 0;
-  auto tick = [&](bool playing, int score, const Json& owner) {
-    t += 0.025;
-    rec.Decision(Tick(t, playing, score, owner), t);
-  };
-  auto kick = [&](const char* kind, int kicker, int receiver, double p) {
-    rec.Kick(kicker, KickJson(kind, kicker, receiver, p, kind[0] == 's' ? "goal_f" : "pass_f"), t);
-  };
-  tick(true, 0, 2);
-  tick(true, 0, nullptr);
-  kick("pass", 2, 3, 0.9);  // 1: completed (3 is the next holder)
-  tick(true, 0, nullptr);
-  tick(true, 0, 3);
-  tick(true, 0, nullptr);
-  kick("pass", 3, 4, 0.6);  // 2: intercepted
-  tick(true, 0, "opponent");
-  tick(true, 0, 4);
-  tick(true, 0, nullptr);
-  kick("pass", 4, 5, 0.5);  // 3: another teammate took it: not completed
-  tick(true, 0, 2);
-  tick(true, 0, nullptr);
-  kick("pass", 2, 5, 0.7);  // 4: out of play before anybody held it
-  tick(false, 0, nullptr);
-  tick(true, 0, 3);
-  tick(true, 0, nullptr);
-  kick("shot", 3, 0, 0.3);  // 5: the RefBox gives the goal once play stopped
-  tick(true, 0, nullptr);
-  tick(false, 0, nullptr);
-  tick(false, 1, nullptr);
-  tick(true, 1, 5);
-  tick(true, 1, nullptr);
-  kick("shot", 5, 0, 0.2);  // 6: saved (an opponent holds it)
-  tick(true, 1, "opponent");
-  rec.Kick(2, "{\"kind\": \"lob\"}", t);  // damaged: dropped and counted
-  tick(true, 1, 2);
-  tick(true, 1, nullptr);
-  kick("shot", 2, 0, 0.4);  // 7: the log ends before anything happens
-  tick(true, 1, nullptr);
-  return path;
-}
+using test::KickJson;
+using test::ScriptedLog;
+using test::Tick;
 
 TEST(CalibrationSamples, ScriptedLogHasKnownOutcomes) {
   LogReader reader(ScriptedLog());
@@ -107,6 +47,29 @@ TEST(CalibrationSamples, ScriptedLogHasKnownOutcomes) {
   EXPECT_DOUBLE_EQ(set.recorded_params["pass_f"]["deviation_m"], 6.0);
   ASSERT_FALSE(progress.empty());
   EXPECT_DOUBLE_EQ(progress.back(), 1.0);
+}
+
+TEST(CalibrationSamples, RecordedReliabilityOfTheScriptedLog) {
+  LogReader reader(ScriptedLog());
+  SampleSet set;
+  ExtractSamples(reader, set);
+  const std::vector<RecordedReliability> r = RecordedReliabilities(set);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[0].name, "pass_f");
+  EXPECT_EQ(r[0].kind, SampleKind::kPass);
+  EXPECT_EQ(r[1].name, "goal_f");
+  EXPECT_EQ(r[0].scores.samples, 4);  // 0.9 completed; 0.6, 0.5, 0.7 not
+  EXPECT_EQ(r[1].scores.samples, 2);  // 0.3 scored, 0.2 saved
+  const auto& pass = r[0].scores.bins;
+  ASSERT_EQ(pass.size(), 10u);
+  EXPECT_EQ(pass[9].count, 1);
+  EXPECT_DOUBLE_EQ(pass[9].observed, 1.0);
+  EXPECT_EQ(pass[5].count, 1);
+  EXPECT_DOUBLE_EQ(pass[5].observed, 0.0);
+  EXPECT_EQ(pass[0].count, 0);
+  EXPECT_NEAR(r[0].scores.ece, (0.1 + 0.6 + 0.5 + 0.7) / 4, 1e-12);
+  EXPECT_EQ(r[1].scores.bins[3].count, 1);
+  EXPECT_DOUBLE_EQ(r[1].scores.bins[3].observed, 1.0);
 }
 
 TEST(CalibrationSamples, LogWithoutKicksSaysSo) {
@@ -311,6 +274,105 @@ TEST(CalibrationRun, FitsTheBuiltInPassFormulaAndWritesAConfigThatLoads) {
   few.samples.resize(3);
   EXPECT_THROW_MSG(Calibrate(few, host, StrategyConfig{}, {}), Error,
                    "pass_probability: 3 pass samples are too few to hold 30 % out");
+}
+
+TEST(CalibrationRun, AllSkipsAFormulaShortOfSamplesAndNamesIt) {
+  PluginHost host;
+  host.AddStaticPlugins();
+  SampleSet set;
+  set.logs = 1;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> length(1, 12), u(0, 1);
+  for (int i = 0; i < 200; ++i) {
+    CalibrationSample s;
+    s.formula = "pass_probability";
+    s.to = {length(rng), 0};
+    s.probability = std::exp(-(s.to.x - 5) * (s.to.x - 5) / 128);
+    s.success = u(rng) < 0.5 * s.probability;
+    set.samples.push_back(s);
+  }
+  for (int i = 0; i < 3; ++i) {
+    CalibrationSample s;
+    s.kind = SampleKind::kShot;
+    s.formula = "goal_open_angle";
+    s.from = {5, 0};
+    s.to = {9, 0};
+    s.probability = 0.3;
+    set.samples.push_back(s);
+  }
+  const CalibrationReport r = Calibrate(set, host, StrategyConfig{}, {});
+  ASSERT_EQ(r.formulas.size(), 1u);
+  EXPECT_EQ(r.formulas[0].name, "pass_probability");
+  ASSERT_EQ(r.skipped.size(), 1u);
+  const SkippedFormula& s = r.skipped[0];
+  EXPECT_EQ(s.name, "goal_open_angle");
+  EXPECT_EQ(s.kind, SampleKind::kShot);
+  EXPECT_EQ(s.samples, 3);
+  EXPECT_EQ(s.needed, 5);  // 30 % of 5 rounds to 2 held out, 3 to train
+  const std::string why =
+      "goal_open_angle: 3 shot samples are too few to hold 30 % out (5 needed, each part at "
+      "least 2)";
+  EXPECT_EQ(s.reason, why);
+  EXPECT_THAT(FormatCalibration(r), ::testing::HasSubstr("  skipped " + why + "\n"));
+  const Json j = CalibrationToJson(r);
+  ASSERT_EQ(j["skipped"].size(), 1u);
+  EXPECT_EQ(j["skipped"][0]["formula"], "goal_open_angle");
+  EXPECT_EQ(j["skipped"][0]["kind"], "shot");
+  EXPECT_EQ(j["skipped"][0]["samples"], 3);
+  EXPECT_EQ(j["skipped"][0]["needed"], 5);
+  // Asked for by kind, the same shortage is an error.
+  CalibrationOptions goal;
+  goal.formula = "goal";
+  EXPECT_THROW_MSG(Calibrate(set, host, StrategyConfig{}, goal), Error,
+                   "goal_open_angle: 3 shot samples are too few to hold 30 % out \\(5 needed");
+  // With every formula short, "all" is an error naming each.
+  SampleSet few = set;
+  few.samples.erase(few.samples.begin(), few.samples.begin() + 197);
+  EXPECT_THROW_MSG(Calibrate(few, host, StrategyConfig{}, {}), Error,
+                   "no formula has enough samples to calibrate\n  pass_probability: 3 pass "
+                   "samples are too few.*\n  goal_open_angle: 3 shot samples");
+}
+
+TEST(CalibrationSplit, SamplesNeededIsTheSmallestThatSplits) {
+  for (double holdout : {0.05, 0.3, 0.5, 0.95}) {
+    const int n = SamplesNeeded(holdout);
+    std::vector<std::size_t> train, test;
+    SplitSamples(static_cast<std::size_t>(n), holdout, 1, train, test);
+    EXPECT_GE(train.size(), 2u) << holdout;
+    EXPECT_GE(test.size(), 2u) << holdout;
+    SplitSamples(static_cast<std::size_t>(n - 1), holdout, 1, train, test);
+    EXPECT_TRUE(train.size() < 2 || test.size() < 2) << holdout;
+  }
+}
+
+TEST(CalibrationCli, AllWithAFormulaShortOfSamplesReportsTheOthersAndExits3) {
+  const std::string log =
+      test::PassesAndShotsLog("cli-skip.pbslog", 20, 2, "pass_probability", "goal_open_angle");
+  const std::string out = test::FreshPath("pbs_calibration", "cli-skip.json");
+  const test::CliRun r = test::RunPbs("calibrate " + log + " --json --out " + out);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_THAT(r.err, ::testing::HasSubstr("pbs calibrate: skipped goal_open_angle: 2 shot samples "
+                                          "are too few to hold 30 % out (5 needed"));
+  const Json j = ParseJson(r.out, "stdout");
+  ASSERT_EQ(j["formulas"].size(), 1u);
+  EXPECT_EQ(j["formulas"][0]["formula"], "pass_probability");
+  EXPECT_EQ(j["formulas"][0]["samples"], 20);
+  ASSERT_EQ(j["skipped"].size(), 1u);
+  EXPECT_EQ(j["skipped"][0]["samples"], 2);
+  std::ifstream f(out);
+  std::stringstream text;
+  text << f.rdbuf();
+  const Json c = ParseJson(text.str(), out);
+  EXPECT_TRUE(c["plugins"].contains("pass_probability"));
+  EXPECT_FALSE(c["plugins"].contains("goal_open_angle"));  // skipped: its values unchanged
+  // Only the formula that has enough: a full result.
+  EXPECT_EQ(test::RunPbs("calibrate " + log + " --formula pass").status, 0);
+  // Nothing has enough: an error.
+  const std::string tiny =
+      test::PassesAndShotsLog("cli-tiny.pbslog", 2, 2, "pass_probability", "goal_open_angle");
+  const test::CliRun none = test::RunPbs("calibrate " + tiny);
+  EXPECT_EQ(none.status, 2);
+  EXPECT_THAT(none.err, ::testing::HasSubstr("no formula has enough samples to calibrate"));
 }
 
 TEST(CalibrationCli, LogWithoutKicksIsOneClearLine) {

@@ -149,6 +149,8 @@ double Rescore(const sdk::Formula& formula, const sdk::Params& params,
 /// the last round(holdout * n) held out.
 void SplitSamples(std::size_t n, double holdout, unsigned seed, std::vector<std::size_t>& train,
                   std::vector<std::size_t>& test);
+/// The fewest samples SplitSamples() splits into two parts of at least `min_part` each.
+int SamplesNeeded(double holdout, int min_part = 2);
 
 struct CalibrationOptions {
   std::string formula = "all";  ///< "pass", "goal" or "all"
@@ -168,18 +170,50 @@ struct FormulaCalibration {
   FitResult fit;
 };
 
+/// A formula `--formula all` left out because it had too few samples to split.
+struct SkippedFormula {
+  std::string name;  ///< the manifest name
+  SampleKind kind = SampleKind::kPass;
+  int samples = 0;     ///< it had
+  int needed = 0;      ///< the fewest that hold options.holdout out with 2 in each part
+  std::string reason;  ///< one line: the name, the counts and why
+};
+
 struct CalibrationReport {
   std::vector<FormulaCalibration> formulas;
+  std::vector<SkippedFormula> skipped;  ///< only with options.formula == "all"
   int logs = 0, kick_records = 0, unresolved = 0, bad_records = 0;
   std::vector<std::string> problems;
 };
 
 /// Fits every formula the samples name (filtered by options.formula), creating each from `host`
-/// with `config`'s overrides and the recorded values as the start. Throws pbs::Error when there
-/// is no sample at all (naming each log's problem), when a formula has too few samples to hold
-/// some out, or when it declares no number parameter.
+/// with `config`'s overrides and the recorded values as the start. A formula with too few samples
+/// to hold some out is an error when it was asked for by kind ("pass", "goal"); with "all" it is
+/// skipped (CalibrationReport::skipped says why) and the others are fitted, unless none is left.
+/// Throws pbs::Error when there is no sample at all (naming each log's problem), when no formula
+/// has enough samples, or when a formula declares no number parameter.
 CalibrationReport Calibrate(const SampleSet& set, PluginHost& host, const StrategyConfig& config,
                             const CalibrationOptions& options);
+
+/// The samples of one formula (and kind), as Calibrate() groups them.
+struct FormulaSamples {
+  std::string name;  ///< the manifest name
+  SampleKind kind = SampleKind::kPass;
+  std::vector<CalibrationSample> samples;
+};
+/// `set`'s samples by formula and kind, in the order first seen; `formula` as
+/// CalibrationOptions::formula ("pass" keeps passes, "goal" shots, "all" both).
+std::vector<FormulaSamples> GroupByFormula(const SampleSet& set,
+                                           const std::string& formula = "all");
+
+/// How well the probabilities a log's kicks were decided with match what happened, per formula:
+/// every sample scored as recorded, no split and no fit (the GUI's Plots tab shows it).
+struct RecordedReliability {
+  std::string name;
+  SampleKind kind = SampleKind::kPass;
+  Scores scores;
+};
+std::vector<RecordedReliability> RecordedReliabilities(const SampleSet& set, int bins = 10);
 
 Json CalibrationToJson(const CalibrationReport& report);
 /// The table `pbs calibrate` prints.
