@@ -68,9 +68,12 @@ Perception::Perception(const PerceptionConfig& config, const SimConfig& world, s
     fail("sigma_base_m", cfg_.sigma_base_m, "non-negative, as sigma_per_m");
   const double period = 1.0 / cfg_.rate_hz;
   for (std::size_t i = 0; i < next_frame_s_.size(); ++i) {
-    // Staggered so the ten robots do not all report in the same step.
-    next_frame_s_[i] =
-        period * (static_cast<double>(i) + 0.5) / static_cast<double>(next_frame_s_.size());
+    // Staggered so the five robots of a team do not all report in the same step, and the same
+    // for both teams: robot k of each looks at the same moment. (Staggering all ten in a row put
+    // team 1's frames half a period nearer each strategy tick than team 0's: a mirror match then
+    // favoured team 1, whose strategy always saw a fresher world.)
+    const std::size_t slot = i % kRobotsPerTeam;
+    next_frame_s_[i] = period * (static_cast<double>(slot) + 0.5) / kRobotsPerTeam;
     battery_start_[i] =
         cfg_.noise ? 95 + 5 * std::uniform_real_distribution<double>(0, 1)(rng_) : 100;
   }

@@ -1,6 +1,9 @@
 // Robots as the base station sees them: range, the robot frame, noise, misses, reports at
 // 25 Hz with diagnostics, team frames, and the robot-side view.
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "pbs/core/error.h"
 #include "pbs/sim/perception.h"
@@ -148,6 +151,35 @@ TEST(Perception, ReportsAtTwentyFiveHzWithIncreasingSequenceAndDrainingBattery) 
     }
   EXPECT_EQ(last, 25u);
   EXPECT_LT(last_battery, first_battery);
+}
+
+// Each strategy tick reads the reports of the period before it: a team whose robots looked later
+// in the period plays on a fresher world. Robot k of both teams looks in the same step, so
+// neither seat has it; a team's five robots are spread over the period.
+TEST(Perception, BothTeamsLookAtTheSameMomentsOfThePeriod) {
+  SimWorld world(SimConfig{}, 1);
+  Perception eyes(PerceptionConfig{}, world.config(), 1);
+  std::vector<SimReport> out;
+  std::array<std::array<std::vector<double>, kRobotsPerTeam>, kTeams> at{};
+  for (int i = 0; i < 200; ++i) {  // 1 s: 25 frames each
+    world.Step(world.config().step_s);
+    out.clear();
+    eyes.Update(world.State(), out);
+    for (const SimReport& r : out)
+      at[static_cast<std::size_t>(r.team)][static_cast<std::size_t>(r.report.robot_id - 1)]
+          .push_back(r.report.time_s);
+  }
+  std::vector<double> first;
+  for (int id = 1; id <= kRobotsPerTeam; ++id) {
+    const auto k = static_cast<std::size_t>(id - 1);
+    ASSERT_EQ(at[0][k].size(), 25u) << id;
+    EXPECT_EQ(at[0][k], at[1][k]) << "robot " << id << " of each team";
+    first.push_back(at[0][k].front());
+  }
+  std::sort(first.begin(), first.end());
+  EXPECT_EQ(std::unique(first.begin(), first.end()), first.end()) << "one step per robot id";
+  EXPECT_LT(first.back() - first.front(), 0.04);
+  EXPECT_GE(first.back() - first.front(), 0.025);  // spread over most of the period
 }
 
 TEST(Perception, TeamOneSeesTheFieldInItsOwnFrame) {

@@ -85,7 +85,8 @@ class Perception {
   const PerceptionConfig& config() const { return cfg_; }
 
   /// Call after every world step: each robot whose 25 Hz frame is due looks, and its report is
-  /// appended to `out` (robots are staggered over the period, in a fixed order).
+  /// appended to `out` (a team's robots are staggered over the period, in id order; robot k of
+  /// each team looks in the same step, team 0's report first).
   void Update(const SimState& state, std::vector<SimReport>& out);
   /// One frame for one robot now, off the schedule (tests, a snapshot).
   RobotReport Look(const SimState& state, int team, int id);
