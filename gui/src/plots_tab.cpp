@@ -3,6 +3,8 @@
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
+#include <QCoreApplication>
+#include <QDeadlineTimer>
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QGridLayout>
@@ -22,6 +24,7 @@
 #include <cmath>
 #include <vector>
 
+#include "pbs/gui/plots_reliability.h"
 #include "pbs/gui/tabs.h"
 
 namespace pbs::gui {
@@ -65,6 +68,7 @@ struct PlotsTab::Impl {
   QComboBox* window_box = nullptr;
   QComboBox* export_box = nullptr;
   QLabel* summary = nullptr;
+  ReliabilityPanel* reliability = nullptr;
   QElapsedTimer since_render;
   int renders = 0;
   bool dirty = true;
@@ -245,6 +249,8 @@ PlotsTab::PlotsTab(Controller& controller, QWidget* parent)
   grid->addWidget(m.charts[kLossChart].view, 0, 1);
   grid->addWidget(m.charts[kTickChart].view, 1, 0);
   grid->addWidget(m.charts[kBatteryChart].view, 1, 1);
+  m.reliability = new ReliabilityPanel(this);
+  grid->addWidget(m.reliability, 2, 0, 1, 2);
   layout->addLayout(grid, 1);
 
   connect(m.window_box, &QComboBox::currentIndexChanged, this, [this] {
@@ -297,9 +303,22 @@ void PlotsTab::showEvent(QShowEvent* event) {
   impl_->force = true;  // opened: draw the next frame at once, however recent the last redraw
 }
 
+ReliabilityPanel& PlotsTab::reliability() {
+  return *impl_->reliability;
+}
+
+void PlotsTab::WaitForContent(int timeout_ms) {
+  const QDeadlineTimer deadline(timeout_ms);
+  while (impl_->reliability->loading() && !deadline.hasExpired()) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    impl_->reliability->Poll();
+  }
+}
+
 void PlotsTab::ShowFrame(const std::shared_ptr<const Frame>& frame) {
-  (void)frame;  // the history has it already (Collect)
   Impl& m = *impl_;
+  // The history has the frame already (Collect); the reliability panel follows the replay.
+  if (frame && frame->replay) m.reliability->Follow(frame->replay->log_path);
   if (!m.force && (!m.dirty || m.since_render.elapsed() < kRedrawMs)) return;
   Render();
 }

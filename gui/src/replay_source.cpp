@@ -260,6 +260,7 @@ void ReplaySource::Fill(Frame& f, const ViewRequest& view) {
   p.start_s = ticks_.front().time_s;
   p.end_s = ticks_.back().time_s;
   p.note = note_;
+  p.log_path = path_;
   p.rerun = rerun_on_;
   p.rerun_stale = rerun_on_ && editor_ && editor_->Text() != rerun_weights_;
   f.loop_us = step_us_;

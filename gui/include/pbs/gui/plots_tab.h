@@ -2,7 +2,9 @@
 // frame, every robot's packet rate, its loss and duplicates, the strategy tick's time per stage
 // and every robot's battery, live and in replay; any chart exported as a PNG. The history lives
 // in a PlotHistory fed by Collect() with every frame (the tab may be hidden); the charts are
-// redrawn from it only while the tab is visible, a few times a second.
+// redrawn from it only while the tab is visible, a few times a second. Below them, the
+// reliability diagram of the replayed log's passes and shots, or of a log opened there
+// (ReliabilityPanel, pbs/gui/plots_reliability.h).
 // Not for computing figures: they come from the frames (link stats, reports, decision record).
 // Qt Charts stays in plots_tab.cpp: this header names none of its types.
 #pragma once
@@ -19,6 +21,8 @@
 
 namespace pbs::gui {
 
+class ReliabilityPanel;
+
 class PlotsTab : public Tab {
   Q_OBJECT
  public:
@@ -30,6 +34,11 @@ class PlotsTab : public Tab {
 
   void ShowFrame(const std::shared_ptr<const Frame>& frame) override;
   void Collect(const Frame& frame) override;
+  /// Waits, handling events, until the reliability panel has read its log.
+  void WaitForContent(int timeout_ms) override;
+
+  /// The reliability diagram under the charts (it follows the replayed log when shown).
+  ReliabilityPanel& reliability();
 
   const PlotHistory& history() const;
   /// Seconds of history the time axes show (the window control).

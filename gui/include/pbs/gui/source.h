@@ -51,7 +51,8 @@ struct ReplayPosition {
   bool rerun = false;             ///< rerun_decision is filled (the comparison is on)
   /// The weights changed since the re-run started (it restarts when re-run is pressed again).
   bool rerun_stale = false;
-  std::string note;  ///< what the replay cannot show as recorded ("" when nothing)
+  std::string note;      ///< what the replay cannot show as recorded ("" when nothing)
+  std::string log_path;  ///< the log replayed (the Plots tab reads its kicks)
 };
 
 /// One moment of the base station, as the window draws it.
