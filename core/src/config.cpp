@@ -120,6 +120,7 @@ StrategyConfig LoadStrategyConfig(const std::string& path) {
     c.tick.park_margin_m = to.Number("park_margin_m", c.tick.park_margin_m, 0.0, 1.0);
     c.tick.goalkeeper_receives = to.Bool("goalkeeper_receives", c.tick.goalkeeper_receives);
     c.tick.attacker_margin_m = to.Number("attacker_margin_m", c.tick.attacker_margin_m, 0.0, 5.0);
+    c.tick.cut_opponent_play = to.Bool("cut_opponent_play", c.tick.cut_opponent_play);
     to.Finish();
   }
   o.Finish();

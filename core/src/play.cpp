@@ -154,7 +154,7 @@ sdk::ActionQuery PlayGenerator::Query(int from, int to) const {
   sdk::ActionQuery q;
   q.from = team_[static_cast<std::size_t>(from)];
   q.shot = to == sdk::kGoalNode || to == static_cast<int>(team_.size());
-  q.to = q.shot ? field_.their_goal() : team_[static_cast<std::size_t>(to)];
+  q.to = q.shot ? goal_point_ : team_[static_cast<std::size_t>(to)];
   q.opponents = opponents_;
   q.field = &field_;
   return q;
@@ -169,15 +169,46 @@ void PlayGenerator::SetEdge(int from, int to, double p) {
 }
 
 const sdk::PlaySummary& PlayGenerator::Generate(const sdk::World& world, const sdk::Field& field) {
-  const int n = static_cast<int>(world.team.size());
-  const std::size_t n1 = static_cast<std::size_t>(n) + 1;
   field_ = field;
+  goal_point_ = field.their_goal();
   team_.resize(world.team.size());
-  for (std::size_t i = 0; i < world.team.size(); ++i) team_[i] = world.team[i].pose.position();
+  receivers_.resize(world.team.size());
+  for (std::size_t i = 0; i < world.team.size(); ++i) {
+    team_[i] = world.team[i].pose.position();
+    receivers_[i] = goalkeeper_receives_ || !world.team[i].goalkeeper;
+  }
   opponents_.resize(world.opponents.size());
   for (std::size_t i = 0; i < world.opponents.size(); ++i)
     opponents_[i] = world.opponents[i].position;
+  return Search(world.ball.owner == sdk::BallOwner::kOurs ? world.IndexOf(world.ball.owner_id)
+                                                          : -1);
+}
 
+const sdk::PlaySummary& PlayGenerator::GenerateOpponents(const sdk::World& world,
+                                                         const sdk::Field& field) {
+  field_ = field;
+  goal_point_ = field.our_goal();
+  team_.resize(world.opponents.size());
+  receivers_.assign(world.opponents.size(), 1);
+  int holder = -1;
+  double nearest = kInf;
+  const bool theirs_or_loose = world.ball.known && world.ball.owner != sdk::BallOwner::kOurs;
+  for (std::size_t i = 0; i < world.opponents.size(); ++i) {
+    team_[i] = world.opponents[i].position;
+    const double d = sdk::Distance(team_[i], world.ball.position);
+    if (theirs_or_loose && d < nearest) {
+      nearest = d;
+      holder = static_cast<int>(i);
+    }
+  }
+  opponents_.resize(world.team.size());
+  for (std::size_t i = 0; i < world.team.size(); ++i) opponents_[i] = world.team[i].pose.position();
+  return Search(holder);
+}
+
+const sdk::PlaySummary& PlayGenerator::Search(int holder) {
+  const int n = static_cast<int>(team_.size());
+  const std::size_t n1 = static_cast<std::size_t>(n) + 1;
   summary_.team_size = n;
   summary_.edge_probability.assign(n1 * n1, 0.0);
   summary_.edge_weight.assign(n1 * n1, kMaxEdgeWeight);
@@ -191,14 +222,12 @@ const sdk::PlaySummary& PlayGenerator::Generate(const sdk::World& world, const s
     }
     SetEdge(i, n, goal_->Probability(Query(i, n), goal_params, nullptr));
   }
-  if (!goalkeeper_receives_)
-    for (int j = 0; j < n; ++j)
-      if (world.team[static_cast<std::size_t>(j)].goalkeeper)
-        for (int i = 0; i < n; ++i)
-          if (i != j) SetEdge(i, j, 0);
+  for (int j = 0; j < n; ++j)
+    if (!receivers_[static_cast<std::size_t>(j)])
+      for (int i = 0; i < n; ++i)
+        if (i != j) SetEdge(i, j, 0);
 
-  summary_.holder =
-      world.ball.owner == sdk::BallOwner::kOurs ? world.IndexOf(world.ball.owner_id) : -1;
+  summary_.holder = holder;
   summary_.path.clear();
   summary_.alternative.clear();
   summary_.probability = summary_.alternative_probability = 0;

@@ -48,6 +48,7 @@ Strategy::Strategy(const StrategyConfig& config, PluginHost& host)
     : config_(config), host_(host), tick_(config.tick), impl_(std::make_unique<Impl>()) {
   play_ = std::make_unique<PlayGenerator>(CreatePlayFormulas(host, config));
   play_->set_goalkeeper_receives(tick_.goalkeeper_receives);
+  opponent_play_ = std::make_unique<PlayGenerator>(play_->formulas());
   maps_ = std::make_unique<HeatMapEngine>(config.field, config.cell_m, config.target_tolerance);
   LoadBaseMaps(host, config, *maps_);
   skills_ = SkillRegistry::Load(host, config_);
@@ -209,6 +210,14 @@ void Strategy::DecideFused(const sdk::World& world, const sdk::BallHistory& fuse
   const sdk::BallHistory history = tick::TrackPossession(c, fused_history);
   auto t = Clock::now();
   d.play = play_->Generate(d.world, config_.field);
+  if (tick_.cut_opponent_play && d.world.ball.owner != sdk::BallOwner::kOurs) {
+    d.opponent_play = opponent_play_->GenerateOpponents(d.world, config_.field);
+  } else {
+    d.opponent_play.holder = -1;
+    d.opponent_play.path.clear();
+    d.opponent_play.alternative.clear();
+    d.opponent_play.probability = 0;
+  }
   t = Lap(t, d.timing.play);
   // The trees of this tick stay alive to its end, whatever a reload swaps in meanwhile.
   const std::shared_ptr<const Tree> game_tree = game_tree_->tree();
@@ -271,6 +280,14 @@ Json DecisionToJson(const Decision& d, Strategy& strategy, bool explain) {
   j["refbox"] = {{"command", ToString(d.world.game.command)},
                  {"team", ToString(d.world.game.team)}};
   AddPlayToDecision(strategy.play_generator(), d.world, explain, j);
+  if (d.opponent_play.has_play()) {
+    Json path = Json::array();
+    for (const int v : d.opponent_play.path)
+      path.push_back(v == sdk::kGoalNode ? Json("goal") : Json(v));
+    j["opponent_play"] = {{"holder", d.opponent_play.holder},
+                          {"path", path},
+                          {"probability", d.opponent_play.probability}};
+  }
   j["game_tree"] = {{"leaf", d.game_leaf}, {"path", d.game_path}, {"skills", d.game_skills}};
   Json robots = Json::array();
   Json cover = Json::array();

@@ -1,6 +1,7 @@
 // The strategy tick's stages 2 (game state), 4 (trees) and 5 (zones and cover); the maps,
 // targets and arguments are in tick_targets.cpp.
 #include <algorithm>
+#include <limits>
 
 #include "pbs/core/tick_stages.h"
 
@@ -240,9 +241,10 @@ void AssignBallRoles(Context& c, const sdk::BallHistory& history) {
   c.memory.ball_chaser_id = first >= 0 ? c.robot(first).id : -1;
 }
 
-/// Markers: the most dangerous opponents (nearest our goal, not the one pressed for the ball)
-/// go to the free field robots by the Hungarian algorithm on distance (7.10.2), the leaf's
-/// first marker skill to the most dangerous.
+/// Markers: the most dangerous opponents (not the one pressed for the ball) go to the free field
+/// robots by the Hungarian algorithm on distance (7.10.2), the leaf's first marker skill to the
+/// most dangerous. Most dangerous: the receivers of the opponents' most probable play to our
+/// goal in its order (10.1: covering them cuts its likeliest passes), then the nearest our goal.
 void AssignMarkers(Context& c) {
   const sdk::World& world = c.world();
   std::fill(c.memory.marking.begin(), c.memory.marking.end(), -1);
@@ -264,7 +266,14 @@ void AssignMarkers(Context& c) {
   for (int o = 0; o < opponents; ++o)
     if (o != pressed) threats.push_back(o);
   const sdk::Vec2 goal = c.field.our_goal();
+  const sdk::PlaySummary& theirs = c.decision.opponent_play;
+  auto on_their_play = [&](int o) {
+    const int k = theirs.PathPosition(o);
+    return k > 0 ? k : std::numeric_limits<int>::max();  // the holder is pressed, not marked
+  };
   std::stable_sort(threats.begin(), threats.end(), [&](int a, int b) {
+    const int ka = on_their_play(a), kb = on_their_play(b);
+    if (ka != kb) return ka < kb;
     return sdk::Distance(At(world.opponents, a).position, goal) <
            sdk::Distance(At(world.opponents, b).position, goal);
   });

@@ -159,6 +159,7 @@ void ComputeArguments(Context& c) {
     sc.world = &c.world();
     sc.field = &c.field;
     sc.play = &c.decision.play;
+    if (c.decision.opponent_play.has_play()) sc.opponent_play = &c.decision.opponent_play;
     sc.robot_index = i;
     sc.has_target = r.has_target;
     sc.target = r.target;

@@ -3,26 +3,30 @@
 // opponent. The base station sends (X1, Y1) = our goal, (X2, Y2) = that opponent (the ball when
 // there is none), and A = `aggressiveness`: the fraction of the way from the goal to the
 // opponent (1 presses the opponent, 0 stays on the goal). The robot keeps `gap_m` off the
-// opponent.
+// opponent. With `cut_pass`, a robot covering a receiver of the opponents' most probable play
+// (SkillContext::opponent_play, the seed's 10.1) stands on the line of the pass to it instead:
+// the first point is that pass's passer, so the pass is the edge it cuts.
 #include "motion.h"
 
 namespace pbs::skills {
 
 class Cover : public sdk::Skill {
  public:
-  enum Param { kAggressiveness, kGap, kSpeed };
+  enum Param { kAggressiveness, kGap, kSpeed, kCutPass };
   std::vector<sdk::ParamDecl> Parameters() const override {
     return {sdk::Number("aggressiveness", 0.75, 0, 1, "1",
                         "A: fraction of the way from our goal to the opponent"),
             sdk::Number("gap_m", 0.7, 0.3, 3, "m", "closest approach to the covered opponent"),
-            sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "speed")};
+            sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "speed"),
+            sdk::Boolean("cut_pass", true,
+                         "cover a receiver of the opponents' play on the line from its passer")};
   }
   sdk::SkillDecl Declare() const override {
     return {sdk::kSkillCover,
             "Cover",
             sdk::SkillRole::kMarker,
-            {sdk::ArgX("X_1", "the line's first point (our goal)"),
-             sdk::ArgY("Y_1", "the line's first point (our goal)"),
+            {sdk::ArgX("X_1", "the line's first point (our goal, or the passer it cuts)"),
+             sdk::ArgY("Y_1", "the line's first point (our goal, or the passer it cuts)"),
              sdk::ArgX("X_2", "the line's second point, faced (the covered opponent)"),
              sdk::ArgY("Y_2", "the line's second point, faced (the covered opponent)"),
              sdk::ArgNumber("A", 0, 1, "1", "fraction of the way from the first point")},
@@ -38,7 +42,14 @@ class Cover : public sdk::Skill {
   }
   void Arguments(const sdk::SkillContext& ctx, const sdk::Params& p, sdk::SkillCommand& cmd,
                  sdk::BallIntent&) const override {
-    const sdk::Vec2 a = ctx.field->our_goal();
+    sdk::Vec2 a = ctx.field->our_goal();
+    if (p[kCutPass] != 0 && ctx.has_opponent() && ctx.opponent_play) {
+      const std::vector<int>& path = ctx.opponent_play->path;
+      const int k = ctx.opponent_play->PathPosition(ctx.opponent);
+      if (k > 0 && path[static_cast<std::size_t>(k - 1)] >= 0)
+        a = ctx.world->opponents[static_cast<std::size_t>(path[static_cast<std::size_t>(k - 1)])]
+                .position;
+    }
     const sdk::Vec2 b = ctx.has_opponent()
                             ? ctx.world->opponents[static_cast<std::size_t>(ctx.opponent)].position
                             : ctx.world->ball.position;

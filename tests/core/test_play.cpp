@@ -341,6 +341,76 @@ TEST(PlayGenerator, NoPassToTheGoalkeeperUnlessItReceives) {
   EXPECT_EQ(through.path[1], 0);
 }
 
+// The opponents' play is our play seen from their side: the same search on the world turned by
+// half a turn (their robots as our team, ours as the obstacles) gives the same edges and path.
+TEST(PlayGenerator, OpponentsPlayIsOurPlayFromTheirSide) {
+  PlayGenerator theirs(DefaultFormulas()), mirror(DefaultFormulas());
+  mirror.set_goalkeeper_receives(true);  // which opponent keeps goal is not known
+  std::mt19937 rng(7);
+  for (int s = 0; s < 40; ++s) {
+    sdk::World w = RandomWorld(rng, 5, 5, /*holder=*/false);
+    w.ball.known = true;
+    w.ball.owner = s % 2 ? sdk::BallOwner::kOpponent : sdk::BallOwner::kNone;
+    w.ball.position = w.opponents[static_cast<std::size_t>(s % 5)].position + sdk::Vec2{0.1, 0};
+    const sdk::PlaySummary& play = theirs.GenerateOpponents(w, sdk::Field{});
+    ASSERT_TRUE(play.has_play()) << s;
+    EXPECT_EQ(play.holder, s % 5) << "the opponent nearest the ball";
+    sdk::World turned;
+    for (std::size_t i = 0; i < w.opponents.size(); ++i) {
+      sdk::TeamRobot r;
+      r.id = static_cast<int>(i) + 1;
+      r.pose = {-w.opponents[i].position.x, -w.opponents[i].position.y, 0};
+      turned.team.push_back(r);
+    }
+    for (const sdk::TeamRobot& r : w.team) {
+      sdk::Opponent o;
+      o.position = {-r.pose.x, -r.pose.y};
+      turned.opponents.push_back(o);
+    }
+    turned.ball.owner = sdk::BallOwner::kOurs;
+    turned.ball.owner_id = play.holder + 1;
+    const sdk::PlaySummary& ours = mirror.Generate(turned, sdk::Field{});
+    ASSERT_EQ(play.edge_probability.size(), ours.edge_probability.size());
+    for (std::size_t e = 0; e < ours.edge_probability.size(); ++e)
+      EXPECT_NEAR(play.edge_probability[e], ours.edge_probability[e], 1e-12) << s << " " << e;
+    EXPECT_EQ(ToNodes(play.path, 5), Exhaustive(play.edge_weight, 6, play.holder, 5).path);
+  }
+}
+
+TEST(PlayGenerator, OpponentsHaveNoPlayWhileTheBallIsOursOrUnknown) {
+  PlayGenerator generator(DefaultFormulas());
+  sdk::World w = Situation({{-10, 0}, {0, 0}}, {{2, -3}, {-4, 1}}, 2);
+  w.ball.known = true;
+  EXPECT_FALSE(generator.GenerateOpponents(w, sdk::Field{}).has_play());
+  w.ball.owner = sdk::BallOwner::kNone;
+  w.ball.known = false;
+  EXPECT_FALSE(generator.GenerateOpponents(w, sdk::Field{}).has_play());
+  w.ball.known = true;
+  w.ball.position = {-3.5, 1};
+  const sdk::PlaySummary& loose = generator.GenerateOpponents(w, sdk::Field{});
+  ASSERT_TRUE(loose.has_play());
+  EXPECT_EQ(loose.holder, 1);
+  EXPECT_EQ(loose.path.back(), kGoalNode);
+  // No opponents, no play.
+  w.opponents.clear();
+  EXPECT_FALSE(generator.GenerateOpponents(w, sdk::Field{}).has_play());
+}
+
+// Their holder's shot at our goal blocked by our robots, an unmarked opponent beside our goal:
+// their most probable play passes to it.
+TEST(PlayGenerator, OpponentsPassAroundAShotWeBlock) {
+  PlayGenerator generator(DefaultFormulas());
+  sdk::World w =
+      Situation({{-10.5, 0}, {-7.5, 0}, {-7.5, 0.4}, {-7.5, -0.4}}, {{-4, 0}, {-8.5, 4}}, 0);
+  w.ball.known = true;
+  w.ball.owner = sdk::BallOwner::kOpponent;
+  w.ball.position = {-3.8, 0};
+  const sdk::PlaySummary& play = generator.GenerateOpponents(w, sdk::Field{});
+  ASSERT_TRUE(play.has_play());
+  EXPECT_EQ(play.path, (std::vector<int>{0, 1, kGoalNode})) << play.Edge(0, 1) << " " << play.Edge(0, kGoalNode) << " " << play.Edge(1, kGoalNode);
+  EXPECT_GT(play.Edge(0, 1), play.Edge(0, 2)) << "the pass beats the blocked shot " << play.Edge(0, 1) << " " << play.Edge(0, kGoalNode) << " " << play.Edge(1, kGoalNode);
+}
+
 TEST(PlayGenerator, BigTeamsAndCrowdsWork) {
   PlayGenerator generator(DefaultFormulas());
   std::mt19937 rng(5);

@@ -90,13 +90,49 @@ TEST_F(StrategyTest, DefenceNearestAttacksOthersCoverDistinctOpponents) {
       ++covers;
       ASSERT_GE(r.marked_opponent, 0);
       covered.insert(r.marked_opponent);
-      EXPECT_DOUBLE_EQ(r.command.args[0], -11);  // (X1, Y1) our goal
+      // (X1, Y1): our goal, or for a receiver of the opponents' play its passer (10.1).
+      const int k = d.opponent_play.PathPosition(r.marked_opponent);
+      const int passer = k > 0 ? d.opponent_play.path[static_cast<std::size_t>(k - 1)] : -1;
+      const sdk::Vec2 start = passer >= 0
+                                  ? d.world.opponents[static_cast<std::size_t>(passer)].position
+                                  : config_.field.our_goal();
+      EXPECT_DOUBLE_EQ(r.command.args[0], start.x) << r.id;
+      EXPECT_DOUBLE_EQ(r.command.args[1], start.y) << r.id;
       EXPECT_DOUBLE_EQ(r.command.args[2],
                        d.world.opponents[static_cast<std::size_t>(r.marked_opponent)].position.x);
     }
   EXPECT_EQ(covers, 3);
   EXPECT_EQ(covered.size(), 3u);
   EXPECT_EQ(covered.count(0), 0u);  // the opponent with the ball is pressed, not covered
+  // Their most probable play starts at the opponent with the ball; every receiver on it is
+  // covered (three markers, at most three receivers after the holder here).
+  ASSERT_TRUE(d.opponent_play.has_play());
+  EXPECT_EQ(d.opponent_play.holder, 0);
+  for (std::size_t k = 1; k + 1 < d.opponent_play.path.size(); ++k)
+    EXPECT_EQ(covered.count(d.opponent_play.path[k]), 1u) << k;
+  const Json j = DecisionToJson(d, *strategy_, false);
+  ASSERT_TRUE(j.contains("opponent_play"));
+  EXPECT_EQ(j["opponent_play"]["holder"], 0);
+  EXPECT_EQ(j["opponent_play"]["path"].back(), "goal");
+}
+
+TEST_F(StrategyTest, WithoutTheOpponentsPlayMarkersStandGoalSide) {
+  const std::string file = (test::FreshDir("pbs_tick_section", "d") / "strategy.json").string();
+  std::ofstream(file) << R"({"tick": {"cut_opponent_play": false}})";
+  const StrategyConfig c = LoadStrategyConfig(file);
+  EXPECT_FALSE(c.tick.cut_opponent_play);
+  EXPECT_TRUE(TickParams{}.cut_opponent_play);
+  Strategy s(c, host_);
+  const Decision& d = s.Decide(World(kDefence));
+  EXPECT_FALSE(d.opponent_play.has_play());
+  EXPECT_FALSE(DecisionToJson(d, s, false).contains("opponent_play"));
+  int covers = 0;
+  for (const auto& r : d.robots)
+    if (r.skill == "Cover") {
+      ++covers;
+      EXPECT_DOUBLE_EQ(r.command.args[0], -11) << r.id;  // (X1, Y1) our goal
+    }
+  EXPECT_EQ(covers, 3);
 }
 
 TEST_F(StrategyTest, StopStopsEveryone) {

@@ -265,6 +265,37 @@ TEST_F(TickStages, ConstrainTargetsParksAlongTheSideLineAndKeepsDistanceAtTheirR
               game_params_.set_piece_distance_m, 1e-9);
 }
 
+// The opponents' most probable play (10.1): its receivers are marked first, in its order, even
+// when others stand nearer our goal; and the marker of its next receiver cuts that pass.
+TEST_F(TickStages, MarkersCoverTheOpponentsPlayFirstAndCutItsPass) {
+  world_.ball.owner = sdk::BallOwner::kOpponent;
+  world_.ball.position = {-4.3, 0.5};  // opponent 0 has it (Attack presses it)
+  tick::Context c = Start({"Defend", "Attack", "Cover"});
+  tick::AssignRoles(c, {});
+  int marker = -1;
+  for (int i = 1; i < 5; ++i)
+    if (SkillOf(c, i) == "Cover") marker = i;
+  ASSERT_GE(marker, 0);
+  EXPECT_EQ(c.out(marker).marked_opponent, 3) << "without their play: the nearest our goal";
+
+  // Their play: 0 passes to 2 at (1, -2), which shoots.
+  tick::Context d = Start({"Defend", "Attack", "Cover"});
+  decision_.opponent_play.holder = 0;
+  decision_.opponent_play.path = {0, 2, sdk::kGoalNode};
+  tick::AssignRoles(d, {});
+  marker = -1;
+  for (int i = 1; i < 5; ++i)
+    if (SkillOf(d, i) == "Cover") marker = i;
+  ASSERT_GE(marker, 0);
+  EXPECT_EQ(d.out(marker).marked_opponent, 2) << "their play's receiver first";
+  tick::ComputeArguments(d);
+  const auto& args = d.out(marker).command.args;
+  EXPECT_EQ(args[0], -4.0) << "the line starts at the passer, opponent 0";
+  EXPECT_EQ(args[1], 0.5);
+  EXPECT_EQ(args[2], 1.0);  // and ends at the receiver
+  EXPECT_EQ(args[3], -2.0);
+}
+
 TEST_F(TickStages, ArgumentsComeFromEachRobotsPluginWithItsContext) {
   tick::Context c = Start({"Defend", "Cover", "Wave"});
   c.slot(0).skill = sdk::kSkillDefend;

@@ -24,6 +24,10 @@ struct TickParams {
   /// The robot going for the ball keeps that role unless another field robot is this much
   /// nearer the ball (two about as near would otherwise swap roles every tick).
   double attacker_margin_m = 0.5;
+  /// Defence by the opponents' play (the seed's future work, 10.1): while the ball is not ours,
+  /// their most probable play to our goal is searched, the markers cover its receivers first,
+  /// and a marker on its next pass stands on that pass line (Cover's `cut_pass`).
+  bool cut_opponent_play = true;
 };
 
 struct StrategyConfig {

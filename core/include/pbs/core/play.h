@@ -87,6 +87,12 @@ class PlayGenerator {
   /// probability 0: the tick gives it Defend, so it never receives). The result lives until the
   /// next call.
   const sdk::PlaySummary& Generate(const sdk::World& world, const sdk::Field& field);
+  /// The opponents' most probable play to our goal (the seed's future work, 10.1): the same
+  /// graph with the teams swapped. Nodes are world.opponents (the path's indices are into it),
+  /// our robots are the obstacles, the goal node is our goal. The holder is the opponent nearest
+  /// the ball when the ball is theirs or loose (known), else there is no play. Every opponent is
+  /// a pass target (which of them keeps goal is not known).
+  const sdk::PlaySummary& GenerateOpponents(const sdk::World& world, const sdk::Field& field);
   /// Whether a goalkeeper is a pass target (default false).
   void set_goalkeeper_receives(bool receives) { goalkeeper_receives_ = receives; }
 
@@ -100,6 +106,8 @@ class PlayGenerator {
 
  private:
   sdk::ActionQuery Query(int from, int to) const;
+  /// Scores the graph over team_ (receivers_ says who may receive) and searches from `holder`.
+  const sdk::PlaySummary& Search(int holder);
   void SetEdge(int from, int to, double probability);
   double PathProbability(const std::vector<int>& nodes) const;
   void ToSummaryPath(const std::vector<int>& nodes, std::vector<int>& out) const;
@@ -112,6 +120,8 @@ class PlayGenerator {
   sdk::Field field_;
   std::vector<sdk::Vec2> team_;
   std::vector<sdk::Vec2> opponents_;
+  std::vector<char> receivers_;  ///< per node, whether a pass may go to it
+  sdk::Vec2 goal_point_;         ///< the goal node's point (their goal, or ours for theirs)
   std::vector<int> best_nodes_, alternative_nodes_;
   PlaySearch search_;
   sdk::PlaySummary summary_;

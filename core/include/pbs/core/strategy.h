@@ -89,6 +89,10 @@ struct Decision {
   GamePhase phase = GamePhase::kPlaying;
   sdk::World world;
   sdk::PlaySummary play;
+  /// The opponents' most probable play to our goal (PlayGenerator::GenerateOpponents; indices
+  /// into world.opponents); no path while the ball is ours or TickParams::cut_opponent_play is
+  /// off.
+  sdk::PlaySummary opponent_play;
   std::string game_leaf;
   std::vector<std::string> game_path;
   std::vector<std::string> game_skills;
@@ -181,6 +185,7 @@ class Strategy {
   PluginHost& host_;
   std::shared_ptr<const SkillRegistry> skills_;
   std::unique_ptr<PlayGenerator> play_;
+  std::unique_ptr<PlayGenerator> opponent_play_;
   std::unique_ptr<HeatMapEngine> maps_;
   std::unique_ptr<TreeSource> game_tree_, player_tree_;
   Formations formations_;

@@ -12,7 +12,7 @@ inline constexpr int kGoalNode = -1;
 /// The most probable play to goal and its alternative, as indices into World::team
 /// (kGoalNode for the goal). Empty paths when nobody of ours holds the ball.
 struct PlaySummary {
-  int holder = -1;        ///< index of our robot with the ball, or -1
+  int holder = -1;  ///< index of our robot with the ball (of world.opponents for theirs), or -1
   std::vector<int> path;  ///< holder first, kGoalNode last
   double probability = 0;
   std::vector<int> alternative;

@@ -26,7 +26,9 @@
 #endif
 #ifndef PBS_SDK_ABI_MINOR
 /// Bumped when the SDK grows compatibly (new optional virtuals at the end, new helpers).
-#define PBS_SDK_ABI_MINOR 0
+/// 1: SkillContext::opponent_play (a field at the end: a plugin built against 2.0 reads its
+/// prefix).
+#define PBS_SDK_ABI_MINOR 1
 #endif
 
 #define PBS_SDK_API __attribute__((visibility("default")))

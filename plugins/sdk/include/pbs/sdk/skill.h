@@ -268,6 +268,9 @@ struct SkillContext {
   int opponent = -1;
   /// This robot makes the first touch of our restart (seed 7.11): approach the ball gently.
   bool restart_first_touch = false;
+  /// The opponents' most probable play to our goal while the ball is not ours (path indices
+  /// into world->opponents, kGoalNode = our goal), or null: a marker may cover its passes.
+  const PlaySummary* opponent_play = nullptr;
 
   const TeamRobot& self() const { return world->team[static_cast<std::size_t>(robot_index)]; }
   /// The teammate at team index `index`.
