@@ -155,7 +155,8 @@ sdk::ActionQuery PlayGenerator::Query(int from, int to) const {
   q.from = team_[static_cast<std::size_t>(from)];
   q.shot = to == sdk::kGoalNode || to == static_cast<int>(team_.size());
   q.to = q.shot ? goal_point_ : team_[static_cast<std::size_t>(to)];
-  q.opponents = opponents_;
+  q.opponents = q.shot ? std::span<const sdk::Vec2>(opponents_).first(shot_obstacles_)
+                       : std::span<const sdk::Vec2>(opponents_);
   q.field = &field_;
   return q;
 }
@@ -180,29 +181,40 @@ const sdk::PlaySummary& PlayGenerator::Generate(const sdk::World& world, const s
   opponents_.resize(world.opponents.size());
   for (std::size_t i = 0; i < world.opponents.size(); ++i)
     opponents_[i] = world.opponents[i].position;
+  shot_obstacles_ = opponents_.size();
   return Search(world.ball.owner == sdk::BallOwner::kOurs ? world.IndexOf(world.ball.owner_id)
                                                           : -1);
 }
 
 const sdk::PlaySummary& PlayGenerator::GenerateOpponents(const sdk::World& world,
                                                          const sdk::Field& field) {
+  // Scored from their side: the world turned by half a turn, so that their goal (ours) is the
+  // +x goal every formula is written for (goal_open_angle scores nothing behind the shooter).
   field_ = field;
-  goal_point_ = field.our_goal();
+  goal_point_ = field.their_goal();
+  const auto turned = [](sdk::Vec2 p) { return sdk::Vec2{-p.x, -p.y}; };
   team_.resize(world.opponents.size());
   receivers_.assign(world.opponents.size(), 1);
   int holder = -1;
   double nearest = kInf;
   const bool theirs_or_loose = world.ball.known && world.ball.owner != sdk::BallOwner::kOurs;
   for (std::size_t i = 0; i < world.opponents.size(); ++i) {
-    team_[i] = world.opponents[i].position;
-    const double d = sdk::Distance(team_[i], world.ball.position);
+    team_[i] = turned(world.opponents[i].position);
+    const double d = sdk::Distance(world.opponents[i].position, world.ball.position);
     if (theirs_or_loose && d < nearest) {
       nearest = d;
       holder = static_cast<int>(i);
     }
   }
-  opponents_.resize(world.team.size());
-  for (std::size_t i = 0; i < world.team.size(); ++i) opponents_[i] = world.team[i].pose.position();
+  // Our robots are the obstacles; our goalkeeper last, and out of the shots' obstacles: it stands
+  // against the ball, not against a shooter still to receive it (else it blocks every shot of
+  // theirs and the search can only return the one-action play).
+  opponents_.clear();
+  for (const sdk::TeamRobot& r : world.team)
+    if (!r.goalkeeper) opponents_.push_back(turned(r.pose.position()));
+  shot_obstacles_ = opponents_.size();
+  for (const sdk::TeamRobot& r : world.team)
+    if (r.goalkeeper) opponents_.push_back(turned(r.pose.position()));
   return Search(holder);
 }
 

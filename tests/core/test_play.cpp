@@ -349,6 +349,7 @@ TEST(PlayGenerator, OpponentsPlayIsOurPlayFromTheirSide) {
   std::mt19937 rng(7);
   for (int s = 0; s < 40; ++s) {
     sdk::World w = RandomWorld(rng, 5, 5, /*holder=*/false);
+    for (sdk::TeamRobot& r : w.team) r.goalkeeper = false;  // ours keeps out of their shots only
     w.ball.known = true;
     w.ball.owner = s % 2 ? sdk::BallOwner::kOpponent : sdk::BallOwner::kNone;
     w.ball.position = w.opponents[static_cast<std::size_t>(s % 5)].position + sdk::Vec2{0.1, 0};
@@ -377,6 +378,28 @@ TEST(PlayGenerator, OpponentsPlayIsOurPlayFromTheirSide) {
   }
 }
 
+// The shipped shot formula scores nothing behind the shooter (goal_open_angle looks at the +x
+// goal): their shots at our goal are scored from their side, so they are not all impossible.
+TEST(PlayGenerator, OpponentsShotsAtOurGoalAreScoredFromTheirSide) {
+  static PluginHost* host = [] {
+    auto* h = new PluginHost;
+    h->AddStaticPlugins();
+    return h;
+  }();
+  StrategyConfig c;
+  c.goal_formula = "goal_open_angle";
+  PlayGenerator generator(CreatePlayFormulas(*host, c));
+  sdk::World w = Situation({{-10.5, 0}, {2, 3}}, {{-5, 1}, {3, -2}}, 0);
+  w.ball.known = true;
+  w.ball.owner = sdk::BallOwner::kOpponent;
+  w.ball.position = {-4.8, 1};
+  const sdk::PlaySummary& play = generator.GenerateOpponents(w, sdk::Field{});
+  ASSERT_TRUE(play.has_play());
+  EXPECT_EQ(play.path, (std::vector<int>{0, kGoalNode}));
+  EXPECT_GT(play.Edge(0, kGoalNode), 0.5) << "6 m out, nobody of ours but the keeper between";
+  EXPECT_GT(play.Edge(1, kGoalNode), 0) << "14 m out, still a chance";
+}
+
 TEST(PlayGenerator, OpponentsHaveNoPlayWhileTheBallIsOursOrUnknown) {
   PlayGenerator generator(DefaultFormulas());
   sdk::World w = Situation({{-10, 0}, {0, 0}}, {{2, -3}, {-4, 1}}, 2);
@@ -397,7 +420,8 @@ TEST(PlayGenerator, OpponentsHaveNoPlayWhileTheBallIsOursOrUnknown) {
 }
 
 // Their holder's shot at our goal blocked by our robots, an unmarked opponent beside our goal:
-// their most probable play passes to it.
+// their most probable play passes to it. Our goalkeeper, on the line of that opponent's shot,
+// does not count against it: it stands against the ball, not against a shooter still to come.
 TEST(PlayGenerator, OpponentsPassAroundAShotWeBlock) {
   PlayGenerator generator(DefaultFormulas());
   sdk::World w =
@@ -407,8 +431,10 @@ TEST(PlayGenerator, OpponentsPassAroundAShotWeBlock) {
   w.ball.position = {-3.8, 0};
   const sdk::PlaySummary& play = generator.GenerateOpponents(w, sdk::Field{});
   ASSERT_TRUE(play.has_play());
-  EXPECT_EQ(play.path, (std::vector<int>{0, 1, kGoalNode})) << play.Edge(0, 1) << " " << play.Edge(0, kGoalNode) << " " << play.Edge(1, kGoalNode);
-  EXPECT_GT(play.Edge(0, 1), play.Edge(0, 2)) << "the pass beats the blocked shot " << play.Edge(0, 1) << " " << play.Edge(0, kGoalNode) << " " << play.Edge(1, kGoalNode);
+  EXPECT_EQ(play.path, (std::vector<int>{0, 1, kGoalNode}));
+  EXPECT_EQ(play.Edge(0, kGoalNode), 0) << "the holder's shot is blocked by our field robots";
+  EXPECT_GT(play.Edge(1, kGoalNode), 0) << "our goalkeeper does not block their shots";
+  EXPECT_GT(play.Edge(0, 1), 0.5);
 }
 
 TEST(PlayGenerator, BigTeamsAndCrowdsWork) {

@@ -88,10 +88,13 @@ class PlayGenerator {
   /// next call.
   const sdk::PlaySummary& Generate(const sdk::World& world, const sdk::Field& field);
   /// The opponents' most probable play to our goal (the seed's future work, 10.1): the same
-  /// graph with the teams swapped. Nodes are world.opponents (the path's indices are into it),
+  /// graph with the teams swapped, scored in the world turned by half a turn (so their goal, ours,
+  /// is the +x goal every formula is written for). Nodes are world.opponents (the path's indices
+  /// are into it),
   /// our robots are the obstacles, the goal node is our goal. The holder is the opponent nearest
   /// the ball when the ball is theirs or loose (known), else there is no play. Every opponent is
-  /// a pass target (which of them keeps goal is not known).
+  /// a pass target (which of them keeps goal is not known). Our goalkeeper is an obstacle to
+  /// their passes, not to their shots (it stands against the ball, not a shooter to come).
   const sdk::PlaySummary& GenerateOpponents(const sdk::World& world, const sdk::Field& field);
   /// Whether a goalkeeper is a pass target (default false).
   void set_goalkeeper_receives(bool receives) { goalkeeper_receives_ = receives; }
@@ -120,8 +123,9 @@ class PlayGenerator {
   sdk::Field field_;
   std::vector<sdk::Vec2> team_;
   std::vector<sdk::Vec2> opponents_;
-  std::vector<char> receivers_;  ///< per node, whether a pass may go to it
-  sdk::Vec2 goal_point_;         ///< the goal node's point (their goal, or ours for theirs)
+  std::vector<char> receivers_;     ///< per node, whether a pass may go to it
+  std::size_t shot_obstacles_ = 0;  ///< the first this many of opponents_ stand in a shot's way
+  sdk::Vec2 goal_point_;            ///< the goal node's point (their goal, or ours for theirs)
   std::vector<int> best_nodes_, alternative_nodes_;
   PlaySearch search_;
   sdk::PlaySummary summary_;
