@@ -13,6 +13,7 @@ endif()
 option(PBS_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PBS_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(PBS_BUILD_FUZZERS "Build the libFuzzer targets (decoders, loaders, RefBox, log; clang only)" OFF)
+option(PBS_WERROR "Treat compiler warnings as errors (scripts/setup.sh, and so CI, turn it on)" OFF)
 
 find_program(PBS_CCACHE ccache)
 if(PBS_CCACHE)
@@ -34,8 +35,12 @@ if(NOT CMAKE_INSTALL_LIBDIR STREQUAL "lib")
 endif()
 file(MAKE_DIRECTORY ${PBS_PLUGIN_BUILD_DIR} ${PBS_SHARE_BUILD_DIR})
 
-set(PBS_WARNINGS -Wall -Wextra -Wpedantic)
-add_compile_options(${PBS_WARNINGS})
+# The project's warnings are a target: everything built here links pbs::sdk, which carries them
+# in the build tree only, so a plugin built against the installed SDK keeps its own flags.
+add_library(pbs_warnings INTERFACE)
+add_library(pbs::warnings ALIAS pbs_warnings)
+target_compile_options(pbs_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${PBS_WERROR}>:-Werror>)
 if(PBS_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "PBS_BUILD_FUZZERS needs clang: -DCMAKE_CXX_COMPILER=clang++ (see docs/fuzzing.md)")
@@ -53,8 +58,11 @@ endif()
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
+# zlib: CRC-32 (robot link, logs, PNG), Adler-32 and deflate (compressed PNG heat maps).
+find_package(ZLIB REQUIRED)
 
 include(cmake/PbsPlugin.cmake)
+include(cmake/PbsBuiltinPlugins.cmake)
 
 # Data folders (config/, trees/) are linked into the build's share/pbs so that editing them in
 # the source tree takes effect with no rebuild; `cmake --install` copies them.
@@ -62,7 +70,9 @@ foreach(data_dir config trees)
   if(NOT EXISTS ${PBS_SHARE_BUILD_DIR}/${data_dir})
     file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${data_dir} ${PBS_SHARE_BUILD_DIR}/${data_dir} SYMBOLIC)
   endif()
-  install(DIRECTORY ${data_dir}/ DESTINATION ${PBS_SHARE_INSTALL_DIR}/${data_dir})
+  # Only the data: trees/ also holds the CMakeLists.txt that builds its conditions.
+  install(DIRECTORY ${data_dir}/ DESTINATION ${PBS_SHARE_INSTALL_DIR}/${data_dir}
+    PATTERN "CMakeLists.txt" EXCLUDE)
 endforeach()
 
 add_subdirectory(plugins/sdk)
@@ -72,6 +82,7 @@ add_subdirectory(plugins)
 add_subdirectory(maps)
 add_subdirectory(trees)
 add_subdirectory(sim)
+add_subdirectory(tune)
 add_subdirectory(gui)
 add_subdirectory(apps)
 

@@ -14,6 +14,7 @@ packages=(
   qt6-speech-flite-plugin libxkbcommon-dev fonts-dejavu-core xvfb xauth
   libsimbody-dev liblapack-dev libblas-dev python3
   libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler libpng-dev libjpeg-dev
+  libpagmo-dev libopenmpi-dev openmpi-bin zlib1g-dev libnlopt-cxx-dev
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -27,7 +28,10 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+# Warnings are errors here (and so in CI, which runs this): a warning fails the build it is in.
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DPBS_WERROR=ON >/dev/null
+elif ! grep -q '^PBS_WERROR:BOOL=ON$' "$build/CMakeCache.txt"; then
+  cmake -S "$root" -B "$build" -DPBS_WERROR=ON >/dev/null
 fi
 cmake --build "$build" -j"$(nproc)"

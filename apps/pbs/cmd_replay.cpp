@@ -9,12 +9,14 @@
 #include "commands.h"
 #include "pbs/core/cli.h"
 #include "pbs/core/config.h"
+#include "pbs/core/decision_diff.h"
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/recorder.h"
 #include "pbs/core/replay.h"
 #include "pbs/core/station.h"
+#include "pbs/core/station_rerun.h"
 #include "pbs/core/strategy.h"
 
 namespace pbs::app {
@@ -57,7 +59,7 @@ void ReportDamage(const std::string& path, const ReplaySummary& s) {
 
 // --config: the strategy re-run on the recorded inputs, and where it decides otherwise.
 int Rerun(LogReader& reader, const ReplayOptions& options, const ArgParser& p) {
-  const StrategyConfig config = LoadStrategyConfig(p.Value("--config"));
+  const StrategyConfig config = LoadStrategyConfigOrDefault(p.Value("--config"));
   PluginHost host;
   PreparePluginHost(host, config);
   Strategy strategy(config, host);
@@ -152,7 +154,8 @@ int RunReplay(const Args& args) {
   ArgParser p("pbs replay",
               "Plays a match log back without a window and prints the recorded decisions, one JSON "
               "line per tick; with --config, re-runs the strategy on the recorded inputs.",
-              "LOG [--speed X] [--from S] [--to S] [--records] [--config FILE]");
+              "LOG [--speed X] [--from S] [--to S] [--records] [--config FILE [--network FILE]] "
+              "[--json]");
   p.Option("--config", "FILE", "strategy config to re-run the recorded inputs with")
       .Option("--network", "FILE",
               "network config for a re-run (default: the one in the log header)")

@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -71,6 +72,7 @@ std::string UtcNow() {
 Json HeaderToJson(const LogHeader& h) {
   return Json{
       {"format", h.format_version},
+      {"format_minor", h.format_minor},
       {"pbs_version", h.pbs_version},
       {"git_commit", h.git_commit},
       {"started_utc", h.started_utc},
@@ -88,6 +90,7 @@ LogHeader HeaderFromJson(const std::string& text, const std::string& file) {
     o.Fail("format", "the header says format " + std::to_string(h.format_version) +
                          ", the preamble says " + std::to_string(kFormatVersion) +
                          " (this build reads format " + std::to_string(kFormatVersion) + ")");
+  h.format_minor = o.Integer("format_minor", 0, 0, 65535);
   h.pbs_version = o.String("pbs_version");
   h.git_commit = o.String("git_commit");
   h.started_utc = o.String("started_utc", "");
@@ -136,25 +139,48 @@ std::string LogFileName(double unix_s) {
   return buf;
 }
 
+std::string DefaultLogFolder() {
+  std::filesystem::path folder;
+  const char* state = std::getenv("XDG_STATE_HOME");
+  const char* home = std::getenv("HOME");
+  if (state && *state == '/')
+    folder = std::filesystem::path(state) / "pbs" / "logs";
+  else if (home && *home == '/')
+    folder = std::filesystem::path(home) / ".local" / "state" / "pbs" / "logs";
+  else
+    return ".";
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw Error(folder.string() + ": cannot create the log folder: " + ec.message());
+  return folder.string();
+}
+
 Recorder::Recorder(const RecorderOptions& options, LogHeader header)
     : header_(std::move(header)), flush_every_(std::max(1, options.flush_every_records)) {
+  header_.format_minor = kLogFormatMinor;
   if (header_.pbs_version.empty()) header_.pbs_version = PbsVersion();
   if (header_.git_commit.empty()) header_.git_commit = GitCommit();
   if (header_.started_utc.empty()) header_.started_utc = UtcNow();
-  std::string path = options.path;
-  if (path.empty()) {
+  std::filesystem::path base = options.path;
+  if (base.empty()) {
     const double now =
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-    std::filesystem::path base = std::filesystem::path(options.folder) / LogFileName(now);
-    path = base.string();
-    for (int k = 2; std::filesystem::exists(path); ++k)
-      path = (base.parent_path() / (base.stem().string() + "-" + std::to_string(k) + ".pbslog"))
-                 .string();
+    base = std::filesystem::path(options.folder) / LogFileName(now);
   }
-  path_ = path;
-  // "x": never overwrite an existing log.
-  file_ = std::fopen(path_.c_str(), "wbx");
-  if (!file_) throw Error(path_ + ": cannot create the log: " + std::strerror(errno));
+  // "x": never overwrite an existing log. A taken name, given or dated, gets -2, -3, ... before
+  // its extension; creating with O_EXCL and trying the next name is race-free between two
+  // recorders starting in the same second.
+  path_ = base.string();
+  int error = 0;
+  for (int k = 2;; ++k) {
+    file_ = std::fopen(path_.c_str(), "wbx");
+    error = errno;
+    if (file_ || error != EEXIST || k > 9999) break;
+    path_ = (base.parent_path() /
+             (base.stem().string() + "-" + std::to_string(k) + base.extension().string()))
+                .string();
+  }
+  if (!file_) throw Error(path_ + ": cannot create the log: " + std::strerror(error));
   std::string magic(kMagic, sizeof kMagic);
   PutU16(&magic, kFormatVersion);
   if (std::fwrite(magic.data(), 1, magic.size(), file_) != magic.size()) {
@@ -223,6 +249,11 @@ void Recorder::Decision(std::string_view json_text, double time_s) {
 void Recorder::Drops(LogChannel channel, int robot_id, std::string_view json_counts,
                      double time_s) {
   Append(LogRecordType::kDrops, LogDirection::kIn, channel, robot_id, time_s, json_counts, false);
+}
+
+void Recorder::Kick(int robot_id, std::string_view json_event, double time_s) {
+  Append(LogRecordType::kKick, LogDirection::kNone, LogChannel::kNone, robot_id, time_s, json_event,
+         false);
 }
 
 void Recorder::Flush() {

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pbs/core/json.h"
+#include "pbs/core/plugin_faults.h"
 #include "pbs/core/tick_stages.h"
 
 namespace pbs::tick {
@@ -147,6 +149,51 @@ void MarkFirstTouch(Context& c) {
   }
 }
 
+/// What an argument may overshoot its declared range by (the rounding of a clamp in the plugin).
+constexpr double kArgSlack = 1e-9;
+
+/// One robot's Arguments() call, contained: false (and the fault reported) when it threw or
+/// gave arguments or an intent the command cannot carry.
+bool CallSkill(Context& c, const LoadedSkill& skill, const sdk::SkillContext& sc,
+               RobotDecision& r) {
+  if (!Contain(c.faults, skill.plugin, "Arguments",
+               [&] { skill.skill->Arguments(sc, skill.params, r.command, r.intent); }))
+    return false;
+  for (std::size_t k = 0; k < r.command.args.size(); ++k) {
+    const double v = r.command.args[k];
+    std::string wrong;
+    if (!std::isfinite(v)) {
+      wrong = ", not a finite number";
+    } else if (k < skill.decl.args.size() &&
+               (v < skill.decl.args[k].min - kArgSlack || v > skill.decl.args[k].max + kArgSlack)) {
+      wrong = " ('" + skill.decl.args[k].name + "'), outside its declared [" +
+              FormatNumber(skill.decl.args[k].min) + ", " + FormatNumber(skill.decl.args[k].max) +
+              "]";
+    }
+    if (!wrong.empty()) {
+      ReportFault(c.faults, skill.plugin, "Arguments",
+                  "returned argument " + std::to_string(k + 1) + " = " + FormatNumber(v) + wrong);
+      return false;
+    }
+  }
+  const sdk::BallIntent& in = r.intent;
+  if (in.kind != sdk::BallIntent::Kind::kNone &&
+      (!std::isfinite(in.point.x) || !std::isfinite(in.point.y) ||
+       (in.kind == sdk::BallIntent::Kind::kPass &&
+        (in.receiver < 0 || in.receiver >= c.team_size())))) {
+    ReportFault(
+        c.faults, skill.plugin, "Arguments",
+        std::string("returned a ") + sdk::ToString(in.kind) + " intent to (" +
+            FormatNumber(in.point.x) + ", " + FormatNumber(in.point.y) + ")" +
+            (in.kind == sdk::BallIntent::Kind::kPass ? ", receiver " + std::to_string(in.receiver) +
+                                                           " of " + std::to_string(c.team_size())
+                                                     : std::string()) +
+            ", which is not a kick the tick can follow");
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void ComputeArguments(Context& c) {
@@ -170,13 +217,29 @@ void ComputeArguments(Context& c) {
     r.command = sdk::SkillCommand{};
     r.command.skill_id = id;
     r.intent = sdk::BallIntent{};
-    if (skill) {
-      skill->skill->Arguments(sc, skill->params, r.command, r.intent);
-      r.skill = skill->decl.name;
-    } else {
+    if (!skill) {
       r.skill = c.skills.NameOf(id);
+      continue;
     }
-    r.command.skill_id = id;
+    r.skill = skill->decl.name;
+    if (CallSkill(c, *skill, sc, r)) {
+      r.command.skill_id = id;
+      c.memory.last_good[r.id] = {r.command, r.skill, c.world().time_s};
+      continue;
+    }
+    // The robot keeps its last good command for a moment, then halts.
+    r.skill_fault = true;
+    r.intent = sdk::BallIntent{};
+    const auto last = c.memory.last_good.find(r.id);
+    if (last != c.memory.last_good.end() &&
+        c.world().time_s - last->second.time_s <= c.params.skill_fault_hold_s) {
+      r.command = last->second.command;
+      r.skill = last->second.skill;
+    } else {
+      r.command = sdk::SkillCommand{};
+      r.command.skill_id = c.FirstOf(sdk::SkillRole::kHalt);
+      r.skill = c.skills.NameOf(r.command.skill_id);
+    }
   }
 }
 

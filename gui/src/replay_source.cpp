@@ -10,6 +10,7 @@
 #include "pbs/core/link/network_config.h"
 #include "pbs/core/refbox/protocol.h"
 #include "pbs/core/station.h"
+#include "pbs/core/station_rerun.h"
 #include "pbs/core/strategy.h"
 #include "pbs/core/tree_edit.h"
 #include "pbs/core/trees.h"
@@ -56,7 +57,7 @@ std::array<int, 2> ScoreOf(const Json& d) {
 /// The strategy config of the re-run: the option's, else the one the header names (with a note
 /// when it changed or is gone since), else the default one.
 StrategyConfig ConfigFor(const ReplaySourceOptions& o, const LogHeader& h, std::string& note) {
-  if (!o.config_path.empty()) return LoadStrategyConfig(o.config_path);
+  if (!o.config_path.empty()) return LoadStrategyConfigOrDefault(o.config_path);
   const std::string& recorded = h.strategy_config_path;
   if (recorded.empty()) return LoadStrategyConfigOrDefault("");
   if (!std::filesystem::exists(recorded)) {
@@ -67,7 +68,7 @@ StrategyConfig ConfigFor(const ReplaySourceOptions& o, const LogHeader& h, std::
   if (ReadText(recorded) != h.strategy_config_text)
     AddNote(note,
             recorded + " changed since the log was recorded: the re-run uses it as it is now");
-  return LoadStrategyConfig(recorded);
+  return LoadStrategyConfigOrDefault(recorded);  // layered, as it was when recorded
 }
 
 }  // namespace
@@ -91,7 +92,7 @@ ReplaySource::ReplaySource(const ReplaySourceOptions& o) : path_(o.log_path) {
     // A match log from before match logs named their network config: the embedded match's link
     // is the only one such a log can come from (a station always wrote its config). Its codec is
     // not recorded; the default one is the likely one.
-    header_.network_config_text = sim::MatchNetworkJson("native").dump(2);
+    header_.network_config_text = link::MatchNetworkJson("native").dump(2);
     AddNote(note_,
             "the log names no network config: its packets are decoded as the embedded match's "
             "(native codec)");

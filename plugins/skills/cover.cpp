@@ -12,15 +12,18 @@ namespace pbs::skills {
 
 class Cover : public sdk::Skill {
  public:
-  enum Param { kAggressiveness, kGap, kSpeed, kCutPass };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {sdk::Number("aggressiveness", 0.75, 0, 1, "1",
-                        "A: fraction of the way from our goal to the opponent"),
-            sdk::Number("gap_m", 0.7, 0.3, 3, "m", "closest approach to the covered opponent"),
-            sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "speed"),
-            sdk::Boolean("cut_pass", true,
-                         "cover a receiver of the opponents' play on the line from its passer")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Number("aggressiveness", 0.75, 0, 1, "1",
+                  "A: fraction of the way from our goal to the opponent"),
+      sdk::Number("gap_m", 0.7, 0.3, 3, "m", "closest approach to the covered opponent"),
+      sdk::Number("speed_m_s", 2.5, 0.1, 5, "m/s", "speed"),
+      sdk::Boolean("cut_pass", true,
+                   "cover a receiver of the opponents' play on the line from its passer")};
+  static constexpr sdk::ParamKey kAggressiveness = kParams.Key("aggressiveness");
+  static constexpr sdk::ParamKey kGap = kParams.Key("gap_m");
+  static constexpr sdk::ParamKey kSpeed = kParams.Key("speed_m_s");
+  static constexpr sdk::ParamKey kCutPass = kParams.Key("cut_pass");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   sdk::SkillDecl Declare() const override {
     return {sdk::kSkillCover,
             "Cover",

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "pbs/core/calibration.h"
 #include "pbs/core/error.h"
 #include "pbs/core/link/clock.h"
 #include "pbs/core/link/codec.h"
@@ -13,6 +14,7 @@
 #include "pbs/core/link/robot_link.h"
 #include "pbs/core/link/robot_side.h"
 #include "pbs/core/link/transport.h"
+#include "pbs/core/percentile.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/recorder.h"
 #include "pbs/core/refbox/protocol.h"
@@ -30,7 +32,7 @@ namespace {
 constexpr const char* kTeamAddress[kTeams] = {refbox::kLoopbackTeam, "224.16.32.128"};
 
 link::NetworkConfig MatchNetwork(const std::string& codec) {
-  return link::ParseNetworkConfig(MatchNetworkJson(codec), "(match network)");
+  return link::ParseNetworkConfig(link::MatchNetworkJson(codec, kRobotsPerTeam), "(match network)");
 }
 
 double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
@@ -38,22 +40,6 @@ double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_cloc
 }
 
 }  // namespace
-
-// The in-memory network of a match: the loopback preset's robots and ports, with the codec of
-// the options (the memory network has no kernel, so the ports are just names).
-Json MatchNetworkJson(const std::string& codec) {
-  Json j = {{"codec", codec}, {"base_station", {{"address", "127.0.0.1"}}}};
-  Json robots = Json::array();
-  for (int id = 1; id <= kRobotsPerTeam; ++id)
-    robots.push_back({{"id", id},
-                      {"address", "127.0.0.1"},
-                      {"report_port", 23000 + 10 * id},
-                      {"command_port", 23100 + 10 * id},
-                      {"debug_port", 23200 + id},
-                      {"debug_robot_port", 23210 + id}});
-  j["robots"] = robots;
-  return j;
-}
 
 const char* ToString(OpponentKind kind) {
   switch (kind) {
@@ -78,6 +64,7 @@ double MatchStats::possession_pct(int team) const {
 }
 
 struct Match::Impl {
+  KickEventLog kicks;  // our kicks for the log's kick records (calibration)
   struct PendingPass {
     bool active = false;
     int team = 0, receiver = 0;
@@ -262,7 +249,11 @@ struct Match::Impl {
     const double dt = 1.0 / options.tick_hz;
     stats.phase_s[ToString(d.phase)] += dt;
     stats.leaf_s[d.game_leaf.empty() ? "(none)" : d.game_leaf] += dt;
-    if (options.recorder) options.recorder->Decision(DecisionToJson(d, *strategies[0]).dump(), t);
+    if (options.recorder) {
+      options.recorder->Decision(DecisionToJson(d, *strategies[0]).dump(), t);
+      for (const Json& k : kicks.Observe(d, *strategies[0]))
+        options.recorder->Kick(k["kicker"].get<int>(), k.dump(), t);
+    }
     for (RobotCommand c : strategies[0]->Commands()) {
       if (c.robot_id >= 1 && c.robot_id <= kRobotsPerTeam) {
         if (const auto& m = manual[0][static_cast<std::size_t>(c.robot_id - 1)]) c.command = *m;
@@ -350,10 +341,7 @@ struct Match::Impl {
       for (float v : tick_us) sum += v;
       stats.tick_mean_us = sum / static_cast<double>(tick_us.size());
       std::vector<float> sorted = tick_us;
-      const std::size_t k = std::min(sorted.size() - 1, sorted.size() * 99 / 100);
-      std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k),
-                       sorted.end());
-      stats.tick_p99_us = sorted[k];
+      stats.tick_p99_us = Percentile(sorted, 0.99);
       stats.tick_max_us = *std::max_element(tick_us.begin(), tick_us.end());
     }
   }
@@ -442,12 +430,19 @@ const sdk::SkillCommand& Match::command(int team, int id) const {
   return impl_->runner.command(team, id);
 }
 
+std::string TeamName(const MatchOptions& o, int team) {
+  const std::string& name = o.names[static_cast<std::size_t>(team)];
+  if (!name.empty()) return name;
+  return team == 0 ? "pbs" : ToString(o.opponent);
+}
+
 Json MatchStatsToJson(const MatchStats& s, const MatchOptions& o) {
   Json teams = Json::array();
   for (int t = 0; t < kTeams; ++t) {
     const TeamStats& ts = s.teams[static_cast<std::size_t>(t)];
     teams.push_back({{"team", t},
                      {"player", t == 0 ? "pbs" : ToString(o.opponent)},
+                     {"name", TeamName(o, t)},
                      {"goals", ts.goals},
                      {"possession_pct", s.possession_pct(t)},
                      {"possession_s", ts.possession_s},
@@ -492,12 +487,17 @@ Json MatchStatsToJson(const MatchStats& s, const MatchOptions& o) {
 std::string FormatMatchStats(const MatchStats& s, const MatchOptions& o) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(1);
-  out << "PBS " << s.teams[0].goals << " : " << s.teams[1].goals << " " << ToString(o.opponent)
+  const std::string ours = TeamName(o, 0), theirs = TeamName(o, 1);
+  out << ours << " " << s.teams[0].goals << " : " << s.teams[1].goals << " " << theirs
       << "   (seed " << o.seed << ", " << s.sim_s << " s simulated, codec " << o.codec << ")\n";
-  out << "                     PBS   " << ToString(o.opponent) << "\n";
+  // The columns are as wide as the names (at least the figures' 6 and 8).
+  const int w0 = std::max<int>(6, static_cast<int>(ours.size()));
+  const int w1 = std::max<int>(8, static_cast<int>(theirs.size()) + 2);
+  out << "  " << std::setw(18) << "" << std::right << std::setw(w0) << ours << std::setw(w1)
+      << theirs << "\n";
   auto row = [&](const char* name, auto f) {
-    out << "  " << std::left << std::setw(18) << name << std::right << std::setw(6) << f(0)
-        << std::setw(8) << f(1) << "\n";
+    out << "  " << std::left << std::setw(18) << name << std::right << std::setw(w0) << f(0)
+        << std::setw(w1) << f(1) << "\n";
   };
   row("possession %", [&](int t) { return s.possession_pct(t); });
   row("shots", [&](int t) { return s.teams[static_cast<std::size_t>(t)].shots; });
@@ -510,9 +510,9 @@ std::string FormatMatchStats(const MatchStats& s, const MatchOptions& o) {
   out << "  restarts: " << s.throw_ins << " throw-ins, " << s.corners << " corners, "
       << s.goal_kicks << " goal kicks, " << s.drop_balls << " dropped balls; in play "
       << s.in_play_s << " s\n";
-  out << "  PBS time per game phase:";
+  out << "  " << ours << " time per game phase:";
   for (const auto& [k, v] : s.phase_s) out << " " << k << " " << v << " s;";
-  out << "\n  PBS time per game-tree leaf:";
+  out << "\n  " << ours << " time per game-tree leaf:";
   for (const auto& [k, v] : s.leaf_s) out << " " << k << " " << v << " s;";
   out << "\n  strategy tick: mean " << s.tick_mean_us << " us, p99 " << s.tick_p99_us << " us ("
       << s.ticks << " ticks)\n";

@@ -3,6 +3,7 @@
 // link, and `pbs match` on the command line.
 #include "pbs/sim/match.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -163,33 +164,29 @@ TEST_F(MatchTest, RefusesBadOptions) {
 }
 
 using test::CliRun;
-CliRun Pbs(const std::string& args) {
-  return test::RunPbs(args);
-}
-
 TEST(MatchCli, HelpAndBadFlagsExitTwo) {
-  CliRun r = Pbs("match --help");
+  CliRun r = test::RunPbs("match --help");
   EXPECT_EQ(r.status, 0);
   EXPECT_THAT(r.out, ::testing::HasSubstr("--opponent"));
   EXPECT_THAT(r.out, ::testing::HasSubstr("--matches"));
-  r = Pbs("match --seeed 3");
+  r = test::RunPbs("match --seeed 3");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, ::testing::HasSubstr("did you mean '--seed'"));
-  r = Pbs("match --opponent ball-chasr");
+  r = test::RunPbs("match --opponent ball-chasr");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, ::testing::HasSubstr("did you mean 'ball-chaser'"));
-  r = Pbs("match --codec lar");
+  r = test::RunPbs("match --codec lar");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, ::testing::HasSubstr("expected native or lar-text"));
-  r = Pbs("match --duration -5");
+  r = test::RunPbs("match --duration -5");
   EXPECT_EQ(r.status, 2);
-  r = Pbs("match --matches 2 --log x.pbslog");
+  r = test::RunPbs("match --matches 2 --log x.pbslog");
   EXPECT_EQ(r.status, 2);
 }
 
 TEST(MatchCli, OpponentFromAStrategyConfigFilePlaysPbsWithThatConfig) {
-  const CliRun r = Pbs("match --duration 8 --json --codec lar-text --opponent " +
-                       std::string(PBS_SOURCE_DIR) + "/config/strategy.json");
+  const CliRun r = test::RunPbs("match --duration 8 --json --codec lar-text --opponent " +
+                                std::string(PBS_SOURCE_DIR) + "/config/strategy.json");
   ASSERT_EQ(r.status, 0) << r.err;
   const Json j = Json::parse(r.out);
   EXPECT_EQ(j["opponent"], "pbs");
@@ -199,7 +196,8 @@ TEST(MatchCli, OpponentFromAStrategyConfigFilePlaysPbsWithThatConfig) {
 }
 
 TEST(MatchCli, JsonTotalsOfSeededMatches) {
-  const CliRun r = Pbs("match --opponent static --duration 20 --matches 2 --seed 4 --json");
+  const CliRun r =
+      test::RunPbs("match --opponent static --duration 20 --matches 2 --seed 4 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const Json j = Json::parse(r.out);
   ASSERT_EQ(j["matches"].size(), 2u);
@@ -210,7 +208,47 @@ TEST(MatchCli, JsonTotalsOfSeededMatches) {
   for (const Json& m : j["matches"]) gf += m["score"][0].get<int>();
   EXPECT_EQ(t["goals_for"], gf);
   EXPECT_EQ(t["goal_difference"], t["goals_for"].get<int>() - t["goals_against"].get<int>());
+  // The mean difference per match and its 95 % interval (t with 1 degree of freedom: 12.706).
+  const double d0 = j["matches"][0]["score"][0].get<int>() - j["matches"][0]["score"][1].get<int>();
+  const double d1 = j["matches"][1]["score"][0].get<int>() - j["matches"][1]["score"][1].get<int>();
+  const double mean = (d0 + d1) / 2, half = 12.706 * std::abs(d0 - d1) / 2;
+  EXPECT_DOUBLE_EQ(t["goal_difference_per_match"].get<double>(), mean);
+  EXPECT_NEAR(t["goal_difference_ci95"][0].get<double>(), mean - half, 1e-9);
+  EXPECT_NEAR(t["goal_difference_ci95"][1].get<double>(), mean + half, 1e-9);
   EXPECT_GT(t["real_time_factor"].get<double>(), 0);
+}
+
+// Each PBS team is named by its config: the "name" key, else the file name; and a user's
+// --config plays against the shipped config, not against itself.
+TEST(MatchCli, TeamsAreNamedByTheirConfigsAndTheOpponentIsTheShippedOne) {
+  const std::filesystem::path dir = test::FreshDir("pbs_match_names", "configs");
+  std::ofstream(dir / "alpha.json") << R"({"grid": {"cell_m": 0.1}})";
+  std::ofstream(dir / "beta.json") << R"({"name": "B-team", "tick": {"park_margin_m": 0.6}})";
+  CliRun r = test::RunPbs("match --duration 4 --json --config " + (dir / "alpha.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  Json j = Json::parse(r.out);
+  EXPECT_EQ(j["teams"][0]["name"], "alpha");
+  EXPECT_EQ(j["teams"][1]["name"], "shipped");
+  EXPECT_EQ(j["teams"][1]["player"], "pbs");
+  r = test::RunPbs("match --duration 4 --config " + (dir / "alpha.json").string() + " --opponent " +
+                   (dir / "beta.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("^alpha [0-9]+ : [0-9]+ B-team   \\(seed 1,"));
+  EXPECT_THAT(r.out, ::testing::HasSubstr("\n                     alpha  B-team\n"));
+  r = test::RunPbs("match --duration 4 --opponent static --matches 2 --config " +
+                   (dir / "beta.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("seed 2: B-team "));
+  EXPECT_THAT(r.out, ::testing::HasSubstr("2 matches, B-team against static: "));
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("\ngoal difference per match [-+][0-9.]+, 95% "
+                                              "confidence interval [-+][0-9.]+ \\.\\. "
+                                              "[-+][0-9.]+: "));
+  // Without --config both sides play the shipped config.
+  r = test::RunPbs("match --duration 4 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = Json::parse(r.out);
+  EXPECT_EQ(j["teams"][0]["name"], "shipped");
+  EXPECT_EQ(j["teams"][1]["name"], "shipped");
 }
 
 }  // namespace

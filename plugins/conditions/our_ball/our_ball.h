@@ -30,15 +30,17 @@ namespace pbs::conditions {
 
 class OurBall : public sdk::Condition {
  public:
-  enum Param { kClosest, kKeep, kMargin, kHold };
-  std::vector<sdk::ParamDecl> Parameters() const override {
-    return {
-        sdk::Boolean("closest", false, "Table 6 meaning: nobody owns it and ours is the nearest"),
-        sdk::Number("keep_s", 5, 0, 60, "s", "an unowned ball we held last stays ours this long"),
-        sdk::Number("margin_m", 0, 0, 3, "m",
-                    "closest: hysteresis on how much nearer our robot is than theirs"),
-        sdk::Number("hold_s", 0, 0, 1, "s", "closest: a new outcome must hold this long")};
-  }
+  static constexpr sdk::ParamTable kParams{
+      sdk::Boolean("closest", false, "Table 6 meaning: nobody owns it and ours is the nearest"),
+      sdk::Number("keep_s", 5, 0, 60, "s", "an unowned ball we held last stays ours this long"),
+      sdk::Number("margin_m", 0, 0, 3, "m",
+                  "closest: hysteresis on how much nearer our robot is than theirs"),
+      sdk::Number("hold_s", 0, 0, 1, "s", "closest: a new outcome must hold this long")};
+  static constexpr sdk::ParamKey kClosest = kParams.Key("closest");
+  static constexpr sdk::ParamKey kKeep = kParams.Key("keep_s");
+  static constexpr sdk::ParamKey kMargin = kParams.Key("margin_m");
+  static constexpr sdk::ParamKey kHold = kParams.Key("hold_s");
+  std::vector<sdk::ParamDecl> Parameters() const override { return kParams.Decls(); }
   bool Evaluate(const sdk::ConditionContext& c, const sdk::Params& p,
                 sdk::NodeMemory& m) const override {
     const sdk::World& w = *c.world;

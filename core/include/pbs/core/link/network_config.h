@@ -57,6 +57,9 @@ struct NetworkConfig {
   std::vector<std::string> refbox_team_addresses;
   LinkTiming timing;
   std::vector<RobotAddress> robots;
+  /// What was added to every port (the file's "port_offset" plus ApplyPortOffset's): two teams
+  /// or simulators on one machine each take their own.
+  int port_offset = 0;
 
   /// The robot with this id, or nullptr.
   const RobotAddress* Find(int id) const;
@@ -76,10 +79,20 @@ std::vector<std::string> SeedTeamAddresses();
 NetworkConfig ParseNetworkConfig(const Json& json, const std::string& file);
 /// Reads and parses a file.
 NetworkConfig LoadNetworkConfig(const std::string& path);
+/// Adds `offset` to every port the config names (the robots' sockets and cameras, the RefBox's;
+/// a port 0, "any", stays 0): what `--port-offset N` does. Throws pbs::Error naming the first
+/// port the offset moves out of 1..65535.
+void ApplyPortOffset(NetworkConfig& config, int offset);
 /// ShareDir()/config/network/loopback.json.
 std::string DefaultNetworkConfigPath();
 /// `path`, or the default preset when `path` is empty.
 NetworkConfig LoadNetworkConfigOrDefault(const std::string& path);
+
+/// The network of a simulated match on an in-memory network (`pbs match`, the GUI's embedded
+/// match, and the logs they write): the loopback preset's robots 1 to `robots` and their ports,
+/// with `codec` (the memory network has no kernel, so the ports are just names). Its text goes
+/// into a match log's header, so that a re-run reads the log as a station's.
+Json MatchNetworkJson(const std::string& codec, int robots = 5);
 
 /// Gives every robot (and the RefBox) named by host name an address: each of its `address`
 /// entries in turn, the first that resolves to IPv4 wins. Throws pbs::Error
