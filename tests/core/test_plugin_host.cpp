@@ -127,7 +127,7 @@ INSTANTIATE_TEST_SUITE_P(
         std::pair{"old_abi", "ABI version 1\\.0, this pbs expects 2\\.x"},
         std::pair{
             "abi_minor_newer",
-            "ABI version 2\\.1 is newer than this pbs's 2\\.0 \\(it may use what this pbs does "
+            "ABI version 2\\.2 is newer than this pbs's 2\\.1 \\(it may use what this pbs does "
             "not have: update pbs, or rebuild the plugin against this SDK\\)$"},
         std::pair{"compiler",
                   "built with Clang 99 \\(Clang 99\\.0\\.0\\), libstdc\\+\\+ with the C\\+\\+11 "
