@@ -45,8 +45,9 @@
 /// records the toolchain; parameters are read by key.
 #define PBS_SDK_ABI_MAJOR 2
 /// Bumped when the SDK grows compatibly (new optional virtuals at the end, new helpers); reset to
-/// 0 with each major.
-#define PBS_SDK_ABI_MINOR 0
+/// 0 with each major. 1: SkillContext::opponent_play (a field at the end: a plugin built against
+/// 2.0 reads its prefix).
+#define PBS_SDK_ABI_MINOR 1
 
 #define PBS_SDK_API __attribute__((visibility("default")))
 
