@@ -12,6 +12,7 @@
 #include "pbs/gui/plots_reliability.h"
 #include "pbs/gui/plots_tab.h"
 #include "pbs/gui/replay.h"
+#include "pbs/gui/replay_bar.h"
 
 namespace pbs::gui {
 namespace {
