@@ -77,6 +77,7 @@ TEST(PlotsReliability, TheReplayedLogsKicksPerFormula) {
   EXPECT_DOUBLE_EQ(shots[0].y(), 0.0);
   EXPECT_DOUBLE_EQ(shots[1].y(), 1.0);
   EXPECT_EQ(table->rowCount(), 2);
+  QApplication::processEvents();  // the chart lays its new title out in the event loop
   test::Shot(window, "plots-reliability-scripted");
 
   // A log chosen in the panel replaces the replayed one while the replay goes on.
