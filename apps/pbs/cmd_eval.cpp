@@ -6,7 +6,9 @@
 #include "pbs/core/cli.h"
 #include "pbs/core/config.h"
 #include "pbs/core/error.h"
+#include "pbs/core/heat_map.h"
 #include "pbs/core/json.h"
+#include "pbs/core/map_export.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/core/situation_stream.h"
 #include "pbs/core/strategy.h"
@@ -22,6 +24,31 @@ std::string ReadInput(const std::string& path) {
   // Bounded like any file: `pbs eval /dev/zero` is refused, not read until memory runs out.
   if (path != "-") return ReadTextFile(path, kMaxSituationBytes);
   return ReadStream(std::cin, "<stdin>", kMaxSituationBytes);
+}
+
+// The maps of the last decision into `dir` (Strategy::WriteMaps), each field robot's own map
+// then drawn again with the world's robots, ball and the robot's target over it; a map whose
+// maximum is a plateau over kPlateauWarnShare of the field gets a warning on stderr.
+void WriteMarkedMaps(Strategy& strategy, const std::string& dir, bool detail) {
+  strategy.WriteMaps(dir, detail);
+  const sdk::World& world = strategy.last().world;
+  const float tolerance = strategy.heat_maps().target_tolerance();
+  MapSnapshot snap;
+  for (const sdk::TeamRobot& t : world.team) {
+    if (!strategy.MapOf(t.id, "", snap)) continue;
+    const MapMarkers markers = MarkersFor(world, t.id, snap.has_target, snap.target);
+    MapExportInfo info;
+    info.robot_id = t.id;
+    info.player_state = snap.player_state;
+    info.has_target = snap.has_target;
+    info.target = snap.target;
+    info.markers = &markers;
+    info.target_tolerance = tolerance;
+    WriteMapFiles(dir, "robot-" + std::to_string(t.id), snap.grid, snap.values.data(), info);
+    const std::string warning = PlateauWarning(
+        t.id, snap.player_state, MaxPlateauShare(snap.grid, snap.values.data(), tolerance));
+    if (!warning.empty()) std::cerr << "pbs eval: warning: " << warning << "\n";
+  }
 }
 
 }  // namespace
@@ -96,7 +123,7 @@ int RunEval(const Args& args) {
       strategy.Reset();
       strategy.Decide(world);
     }
-    if (!maps_dir.empty()) strategy.WriteMaps(maps_dir, p.Has("--maps-detail"));
+    if (!maps_dir.empty()) WriteMarkedMaps(strategy, maps_dir, p.Has("--maps-detail"));
     std::cout << out.dump(indent) << "\n";
   });
   return 0;

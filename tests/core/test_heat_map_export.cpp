@@ -4,6 +4,7 @@
 #include <zlib.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -68,6 +69,22 @@ DecodedPng Decode(const std::string& png) {
             Adler32(reinterpret_cast<const std::uint8_t*>(d.raw.data()), d.raw.size()));
   d.compressed_bytes = idat.size();
   return d;
+}
+
+// Pixel (x, y) of a decoded image, y = 0 its top row.
+std::array<std::uint8_t, 3> Pixel(const DecodedPng& d, int x, int y) {
+  const std::size_t at = static_cast<std::size_t>(y) * (1 + 3 * std::size_t{d.width}) + 1 +
+                         static_cast<std::size_t>(x) * 3;
+  return {std::uint8_t(d.raw[at]), std::uint8_t(d.raw[at + 1]), std::uint8_t(d.raw[at + 2])};
+}
+
+// The pixel at the centre of the field point (x, y) m of an annotated PNG of `g`.
+std::array<std::uint8_t, 3> FieldPixel(const DecodedPng& d, const sdk::GridSpec& g, double x,
+                                       double y) {
+  const double per_m = AnnotatedPngCellPixels(g) / g.cell_m;
+  return Pixel(
+      d, static_cast<int>(std::floor((x - g.origin_x) * per_m)),
+      static_cast<int>(std::floor(g.rows * AnnotatedPngCellPixels(g) - (y - g.origin_y) * per_m)));
 }
 
 TEST(HeatMapExport, ChecksumsMatchTheirStandards) {
@@ -154,9 +171,128 @@ TEST(HeatMapExport, WritesCsvSidecarAndPng) {
   fs::remove_all(dir);
 }
 
+TEST(HeatMapExport, AnnotatedPngDrawsTheMarkersAndALegend) {
+  const sdk::GridSpec g = sdk::GridSpec::ForField(sdk::Field{}, 0.1);
+  ASSERT_EQ(AnnotatedPngCellPixels(g), 3);
+  std::vector<float> v(static_cast<std::size_t>(g.size()), 0.0f);
+  v[static_cast<std::size_t>(g.Index(0, 0))] = 1.0f;  // bottom-left cell
+  MapMarkers m;
+  m.has_self = true;
+  m.self = {1.0, 2.0};
+  m.teammates = {{-3.0, 0.0}};
+  m.opponents = {{4.0, -2.0}, {-8.0, 5.0}};
+  m.has_ball = true;
+  m.ball = {0.0, -4.0};
+  m.has_target = true;
+  m.target = {-6.0, 3.0};
+  const DecodedPng d = Decode(MapToAnnotatedPng(g, v.data(), m));
+  ASSERT_EQ(d.width, 720u);
+  ASSERT_EQ(d.height, 480u + static_cast<unsigned>(AnnotatedPngLegendPixels()));
+  // The field: cell (0, 0) is the 3 x 3 square at the bottom-left of the field part.
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(Pixel(d, k, 479 - k), HeatColour(1.0f));
+    EXPECT_EQ(Pixel(d, 3, 479 - k), HeatColour(0.0f));
+  }
+  EXPECT_EQ(FieldPixel(d, g, 5.0, 5.0), HeatColour(0.0f));  // no marker there
+  EXPECT_EQ(FieldPixel(d, g, 1.0, 2.0), kMarkerSelf);
+  EXPECT_EQ(FieldPixel(d, g, 1.2, 2.0), kMarkerSelf);  // a disc of the robot's radius
+  EXPECT_EQ(FieldPixel(d, g, 1.35, 2.0), HeatColour(0.0f));
+  EXPECT_EQ(FieldPixel(d, g, -3.0, 0.0), HeatColour(0.0f));        // a teammate is a ring...
+  EXPECT_EQ(FieldPixel(d, g, -3.0 + 0.21, 0.0), kMarkerTeammate);  // ...of the robot's radius
+  EXPECT_EQ(FieldPixel(d, g, 4.0, -2.0), kMarkerOpponent);
+  EXPECT_EQ(FieldPixel(d, g, -8.0, 5.0), kMarkerOpponent);
+  EXPECT_EQ(FieldPixel(d, g, -8.0, 5.2), kMarkerOpponent);
+  EXPECT_EQ(FieldPixel(d, g, 0.0, -4.0), kMarkerBall);
+  EXPECT_EQ(FieldPixel(d, g, 0.0, -4.2), HeatColour(0.0f));  // the ball is smaller
+  EXPECT_EQ(FieldPixel(d, g, -6.0, 3.0), kMarkerTarget);
+  EXPECT_EQ(FieldPixel(d, g, -6.1, 3.1), kMarkerTarget);  // a cross
+  EXPECT_EQ(FieldPixel(d, g, -6.1, 3.0), HeatColour(0.0f));
+  // The legend under the field: a colour bar from -1 on the left to +1 on the right (its row
+  // is found by its extremes), white value labels under it and the marker key with the same
+  // colours as the field.
+  int bar_y = -1, bar_x0 = -1, bar_x1 = -1;
+  for (int y = 480; y < static_cast<int>(d.height) && bar_y < 0; ++y)
+    for (int x = 0; x < 720; ++x)
+      if (Pixel(d, x, y) == HeatColour(-1.0f)) {
+        bar_y = y;
+        bar_x0 = x;
+        break;
+      }
+  ASSERT_GE(bar_y, 480);
+  for (int x = 719; x > bar_x0; --x)
+    if (Pixel(d, x, bar_y) == HeatColour(1.0f)) {
+      bar_x1 = x;
+      break;
+    }
+  ASSERT_GT(bar_x1, bar_x0 + 400);
+  EXPECT_EQ(Pixel(d, (bar_x0 + bar_x1) / 2, bar_y), HeatColour(0.0f));
+  int white_below_bar = 0, green = 0, orange = 0, black = 0;
+  for (int y = bar_y + 1; y < static_cast<int>(d.height); ++y)
+    for (int x = 0; x < 720; ++x) {
+      const auto p = Pixel(d, x, y);
+      white_below_bar += p == std::array<std::uint8_t, 3>{255, 255, 255};
+      green += p == kMarkerTarget;
+      orange += p == kMarkerBall;
+      black += p == kMarkerOpponent;
+    }
+  EXPECT_GT(white_below_bar, 500);  // text of 5 values and 5 key labels
+  EXPECT_GT(green, 10);
+  EXPECT_GT(orange, 10);
+  EXPECT_GT(black, 10);
+  // Without markers the field is the map alone.
+  const DecodedPng bare = Decode(MapToAnnotatedPng(g, v.data(), MapMarkers{}));
+  EXPECT_EQ(FieldPixel(bare, g, 1.0, 2.0), HeatColour(0.0f));
+  EXPECT_EQ(FieldPixel(bare, g, -6.0, 3.0), HeatColour(0.0f));
+}
+
+TEST(HeatMapExport, MarkersComeFromTheWorld) {
+  sdk::World w;
+  w.team.push_back({});
+  w.team.back().id = 2;
+  w.team.back().pose = {1, 2, 0};
+  w.team.push_back({});
+  w.team.back().id = 3;
+  w.team.back().pose = {-1, -2, 0};
+  w.opponents.push_back({});
+  w.opponents.back().position = {4, 4};
+  w.ball.position = {0.5, 0.5};
+  MapMarkers m = MarkersFor(w, 3, true, {7, 1});
+  EXPECT_TRUE(m.has_self);
+  EXPECT_EQ(m.self.x, -1);
+  ASSERT_EQ(m.teammates.size(), 1u);
+  EXPECT_EQ(m.teammates[0].x, 1);
+  ASSERT_EQ(m.opponents.size(), 1u);
+  EXPECT_TRUE(m.has_ball);
+  EXPECT_TRUE(m.has_target);
+  EXPECT_EQ(m.target.x, 7);
+  w.ball.known = false;
+  m = MarkersFor(w, 9, false, {});
+  EXPECT_FALSE(m.has_self);
+  EXPECT_EQ(m.teammates.size(), 2u);
+  EXPECT_FALSE(m.has_ball);
+  EXPECT_FALSE(m.has_target);
+}
+
+TEST(HeatMapExport, PlateauShareAndItsWarning) {
+  sdk::GridSpec g;
+  g.cols = 20;
+  g.rows = 10;
+  std::vector<float> v(200);
+  for (int i = 0; i < 200; ++i) v[static_cast<std::size_t>(i)] = -1.0f + 0.001f * i;
+  EXPECT_DOUBLE_EQ(MaxPlateauShare(g, v.data(), 1e-4f), 1.0 / 200);  // a slope: one cell
+  for (int i = 0; i < 20; ++i) v[static_cast<std::size_t>(i * 7)] = 1.0f;
+  EXPECT_DOUBLE_EQ(MaxPlateauShare(g, v.data(), 1e-3f), 20.0 / 200);
+  EXPECT_EQ(PlateauWarning(4, "!OurBall/NearBall", 0.05), "");
+  EXPECT_EQ(PlateauWarning(4, "!OurBall/NearBall", 0.1),
+            "robot 4 (!OurBall/NearBall): 10.0 % of the field is at its map's maximum (more than "
+            "5 %): the target is the centre of a flat plateau; lower the weights of that state's "
+            "leaf (docs/heat_maps.md, Looking at maps)");
+}
+
 // `pbs eval --maps` writes every field robot's map; a weights typo in a tree is one clear line.
-std::string RunPbs(const std::string& args, int* status) {
-  const std::string cmd = std::string(PBS_BUILD_BIN_DIR) + "/pbs eval " + args + " 2>&1";
+std::string RunPbs(const std::string& args, int* status, bool with_stderr = true) {
+  const std::string cmd =
+      std::string(PBS_BUILD_BIN_DIR) + "/pbs eval " + args + (with_stderr ? " 2>&1" : "");
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
@@ -172,8 +308,8 @@ TEST(HeatMapExport, PbsEvalWritesEveryFieldRobotsMap) {
   int status = 0;
   const std::string out =
       RunPbs(std::string(PBS_SOURCE_DIR) + "/config/situations/demo.json --maps " + dir.string() +
-                 " --maps-detail",
-             &status);
+                 " --maps-detail 2>/dev/null",
+             &status, false);  // stdout alone: a plateau warning goes to stderr
   ASSERT_EQ(status, 0) << out;
   const Json decision = ParseJson(out, "stdout");
   ASSERT_EQ(decision["robots"].size(), 5u);
@@ -196,6 +332,60 @@ TEST(HeatMapExport, PbsEvalWritesEveryFieldRobotsMap) {
   EXPECT_TRUE(fs::exists(dir / "robot-2-dribble_radius.csv"));
   EXPECT_TRUE(fs::exists(dir / "robot-2-opponents_cone.png"));
   EXPECT_FALSE(fs::exists(dir / "robot-2-zone.csv"));  // weight 0: not written
+  // Each robot's own map has the situation drawn on it: robot 4's PNG has it as the white disc,
+  // robot 2 (the holder) as a ring, the ball, an opponent, and its target's cross.
+  const sdk::GridSpec g = sdk::GridSpec::ForField(sdk::Field{}, 0.1);
+  const DecodedPng d = Decode(ReadTextFile((dir / "robot-4.png").string()));
+  EXPECT_EQ(FieldPixel(d, g, 2.5, -3.0), kMarkerSelf);
+  EXPECT_EQ(FieldPixel(d, g, -3.0 - 0.21, 1.0), kMarkerTeammate);
+  EXPECT_EQ(FieldPixel(d, g, -2.7, 1.0), kMarkerBall);
+  EXPECT_EQ(FieldPixel(d, g, 0.5, -1.0), kMarkerOpponent);
+  const Json t4 = decision["robots"][3]["target"];
+  ASSERT_EQ(decision["robots"][3]["id"], 4);
+  EXPECT_EQ(FieldPixel(d, g, t4[0], t4[1]), kMarkerTarget);
+  const Json side = LoadJsonFile((dir / "robot-4.json").string());
+  EXPECT_EQ(side["png_cell_px"], 3);
+  EXPECT_EQ(side["png_legend_px"], AnnotatedPngLegendPixels());
+  EXPECT_TRUE(side["max_plateau_share"].is_number());
+  fs::remove_all(dir);
+}
+
+// A leaf whose weights saturate a large area gets one warning line per robot on stderr (the
+// decision on stdout unchanged); a map with a peak gets none.
+TEST(HeatMapExport, PbsEvalWarnsOfAMapFlatAtItsMaximum) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("pbs_test_eval_plateau_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* tree : {"flat", "peaked"})
+    std::ofstream(dir / (std::string(tree) + ".json"))
+        << R"({"trees": {"player": ")"
+        << test::DataPath(std::string("trees/") + tree + "_weights.json") << R"("}})";
+  const std::string demo = std::string(PBS_SOURCE_DIR) + "/config/situations/demo.json";
+  int status = 0;
+  const std::string flat_out =
+      RunPbs(demo + " --config " + (dir / "flat.json").string() + " --maps " +
+                 (dir / "flat").string() + " 2>" + (dir / "flat.err").string(),
+             &status, false);
+  ASSERT_EQ(status, 0);
+  EXPECT_NO_THROW(ParseJson(flat_out, "stdout"));
+  const std::string flat_err = ReadTextFile((dir / "flat.err").string());
+  for (int id = 2; id <= 5; ++id)
+    EXPECT_THAT(flat_err,
+                ::testing::ContainsRegex("pbs eval: warning: robot " + std::to_string(id) +
+                                         " \\(OurBall\\): [0-9.]+ % of the field is at its map's "
+                                         "maximum \\(more than 5 %\\)"));
+  EXPECT_THAT(flat_err, ::testing::Not(::testing::HasSubstr("robot 1 ")));  // the goalkeeper
+  EXPECT_GT(LoadJsonFile((dir / "flat/robot-3.json").string())["max_plateau_share"].get<double>(),
+            kPlateauWarnShare);
+
+  RunPbs(demo + " --config " + (dir / "peaked.json").string() + " --maps " +
+             (dir / "peaked").string() + " 2>" + (dir / "peaked.err").string(),
+         &status, false);
+  ASSERT_EQ(status, 0);
+  EXPECT_EQ(ReadTextFile((dir / "peaked.err").string()), "");
+  EXPECT_LT(LoadJsonFile((dir / "peaked/robot-3.json").string())["max_plateau_share"].get<double>(),
+            kPlateauWarnShare);
   fs::remove_all(dir);
 }
 
