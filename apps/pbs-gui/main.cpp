@@ -1,8 +1,9 @@
 // `pbs-gui`: the base station window. By default it opens on the embedded simulated match (PBS
 // against a second PBS), so a new user sees PBS play at once; `--backend udp` drives real robots
 // or `pbs sim` through the network config; `--replay LOG` plays a match log back (also from
-// File > Open log...). `--screenshots DIR` saves every tab after a few simulated seconds and
-// exits (the pictures in docs/screenshots/ come from it).
+// File > Open log...). `--screenshots DIR` saves every tab after a few seconds of the match
+// (embedded, replayed, or over UDP in real time) and exits (the pictures in docs/screenshots/
+// come from it).
 #include <QApplication>
 #include <QDir>
 #include <QRegularExpression>
@@ -10,12 +11,14 @@
 #include <QTabWidget>
 #include <QTimer>
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "pbs/core/cli.h"
@@ -62,7 +65,8 @@ int Run(int argc, char** argv) {
       "pbs-gui",
       "The base station window: the match on the field, the robots' information boxes, the "
       "strategy's trees and heat maps with live tuning, skills and PID by hand, the local RefBox.",
-      "[--backend sim|udp | --replay LOG] [--config FILE] [--network FILE] [--refbox HOST:PORT] "
+      "[--backend sim|udp | --replay LOG] [--config FILE] [--network FILE [--port-offset N]] "
+      "[--refbox HOST:PORT] "
       "[--seed N] [--opponent KIND] [--duration S] [--speed X] [--log-dir DIR | --no-log] "
       "[--robot-commit HASH] [--mute] [--robot N] [--size WxH] [--screenshots DIR [--at S]]");
   p.Option("--backend", "KIND",
@@ -73,6 +77,9 @@ int Run(int argc, char** argv) {
               "strategy config (default: the shipped config/strategy.json; for --replay the "
               "log's own)")
       .Option("--network", "FILE", "network config for --backend udp (default: loopback)")
+      .Option("--port-offset", "N",
+              "with --backend udp: add N to every port of the network config, as `pbs station "
+              "--port-offset` (a second team or simulator on this machine)")
       .Option("--refbox", "HOST:PORT",
               "a real RefBox for --backend udp (default: the window's own RefBox emulator)")
       .Option("--seed", "N", "seed of the embedded match (default 1)")
@@ -90,7 +97,8 @@ int Run(int argc, char** argv) {
       .Option("--robot", "N", "the robot selected at the start, 1-5 (default 1)")
       .Option("--size", "WxH", "window size (default: most of the screen)")
       .Option("--screenshots", "DIR",
-              "run the embedded match for --at seconds, save every tab as PNG into DIR, exit")
+              "run the match (embedded, replayed, or over UDP in real time) for --at seconds, "
+              "save every tab as PNG into DIR, exit")
       .Option("--at", "S", "seconds of the match (or the log) before --screenshots (default 30)")
       .Positionals(0, 0);
   if (!p.Parse(args)) return 0;
@@ -111,14 +119,15 @@ int Run(int argc, char** argv) {
 
   std::unique_ptr<pbs::gui::Source> source;
   if (p.Has("--replay")) {
-    for (const char* o : {"--backend", "--network", "--refbox", "--seed", "--opponent",
-                          "--duration", "--log-dir", "--no-log"})
+    for (const char* o : {"--backend", "--network", "--port-offset", "--refbox", "--seed",
+                          "--opponent", "--duration", "--log-dir", "--no-log"})
       if (p.Has(o)) throw pbs::UsageError(std::string("--replay excludes ") + o);
     pbs::gui::ReplaySourceOptions o;
     o.log_path = p.Value("--replay");
     o.config_path = p.Value("--config");
     source = std::make_unique<pbs::gui::ReplaySource>(o);
   } else if (backend == "sim") {
+    if (p.Has("--port-offset")) throw pbs::UsageError("--port-offset is for --backend udp");
     pbs::gui::SimSourceOptions o;
     o.seed = static_cast<std::uint32_t>(seed);
     o.opponent = p.Value("--opponent", "pbs");
@@ -129,12 +138,13 @@ int Run(int argc, char** argv) {
       o.log_folder = p.Has("--log-dir") ? p.Value("--log-dir") : pbs::DefaultLogFolder();
     source = pbs::gui::MakeSimSource(o);
   } else {
-    if (p.Has("--opponent") || p.Has("--seed") || screenshots)
-      throw pbs::UsageError("--opponent, --seed and --screenshots are for --backend sim");
+    if (p.Has("--opponent") || p.Has("--seed"))
+      throw pbs::UsageError("--opponent and --seed are for --backend sim");
     pbs::gui::StationSourceOptions o;
     o.config_path = p.Value("--config");
     o.network_path = p.Value("--network");
     o.refbox = p.Value("--refbox");
+    o.port_offset = static_cast<int>(p.Integer("--port-offset", 0, -65535, 65535));
     o.record = !p.Has("--no-log");
     if (o.record)
       o.log_folder = p.Has("--log-dir") ? p.Value("--log-dir") : pbs::DefaultLogFolder();
@@ -163,8 +173,19 @@ int Run(int argc, char** argv) {
     const double at_s = p.Number("--at", 30, 0, 1e5, "seconds");
     const QString dir = QString::fromStdString(p.Value("--screenshots"));
     if (!QDir().mkpath(dir)) throw pbs::Error("--screenshots: cannot create " + dir.toStdString());
-    // Every frame is shown, as it would be live, so the Plots tab has its history.
-    for (int i = 0; i < static_cast<int>(at_s * 25) && runner.Step(); ++i) window.Pump();
+    // Every frame is shown, as it would be live, so the Plots tab has its history. Over UDP the
+    // robots (or `pbs sim`) run in real time: the ticks are paced at 25 Hz.
+    const bool udp = backend == "udp" && !p.Has("--replay");
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < static_cast<int>(at_s * 25) && runner.Step(); ++i) {
+      window.Pump();
+      if (udp) std::this_thread::sleep_until(start + std::chrono::milliseconds(40 * (i + 1)));
+    }
+    runner.Refresh();
+    if (udp && (!runner.frame() || runner.frame()->reports.empty()))
+      std::cerr << "pbs-gui: warning: no robot reported over UDP in " << at_s
+                << " s (is `pbs sim` or are the robots running, with the same network config and "
+                   "--port-offset?)\n";
     const QString suffix = size.w > 0 ? QString("-%1x%2").arg(size.w).arg(size.h) : QString();
     const QString prefix = p.Has("--replay") ? "replay-" : "";
     for (int i = 0; i < window.tabs()->count(); ++i) {

@@ -32,6 +32,7 @@ class StationSource final : public Source {
     PreparePluginHost(host_, config_);
     strategy_ = std::make_unique<Strategy>(config_, host_);
     link::NetworkConfig net = link::LoadNetworkConfigOrDefault(o.network_path);
+    link::ApplyPortOffset(net, o.port_offset);
     StationOptions so;
     so.record = o.record;
     so.log_folder = o.log_folder;

@@ -182,6 +182,9 @@ struct StationSourceOptions {
   std::string config_path;
   std::string network_path;
   std::string refbox;  ///< "HOST:PORT" of a real RefBox; "" runs the local emulator
+  /// Added to every port of the network config (link::ApplyPortOffset), as `pbs station
+  /// --port-offset` does: the GUI of a second team or simulator on the same machine.
+  int port_offset = 0;
   bool record = true;
   std::string log_folder = ".";
 };
