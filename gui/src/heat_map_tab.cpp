@@ -206,10 +206,16 @@ class HeatMapTab final : public Tab {
     if (last_dirty_ && t.available && !t.dirty && !saved_now && saves_pending_ == 0)
       SetResult(false, tr("The tree file changed on disk: reloaded it, unsaved edits dropped."));
     if (t.available) last_dirty_ = t.dirty;
+    // A file refused on disk (broken JSON, a misspelt key) is not "as in the file": the strategy
+    // still runs the tree it had.
+    const bool refused = !f.tree_reload_error.empty();
     modified_->setText(!t.available ? QString()
-                       : t.dirty    ? tr("● modified, not saved")
-                                    : tr("as in the file"));
-    modified_->setStyleSheet(t.dirty ? "color: #d06000; font-weight: bold;" : "color: gray;");
+                       : refused ? tr("● the file on disk is refused: running the last good tree")
+                       : t.dirty ? tr("● modified, not saved")
+                                 : tr("as in the file"));
+    modified_->setStyleSheet(refused   ? "color: #c00000; font-weight: bold;"
+                             : t.dirty ? "color: #d06000; font-weight: bold;"
+                                       : "color: gray;");
     save_->setEnabled(t.available);
     QString file = t.available ? QString::fromStdString(t.path) : QString::fromStdString(t.error);
     if (!f.tree_reload_error.empty())

@@ -506,6 +506,10 @@ TEST(HeatMapTab, BrokenFileOnDiskIsRefusedAndTheOldWeightsStay) {
   ASSERT_FALSE(state.empty());
   const int before = w.slider("distance")->value();
   std::string text = ReadText(trees.player);
+  {
+    std::ofstream good(trees.player + ".good", std::ios::binary);
+    good << text;
+  }
   text.insert(text.find('{') + 1, "\n  \"condition\" \"our_ball\",");  // no colon
   trees.Write(text);
   w.Tick(25);
@@ -514,6 +518,27 @@ TEST(HeatMapTab, BrokenFileOnDiskIsRefusedAndTheOldWeightsStay) {
   EXPECT_TRUE(file.contains(QString::fromStdString(trees.player) + ":2:")) << file.toStdString();
   EXPECT_EQ(w.slider("distance")->value(), before);
   EXPECT_EQ(w.frame().tuning.shown_state, state);
+  // On the tab itself, in red: not "as in the file".
+  EXPECT_TRUE(w.text("heat-modified").startsWith("● the file on disk is refused"))
+      << w.text("heat-modified").toStdString();
+  EXPECT_TRUE(w.Find<QLabel>("heat-modified")->styleSheet().contains("#c00000"));
+  EXPECT_TRUE(w.Find<QLabel>("heat-file")->styleSheet().contains("#c00000"));
+
+  // A misspelt key parses but is refused the same way, with the key named.
+  std::string misspelt = ReadText(trees.player + ".good");
+  const std::size_t at = misspelt.find("\"weights\"");
+  ASSERT_NE(at, std::string::npos);
+  misspelt.replace(at, 9, "\"weigths\"");
+  trees.Write(misspelt);
+  w.Tick(25);
+  EXPECT_TRUE(w.text("heat-file").contains("weigths")) << w.text("heat-file").toStdString();
+  EXPECT_TRUE(w.text("heat-modified").startsWith("● the file on disk is refused"));
+
+  // Mended: the tab says so again.
+  trees.Write(ReadText(trees.player + ".good"));
+  w.Tick(25);
+  EXPECT_EQ(w.text("heat-modified"), "as in the file");
+  EXPECT_FALSE(w.Find<QLabel>("heat-modified")->styleSheet().contains("#c00000"));
 }
 
 }  // namespace
