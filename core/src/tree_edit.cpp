@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
 
+#include "pbs/core/config.h"
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
 #include "pbs/core/text_file.h"
@@ -19,6 +21,19 @@ struct TreeWeightEditor::Doc {
 
 namespace {
 
+namespace fs = std::filesystem;
+
+fs::path Canonical(const fs::path& p) {
+  std::error_code ec;
+  fs::path c = fs::weakly_canonical(fs::absolute(p, ec), ec);
+  return ec ? fs::absolute(p).lexically_normal() : c;
+}
+
+bool IsUnder(const fs::path& file, const fs::path& dir) {
+  const auto [d, f] = std::mismatch(dir.begin(), dir.end(), file.begin(), file.end());
+  return d == dir.end() && f != file.end();
+}
+
 const Json& Resolve(const Json& doc, const std::string& pointer, const std::string& file,
                     const std::string& state) {
   const Json::json_pointer p(pointer);
@@ -30,6 +45,29 @@ const Json& Resolve(const Json& doc, const std::string& pointer, const std::stri
 
 }  // namespace
 
+std::string UserConfigFolder() {
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  if (xdg && fs::path(xdg).is_absolute()) return (fs::path(xdg) / "pbs").string();
+  const char* home = std::getenv("HOME");
+  if (home && *home) return (fs::path(home) / ".config" / "pbs").string();
+  throw Error("no folder for the user's files: neither XDG_CONFIG_HOME nor HOME is set");
+}
+
+bool IsShippedFile(const std::string& path) {
+  const fs::path file = Canonical(path);
+  const fs::path share = fs::path(ShareDir());
+  if (IsUnder(file, Canonical(share))) return true;
+  // A build tree's share/pbs/config and trees are links to the source tree's folders.
+  for (const char* data : {"config", "trees"})
+    if (IsUnder(file, Canonical(share / data))) return true;
+  return false;
+}
+
+std::string DefaultTreeSavePath(const std::string& path) {
+  if (!IsShippedFile(path)) return path;
+  return (fs::path(UserConfigFolder()) / "trees" / fs::path(path).filename()).string();
+}
+
 TreeWeightEditor::TreeWeightEditor(TreeSource& source)
     : source_(source), doc_(std::make_unique<Doc>()) {
   const auto tree = source_.tree();
@@ -39,6 +77,11 @@ TreeWeightEditor::TreeWeightEditor(TreeSource& source)
   base_maps_ = tree->base_maps();
   stamp_ = StampOf();
   doc_->json = LoadJsonFile(source_.path());
+  try {
+    save_path_ = DefaultTreeSavePath(source_.path());
+  } catch (const Error&) {
+    save_path_.clear();  // Save() says why; SaveAs() still works
+  }
 }
 
 TreeWeightEditor::~TreeWeightEditor() = default;
@@ -105,16 +148,58 @@ std::string TreeWeightEditor::Text() const {
   return doc_->json.dump(2) + "\n";
 }
 
-void TreeWeightEditor::Save() {
+TreeSaveResult TreeWeightEditor::Save() {
+  if (save_path_.empty())
+    throw Error(path() + ": cannot save: it is a shipped file and " + [] {
+      try {
+        return UserConfigFolder();
+      } catch (const Error& e) {
+        return std::string(e.what());
+      }
+    }());
+  return SaveAs(save_path_);
+}
+
+TreeSaveResult TreeWeightEditor::SaveAs(const std::string& target) {
+  TreeSaveResult r;
+  r.path = target;
+  const bool own_file = Canonical(target) == Canonical(path());
   try {
-    WriteTextFileAtomically(path(), Text());
+    std::error_code ec;
+    const fs::path folder = fs::path(target).parent_path();
+    if (!folder.empty()) fs::create_directories(folder, ec);
+    if (ec) throw Error(folder.string() + ": cannot create the folder: " + ec.message());
+    if (fs::exists(target, ec)) {
+      r.backup = target + ".bak";
+      try {
+        WriteTextFileAtomically(r.backup, ReadTextFile(target));
+      } catch (const Error& e) {
+        throw Error("cannot keep the old file as " + r.backup + ": " + e.what());
+      }
+    }
+    WriteTextFileAtomically(target, Text());
   } catch (const Error& e) {
-    std::string why = e.what();  // "PATH: cannot write: REASON"
-    if (why.starts_with(path() + ": ")) why.erase(0, path().size() + 2);
-    throw Error(path() + ": cannot save: " + why);
+    std::string why = e.what();  // "TARGET: cannot write: REASON"
+    if (why.starts_with(target + ": ")) why.erase(0, target.size() + 2);
+    throw Error(target + ": cannot save: " + why);
   }
-  stamp_ = StampOf();
+  if (!own_file) {
+    // A config for --config naming the saved tree, relative to its own folder.
+    const fs::path t(target);
+    const fs::path config = t.parent_path() / (t.stem().string() + ".config.json");
+    const std::string text = Json{{"trees", {{"player", t.filename().string()}}}}.dump(2) + "\n";
+    std::error_code ec;
+    try {
+      if (!fs::exists(config, ec)) WriteTextFileAtomically(config.string(), text);
+      if (ReadTextFile(config.string()) == text) r.config = config.string();
+    } catch (const Error&) {
+      // The tree is saved; without the config the user names it in their own (r.config "").
+    }
+  }
+  save_path_ = target;
+  if (own_file) stamp_ = StampOf();
   dirty_ = false;
+  return r;
 }
 
 bool TreeWeightEditor::ReloadIfChanged() {

@@ -1,13 +1,16 @@
 // F3, Heat Maps (seed 8.1.3, Figure 65): the selected robot's final map coloured by eq 8.1 at
 // the grid's full resolution with its target marked, or the map it would have in any player
 // state (checkbox + dropdown); one trackbar per base-map weight of the shown state, changing the
-// strategy's tree live; Save writes the weights back to the tree's JSON. Every TreeWeightEditor
+// strategy's tree live; Save writes the weights to the user's copy of the tree (never the shipped
+// file: TreeWeightEditor::save_path), Save As to a file the user picks. Every TreeWeightEditor
 // call runs on the runner's worker (as a posted action), because the strategy uses the tree
 // there; what the tab shows of the editor comes back in the Frame (Frame::Tuning).
 #include <QCheckBox>
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QEvent>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -159,10 +162,14 @@ class HeatMapTab final : public Tab {
     side->addWidget(weights_box_, 1);
 
     auto* save_row = new QHBoxLayout;
-    save_ = new QPushButton(tr("Save to tree file"), panel);
+    save_ = new QPushButton(tr("Save"), panel);
     save_->setObjectName("heat-save");
-    connect(save_, &QPushButton::clicked, this, [this] { Save(); });
+    connect(save_, &QPushButton::clicked, this, [this] { Save(""); });
     save_row->addWidget(save_);
+    save_as_ = new QPushButton(tr("Save As…"), panel);
+    save_as_->setObjectName("heat-save-as");
+    connect(save_as_, &QPushButton::clicked, this, [this] { AskSaveAs(); });
+    save_row->addWidget(save_as_);
     modified_ = new QLabel(panel);
     modified_->setObjectName("heat-modified");
     save_row->addWidget(modified_, 1);
@@ -217,7 +224,15 @@ class HeatMapTab final : public Tab {
                              : t.dirty ? "color: #d06000; font-weight: bold;"
                                        : "color: gray;");
     save_->setEnabled(t.available);
-    QString file = t.available ? QString::fromStdString(t.path) : QString::fromStdString(t.error);
+    save_as_->setEnabled(t.available);
+    save_path_ = QString::fromStdString(t.save_path);
+    QString file = !t.available ? QString::fromStdString(t.error)
+                   : t.save_path == t.path
+                       ? tr("%1 (Save writes it back)").arg(QString::fromStdString(t.path))
+                       : tr("The strategy reads %1; Save writes %2")
+                             .arg(QString::fromStdString(t.path),
+                                  t.save_path.empty() ? tr("nothing (no user folder: use Save As)")
+                                                      : save_path_);
     if (!f.tree_reload_error.empty())
       file = tr("The edited file is refused (the old tree is kept): %1")
                  .arg(QString::fromStdString(f.tree_reload_error));
@@ -391,14 +406,37 @@ class HeatMapTab final : public Tab {
     });
   }
 
-  void Save() {
+  // Save As: a file dialog (not the platform's, so that it behaves the same everywhere, tests
+  // included) opened beside the file Save would write.
+  void AskSaveAs() {
+    auto* dialog = new QFileDialog(this, tr("Save the tree as"), QFileInfo(save_path_).path(),
+                                   tr("Trees (*.json)"));
+    dialog->setObjectName("heat-save-as-dialog");
+    dialog->setAcceptMode(QFileDialog::AcceptSave);
+    dialog->setDefaultSuffix("json");
+    dialog->setOption(QFileDialog::DontUseNativeDialog);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    if (!save_path_.isEmpty()) dialog->selectFile(QFileInfo(save_path_).fileName());
+    connect(dialog, &QFileDialog::fileSelected, this,
+            [this](const QString& path) { Save(path.toStdString()); });
+    dialog->open();
+  }
+
+  // Save ("" target: to the editor's save_path) or Save As.
+  void Save(const std::string& target) {
     ++saves_pending_;
-    controller_.Post([mail = mail_](Source& s) {
+    controller_.Post([mail = mail_, target](Source& s) {
       try {
         TreeWeightEditor* editor = s.weights();
         if (!editor) throw Error("this source has no player tree to tune");
-        editor->Save();
-        mail->Add({true, true, "saved the weights to " + editor->path()});
+        const TreeSaveResult r = target.empty() ? editor->Save() : editor->SaveAs(target);
+        std::string text = "saved the weights to " + r.path;
+        if (!r.backup.empty()) text += " (the old file kept as " + r.backup + ")";
+        if (r.path != editor->path())
+          text += r.config.empty()
+                      ? "; to play them, name it as trees.player in a config given to --config"
+                      : "; to play them: --config " + r.config;
+        mail->Add({true, true, text});
       } catch (const std::exception& e) {
         mail->Add({false, true, std::string("save failed: ") + e.what()});
       }
@@ -458,6 +496,8 @@ class HeatMapTab final : public Tab {
   std::shared_ptr<Mailbox> mail_;
   std::shared_ptr<const Frame> frame_;
   FieldWidget* field_ = nullptr;
+  QPushButton* save_as_ = nullptr;
+  QString save_path_;
   QLabel* notice_ = nullptr;
   QLabel* hover_ = nullptr;
   QCheckBox* other_ = nullptr;

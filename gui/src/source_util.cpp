@@ -56,6 +56,7 @@ void FillHeatMap(Frame& f, const ViewRequest& view, bool has_decision, Strategy&
       return;
     }
     t.path = editor->path();
+    t.save_path = editor->save_path();
     t.player_states = editor->States();
     t.base_maps = editor->BaseMaps();
     t.dirty = editor->dirty();

@@ -1,14 +1,18 @@
 // Live tuning of a player tree: TreeSource::Replace and TreeWeightEditor (the GUI's Heat Maps
 // tab). Every test works on its own copy of the shipped trees/player.json or on a small tree of
-// its own; the shipped file is never written.
+// its own, or on the shipped file itself to check that a save never writes it (it goes to the
+// user's folder, XDG_CONFIG_HOME pointed at a fresh folder).
 #include "pbs/core/tree_edit.h"
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 
+#include "pbs/core/config.h"
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
 #include "pbs/core/trees.h"
@@ -38,6 +42,30 @@ void Touch(const std::string& path) {
 void WriteText(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
 }
+
+/// Sets an environment variable (or unsets it, nullopt) for one test and puts it back after.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, std::optional<std::string> value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    if (value)
+      ::setenv(name, value->c_str(), 1);
+    else
+      ::unsetenv(name);
+  }
+  ~ScopedEnv() {
+    if (old_)
+      ::setenv(name_, old_->c_str(), 1);
+    else
+      ::unsetenv(name_);
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
 
 class TreeEditTest : public ::testing::Test {
  protected:
@@ -254,7 +282,12 @@ TEST_F(TreeEditTest, SaveKeepsEverythingElseAndTheSavedTreeLoads) {
   TreeWeightEditor editor(source);
   const char* state = "!OurBall/!NearBall/Defending";
   editor.SetWeight(state, "opponents_cone", 0.42);
-  editor.Save();
+  EXPECT_EQ(editor.save_path(), path_);  // the user's own file: Save writes it back
+  const TreeSaveResult r = editor.Save();
+  EXPECT_EQ(r.path, path_);
+  EXPECT_EQ(r.backup, path_ + ".bak");
+  EXPECT_EQ(r.config, "");                             // the config that named the file still does
+  EXPECT_EQ(LoadJsonFile(path_ + ".bak"), original_);  // the replaced file, kept
   EXPECT_FALSE(editor.dirty());
   const Json saved = LoadJsonFile(path_);
   EXPECT_NE(saved, original_);
@@ -286,8 +319,111 @@ TEST_F(TreeEditTest, SaveThatCannotWriteThrowsNamingTheFile) {
   EXPECT_TRUE(editor.dirty());
   EXPECT_EQ(LoadJsonFile(path_), original_);
   fs::remove_all(path_ + ".pbs-save.tmp");
+  // A backup that cannot be written stops the save before the file is touched.
+  fs::create_directory(path_ + ".bak.pbs-save.tmp");
+  EXPECT_THROW_MSG(editor.Save(), Error,
+                   "^" + path_ + ": cannot save: cannot keep the old file as " + path_ + ".bak: ");
+  EXPECT_TRUE(editor.dirty());
+  EXPECT_EQ(LoadJsonFile(path_), original_);
+  fs::remove_all(path_ + ".bak.pbs-save.tmp");
   editor.Save();
   EXPECT_FALSE(editor.dirty());
+}
+
+TEST(TreeSavePath, UserFolderIsXdgConfigHomeElseHomesDotConfig) {
+  {
+    ScopedEnv xdg("XDG_CONFIG_HOME", "/somewhere/config");
+    EXPECT_EQ(UserConfigFolder(), "/somewhere/config/pbs");
+  }
+  ScopedEnv home("HOME", "/home/someone");
+  {
+    ScopedEnv xdg("XDG_CONFIG_HOME", std::nullopt);
+    EXPECT_EQ(UserConfigFolder(), "/home/someone/.config/pbs");
+  }
+  {
+    ScopedEnv xdg("XDG_CONFIG_HOME", "relative/config");  // not absolute: ignored, as XDG says
+    EXPECT_EQ(UserConfigFolder(), "/home/someone/.config/pbs");
+  }
+  ScopedEnv xdg("XDG_CONFIG_HOME", std::nullopt);
+  ScopedEnv no_home("HOME", std::nullopt);
+  EXPECT_THROW_MSG(UserConfigFolder(), Error,
+                   "^no folder for the user's files: neither XDG_CONFIG_HOME nor HOME is set$");
+}
+
+TEST(TreeSavePath, ShippedFilesAreTheShareFolderAndTheSourceTreesLinkedThere) {
+  EXPECT_TRUE(IsShippedFile(DefaultConfigPath()));
+  EXPECT_TRUE(IsShippedFile(ShareDir() + "/trees/player.json"));
+  EXPECT_TRUE(IsShippedFile(test::SourceTree("player.json")));  // what share/pbs/trees links to
+  const std::string own = test::FreshPath("tree_save_path", "player.json");
+  EXPECT_FALSE(IsShippedFile(own));
+  EXPECT_EQ(DefaultTreeSavePath(own), own);
+  ScopedEnv xdg("XDG_CONFIG_HOME", "/somewhere/config");
+  EXPECT_EQ(DefaultTreeSavePath(test::SourceTree("player.json")),
+            "/somewhere/config/pbs/trees/player.json");
+}
+
+// The shipped tree is never written: Save goes to the user's folder, beside a config that plays
+// it; the next save keeps the one before as .bak.
+TEST_F(TreeEditTest, SaveOfTheShippedTreeGoesToTheUsersFolderWithAConfigThatPlaysIt) {
+  const fs::path user = test::FreshDir("tree_edit_user", "config");
+  ScopedEnv xdg("XDG_CONFIG_HOME", user.string());
+  const std::string shipped = test::SourceTree("player.json");
+  const std::string shipped_text = ReadTextFile(shipped);
+  TreeSource source(shipped, TreeKind::kPlayer, test::Options());
+  TreeWeightEditor editor(source);
+  const std::string mine = (user / "pbs/trees/player.json").string();
+  EXPECT_EQ(editor.save_path(), mine);
+  editor.SetWeight(kGoal, "zone", 0.31);
+  const TreeSaveResult r = editor.Save();
+  EXPECT_EQ(r.path, mine);
+  EXPECT_EQ(r.backup, "");  // nothing was there
+  EXPECT_EQ(r.config, (user / "pbs/trees/player.config.json").string());
+  EXPECT_EQ(ReadTextFile(shipped), shipped_text);
+  EXPECT_EQ(ReadTextFile(mine), editor.Text());
+  EXPECT_FALSE(editor.dirty());
+  EXPECT_FALSE(editor.ReloadIfChanged());  // the strategy's file did not change
+  EXPECT_DOUBLE_EQ(LeafWeight(*source.tree(), kGoal, "zone"), 0.31);  // still running the edit
+  // The config names the saved tree, relative to its folder, over the shipped config.
+  EXPECT_EQ(LoadJsonFile(r.config), Json::parse(R"({"trees": {"player": "player.json"}})"));
+  const StrategyConfig config = LoadStrategyConfigOrDefault(r.config);
+  EXPECT_TRUE(fs::equivalent(config.player_tree, mine));
+  EXPECT_DOUBLE_EQ(LeafWeight(*Tree::Load(config.player_tree, TreeKind::kPlayer, test::Options()),
+                              kGoal, "zone"),
+                   0.31);
+
+  const std::string first = ReadTextFile(mine);
+  editor.SetWeight(kGoal, "zone", 0.32);
+  const TreeSaveResult again = editor.Save();
+  EXPECT_EQ(again.backup, mine + ".bak");
+  EXPECT_EQ(ReadTextFile(mine + ".bak"), first);
+  EXPECT_EQ(again.config, r.config);
+  EXPECT_EQ(ReadTextFile(shipped), shipped_text);
+}
+
+// Save As writes where it is told (the folders made), and Save follows it; a config of the same
+// name that says something else is left alone and not offered.
+TEST_F(TreeEditTest, SaveAsWritesThereAndSaveFollowsIt) {
+  TreeSource source(path_, TreeKind::kPlayer, test::Options());
+  TreeWeightEditor editor(source);
+  editor.SetWeight(kGoal, "zone", 0.27);
+  const fs::path dir = test::FreshDir("tree_edit_as", "out");
+  const std::string target = (dir / "new/attack.json").string();
+  const std::string foreign = (dir / "new/attack.config.json").string();
+  fs::create_directories(dir / "new");
+  WriteText(foreign, "{\"name\": \"mine\"}\n");
+  const TreeSaveResult r = editor.SaveAs(target);
+  EXPECT_EQ(r.path, target);
+  EXPECT_EQ(r.config, "");
+  EXPECT_EQ(ReadTextFile(foreign), "{\"name\": \"mine\"}\n");
+  EXPECT_EQ(ReadTextFile(target), editor.Text());
+  EXPECT_EQ(LoadJsonFile(path_), original_);  // the strategy's file is not the one saved
+  EXPECT_EQ(editor.save_path(), target);
+  editor.SetWeight(kGoal, "zone", 0.28);
+  EXPECT_EQ(editor.Save().backup, target + ".bak");
+  EXPECT_DOUBLE_EQ(
+      LeafWeight(*Tree::Load(target, TreeKind::kPlayer, test::Options()), kGoal, "zone"), 0.28);
+  EXPECT_THROW_MSG(editor.SaveAs(path_ + "/not-a-folder/x.json"), Error,
+                   "^" + path_ + "/not-a-folder/x.json: cannot save: ");
 }
 
 TEST_F(TreeEditTest, ReloadIfChangedTakesTheDisksVersionAndDropsEdits) {

@@ -1,11 +1,14 @@
 // The Heat Maps tab (F3): it renders the selected robot's map at the grid's resolution; a
-// trackbar changes the map where its base map acts and nowhere else; Save writes the weights
-// back to the tree's JSON (everything else kept) and a new source reads them back; a file edited
-// on disk moves the trackbars; the checkbox + dropdown show another state's map; a refused edit
-// says why. Every test runs on its own copy of trees/player.json (the shipped file is never
-// written).
+// trackbar changes the map where its base map acts and nowhere else; Save writes the weights to
+// the user's copy of the shipped tree (everything else kept, the shipped file untouched, the
+// replaced file kept as .bak) and a new source on the config beside it reads them back; Save As
+// writes where its file dialog says; a tree that is the user's own is saved back to itself; a
+// file edited on disk moves the trackbars; the checkbox + dropdown show another state's map; a
+// refused edit says why. Every test runs on its own copy of trees/player.json, or on the shipped
+// one with XDG_CONFIG_HOME pointed at a fresh folder (the shipped file is never written).
 #include <QCheckBox>
 #include <QComboBox>
+#include <QFileDialog>
 #include <QGroupBox>
 #include <QLabel>
 #include <QPushButton>
@@ -13,9 +16,11 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -38,10 +43,36 @@ std::string ReadText(const std::string& path) {
 
 using TreeCopy = test::TreeCopy;
 
+/// XDG_CONFIG_HOME pointed at a fresh folder for one test (put back after): the user's folder
+/// Save writes a shipped tree to.
+struct UserFolder {
+  UserFolder() : dir(test::FreshDir("gui-user", "config")) {
+    if (const char* old = std::getenv("XDG_CONFIG_HOME")) old_ = old;
+    ::setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
+  }
+  ~UserFolder() {
+    if (old_)
+      ::setenv("XDG_CONFIG_HOME", old_->c_str(), 1);
+    else
+      ::unsetenv("XDG_CONFIG_HOME");
+  }
+  UserFolder(const UserFolder&) = delete;
+  UserFolder& operator=(const UserFolder&) = delete;
+  std::string player() const { return (dir / "pbs/trees/player.json").string(); }
+  std::string config() const { return (dir / "pbs/trees/player.config.json").string(); }
+  fs::path dir;
+
+ private:
+  std::optional<std::string> old_;
+};
+
 // The embedded match (seeded, stepped by the test) on a TreeCopy, showing the Heat Maps tab.
 struct HeatWindow : test::SimWindow {
   explicit HeatWindow(const TreeCopy& trees, std::uint32_t seed = 7)
       : SimWindow(test::SimOptions(seed, trees.config_path)) {}
+  /// On a config ("": the shipped one, whose tree is the shipped trees/player.json).
+  explicit HeatWindow(const std::string& config, std::uint32_t seed = 7)
+      : SimWindow(test::SimOptions(seed, config)) {}
   /// Switches to F3, selects the first field robot with a map and shows it.
   int OpenWithMap() {
     QTest::keyClick(window.get(), Qt::Key_F3);
@@ -238,35 +269,54 @@ TEST(HeatMapTab, TrackbarChangesThePixelsWhereItsMapActsOnly) {
   EXPECT_NE(was, 0.0);
 }
 
-TEST(HeatMapTab, SaveWritesTheJsonAndANewSourceReadsItBack) {
-  TreeCopy trees;
-  const std::string original = ReadText(trees.player);
+TEST(HeatMapTab, SaveWritesTheUsersCopyAndANewSourceOnItsConfigReadsItBack) {
+  UserFolder user;
+  const std::string shipped = std::string(PBS_SOURCE_DIR) + "/trees/player.json";
+  const std::string original = ReadText(shipped);
   std::string state;
   const std::string map = "teammates";
+  std::string first_save;
   {
-    HeatWindow w(trees);
+    HeatWindow w("");
     w.Tick(100);
     ASSERT_GT(w.OpenWithMap(), 0);
+    ASSERT_TRUE(fs::equivalent(w.frame().tuning.path, shipped));
+    EXPECT_EQ(w.frame().tuning.save_path, user.player());
+    EXPECT_TRUE(
+        w.text("heat-file").endsWith("; Save writes " + QString::fromStdString(user.player())))
+        << w.text("heat-file").toStdString();
     state = StateWithPartialWeight(w.frame(), w, "distance");
     ASSERT_FALSE(state.empty());
-    w.slider(map)->setValue(37);
+    w.slider(map)->setValue(36);
     w.Refresh();
     EXPECT_TRUE(w.text("heat-modified").contains("modified"));
-    EXPECT_EQ(ReadText(trees.player), original);  // nothing written before Save
+    EXPECT_FALSE(fs::exists(user.player()));  // nothing written before Save
 
     QTest::mouseClick(w.Find<QPushButton>("heat-save"), Qt::LeftButton);
     w.Refresh();
-    EXPECT_TRUE(w.text("heat-result").startsWith("saved the weights to"))
-        << w.text("heat-result").toStdString();
+    EXPECT_EQ(w.text("heat-result").toStdString(), "saved the weights to " + user.player() +
+                                                       "; to play them: --config " + user.config());
     EXPECT_TRUE(w.window->status_line()->text().contains("saved the weights to"));
     EXPECT_EQ(w.text("heat-modified"), "as in the file");
     EXPECT_FALSE(w.frame().tuning.dirty);
+    first_save = ReadText(user.player());
+
+    // A second save keeps the first as .bak.
+    w.slider(map)->setValue(37);
+    w.Refresh();
+    QTest::mouseClick(w.Find<QPushButton>("heat-save"), Qt::LeftButton);
+    w.Refresh();
+    EXPECT_EQ(w.text("heat-result").toStdString(),
+              "saved the weights to " + user.player() + " (the old file kept as " + user.player() +
+                  ".bak); to play them: --config " + user.config());
   }
+  EXPECT_EQ(ReadText(shipped), original);  // the shipped tree is never written
+  EXPECT_EQ(ReadText(user.player() + ".bak"), first_save);
   // The file: the same JSON with that one weight changed, formatted with a 2-space indent.
-  const std::string saved = ReadText(trees.player);
-  const Json after = ParseJson(saved, trees.player);
+  const std::string saved = ReadText(user.player());
+  const Json after = ParseJson(saved, user.player());
   EXPECT_EQ(saved, after.dump(2) + "\n");
-  Json expected = ParseJson(original, trees.player);
+  Json expected = ParseJson(original, shipped);
   // Compare structurally: exactly one number differs, at .../weights/teammates, now 0.37.
   std::vector<std::string> diffs;
   std::function<void(const Json&, const Json&, const std::string&)> diff =
@@ -297,13 +347,49 @@ TEST(HeatMapTab, SaveWritesTheJsonAndANewSourceReadsItBack) {
   EXPECT_TRUE(diffs[0].ends_with("/weights/" + map)) << diffs[0];
   EXPECT_DOUBLE_EQ(after.at(Json::json_pointer(diffs[0])).get<double>(), 0.37);
 
-  // A new window on the same file shows the saved weight.
-  HeatWindow again(trees);
+  // A new window on the config written beside it (layered over the shipped one) plays it.
+  HeatWindow again(user.config());
   again.Tick(20);
   ASSERT_GT(again.OpenWithMap(), 0);
+  EXPECT_EQ(again.frame().tuning.path, user.player());
+  EXPECT_EQ(again.frame().tuning.save_path, user.player());  // the user's own: saved back to it
   again.ChooseState(state);
   EXPECT_DOUBLE_EQ(WeightOf(again.frame(), map), 0.37);
   EXPECT_EQ(again.slider(map)->value(), 37);
+}
+
+// Save As: the button opens a file dialog; the file chosen there is written, the strategy's file
+// is not, and the tab says Save writes there from then on.
+TEST(HeatMapTab, SaveAsWritesTheFileTheDialogNames) {
+  TreeCopy trees;
+  const std::string original = ReadText(trees.player);
+  HeatWindow w(trees);
+  w.Tick(60);
+  ASSERT_GT(w.OpenWithMap(), 0);
+  EXPECT_EQ(w.text("heat-file").toStdString(), trees.player + " (Save writes it back)");
+  const std::string state = StateWithPartialWeight(w.frame(), w, "distance");
+  ASSERT_FALSE(state.empty());
+  w.slider("teammates")->setValue(41);
+  w.Refresh();
+  QTest::mouseClick(w.Find<QPushButton>("heat-save-as"), Qt::LeftButton);
+  auto* dialog = w.window->findChild<QFileDialog*>("heat-save-as-dialog");
+  ASSERT_NE(dialog, nullptr);
+  EXPECT_TRUE(dialog->isVisible());
+  EXPECT_EQ(dialog->acceptMode(), QFileDialog::AcceptSave);
+  const std::string target = (test::FreshDir("gui-save-as", "out") / "attack.json").string();
+  dialog->selectFile(QString::fromStdString(target));
+  static_cast<QDialog*>(dialog)->accept();  // QFileDialog::accept, as its Save button does
+  w.Refresh();
+  EXPECT_EQ(w.text("heat-result").toStdString(),
+            "saved the weights to " + target + "; to play them: --config " +
+                (fs::path(target).parent_path() / "attack.config.json").string());
+  EXPECT_EQ(ReadText(trees.player), original);
+  const Json saved = ParseJson(ReadText(target), target);
+  EXPECT_DOUBLE_EQ(
+      saved.at(Json::json_pointer(LeafPointer(saved, state) + "/weights/teammates")).get<double>(),
+      0.41);
+  EXPECT_EQ(w.frame().tuning.save_path, target);
+  EXPECT_TRUE(w.text("heat-file").endsWith("; Save writes " + QString::fromStdString(target)));
 }
 
 TEST(HeatMapTab, FileEditedOnDiskMovesTheTrackbars) {
@@ -450,7 +536,7 @@ TEST(HeatMapTab, TrackbarEditsCrossToTheWorkerThread) {
 }
 
 // The station source (--backend udp) fills the same tuning: a chosen state's trackbars edit its
-// strategy, and Save writes its tree file.
+// strategy, and Save writes its tree file back (the user's own copy), keeping the old one as .bak.
 TEST(HeatMapTab, StationSourceTunesAndSavesToo) {
   TreeCopy trees;
   test::UdpStationWindow u(2, 1400, 900, trees.config_path);
@@ -477,6 +563,8 @@ TEST(HeatMapTab, StationSourceTunesAndSavesToo) {
   window.Pump();
   const std::string state = runner.frame()->tuning.shown_state;
   ASSERT_EQ(state, box->currentText().toStdString());
+  EXPECT_EQ(runner.frame()->tuning.save_path, trees.player);
+  const std::string original = ReadText(trees.player);
   auto* s = window.findChild<QSlider*>("heat-weight-zone");
   ASSERT_NE(s, nullptr);
   ASSERT_TRUE(s->isEnabled());
@@ -488,7 +576,10 @@ TEST(HeatMapTab, StationSourceTunesAndSavesToo) {
   QTest::mouseClick(window.findChild<QPushButton*>("heat-save"), Qt::LeftButton);
   runner.Refresh();
   window.Pump();
-  EXPECT_TRUE(window.findChild<QLabel*>("heat-result")->text().startsWith("saved"));
+  EXPECT_EQ(
+      window.findChild<QLabel*>("heat-result")->text().toStdString(),
+      "saved the weights to " + trees.player + " (the old file kept as " + trees.player + ".bak)");
+  EXPECT_EQ(ReadText(trees.player + ".bak"), original);
   const Json saved = ParseJson(ReadText(trees.player), trees.player);
   EXPECT_DOUBLE_EQ(
       saved.at(Json::json_pointer(LeafPointer(saved, state) + "/weights/zone")).get<double>(),

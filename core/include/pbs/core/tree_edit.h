@@ -1,7 +1,11 @@
 // Live tuning of a player tree's base-map weights (the GUI's Heat Maps tab): a weight is edited
 // in memory, swapped into the running strategy at once (TreeSource::Replace, so the next tick
-// uses it), and written back to the tree's JSON file on request with everything else in the file
-// kept as it was (descriptions, conditions, key order; formatted with a 2-space indent).
+// uses it), and saved on request with everything else in the file kept as it was (descriptions,
+// conditions, key order; formatted with a 2-space indent). Save never writes the shipped trees
+// (ShareDir(), the source tree's trees/ in a build tree): a tree read from there is saved to the
+// user's own folder, UserConfigFolder()/trees/NAME, beside a config that names it
+// (STEM.config.json beside it, `{"trees": {"player": "NAME"}}`) for `--config`. A tree read
+// from the user's own file is saved back to it. The file a save replaces is kept as FILE.bak.
 //
 // Not for editing the tree's shape, conditions or skills (edit the file; the strategy reloads
 // it), nor for the heat maps themselves (Strategy::MapOf draws them). Not thread-safe: one
@@ -10,7 +14,7 @@
 // @code
 //   pbs::TreeWeightEditor editor(strategy.player_tree());  // throws naming the file
 //   editor.SetWeight("OurBall/InPath/MyBall/Goal", "forward_field", 0.4);  // the next tick uses it
-//   if (editor.dirty()) editor.Save();  // temp file + rename
+//   if (editor.dirty()) editor.Save();  // to editor.save_path(); temp file + rename, FILE.bak
 //   if (editor.ReloadIfChanged()) redraw();  // someone edited the file: their version wins
 // @endcode
 #pragma once
@@ -25,6 +29,26 @@ namespace pbs {
 
 class TreeSource;
 
+/// The folder of the user's own PBS files: $XDG_CONFIG_HOME/pbs when that is set to an absolute
+/// path, else $HOME/.config/pbs. Throws pbs::Error when neither variable is usable.
+std::string UserConfigFolder();
+/// True when `path` lies in the shipped data: ShareDir() (installed share/pbs/, or a build tree's
+/// share/pbs/ whose config/ and trees/ link to the source tree's), symbolic links resolved.
+bool IsShippedFile(const std::string& path);
+/// Where Save writes a tree read from `path`: `path` itself when it is the user's own (not
+/// IsShippedFile), else UserConfigFolder()/trees/<file name of path>.
+std::string DefaultTreeSavePath(const std::string& path);
+
+/// What a save wrote.
+struct TreeSaveResult {
+  std::string path;    ///< the tree file written
+  std::string backup;  ///< PATH.bak holding the file it replaced; "" when there was none
+  /// A config naming the saved tree as trees.player (for --config, layered over the shipped
+  /// config): PATH's folder/STEM.config.json, written when absent. "" when the tree was saved
+  /// back to the file the strategy reads, or when a different file already has that name.
+  std::string config;
+};
+
 /// The base-map weights of a player tree's leaves, edited in memory for live tuning and
 /// written back to the tree's JSON file with everything else in it kept (formatted, 2-space
 /// indent).
@@ -37,8 +61,11 @@ class TreeWeightEditor {
   TreeWeightEditor(const TreeWeightEditor&) = delete;
   TreeWeightEditor& operator=(const TreeWeightEditor&) = delete;
 
-  /// The tree's file (the source's path).
+  /// The tree's file (the source's path): what the strategy reads and the editor watches.
   const std::string& path() const;
+  /// Where Save() writes: DefaultTreeSavePath(path()) at first, the last SaveAs() target after;
+  /// "" when there is no user folder (Save() then throws saying why).
+  const std::string& save_path() const { return save_path_; }
   /// The player states (leaf names) of the current tree, in file order.
   std::vector<std::string> States() const;
   /// The weights a state's leaf names in its file, in file order; throws pbs::Error
@@ -56,9 +83,14 @@ class TreeWeightEditor {
   std::string Text() const;
   /// Edits not saved yet.
   bool dirty() const { return dirty_; }
-  /// Writes Text() to the file (a temp file next to it, then a rename, so a reader never sees
-  /// half a file), clears dirty. Throws pbs::Error naming the file when it cannot be written.
-  void Save();
+  /// SaveAs(save_path()).
+  TreeSaveResult Save();
+  /// Writes Text() to `target` (folders created; a temp file next to it, then a rename, so a
+  /// reader never sees half a file), after copying the file it replaces to TARGET.bak the same
+  /// way; writes the config of TreeSaveResult::config when `target` is not path(); clears dirty;
+  /// save_path() becomes `target`. The strategy keeps running the edited tree; it reads `target`
+  /// only when a config names it. Throws pbs::Error "TARGET: cannot save: REASON" (dirty kept).
+  TreeSaveResult SaveAs(const std::string& target);
   /// When the file on disk changed since it was read or saved (mtime or size): re-reads it,
   /// drops unsaved edits, and reloads the source's tree from disk (TreeSource::Reload). Returns
   /// true when it re-read. A file that no longer parses, or whose tree the source refuses:
@@ -77,6 +109,7 @@ class TreeWeightEditor {
   std::string LeafPointer(const std::string& state) const;
 
   TreeSource& source_;
+  std::string save_path_;
   std::vector<std::string> base_maps_;
   struct Doc;  // the file's JSON (kept out of this header: nlohmann is heavy)
   std::unique_ptr<Doc> doc_;

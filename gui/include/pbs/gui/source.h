@@ -103,6 +103,7 @@ struct Frame {
     bool available = false;                  ///< the editor exists; else `error` says why
     std::string error;                       ///< the editor could not be made or read
     std::string path;                        ///< the player tree's file
+    std::string save_path;                   ///< where Save writes (TreeWeightEditor::save_path)
     std::vector<std::string> player_states;  ///< TreeWeightEditor::States()
     std::vector<std::string> base_maps;      ///< TreeWeightEditor::BaseMaps()
     /// The state the map shows (ViewRequest::map_state, or the robot's own) and its weights as
