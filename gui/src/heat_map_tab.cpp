@@ -226,13 +226,16 @@ class HeatMapTab final : public Tab {
     save_->setEnabled(t.available);
     save_as_->setEnabled(t.available);
     save_path_ = QString::fromStdString(t.save_path);
-    QString file = !t.available ? QString::fromStdString(t.error)
-                   : t.save_path == t.path
-                       ? tr("%1 (Save writes it back)").arg(QString::fromStdString(t.path))
-                       : tr("The strategy reads %1; Save writes %2")
-                             .arg(QString::fromStdString(t.path),
-                                  t.save_path.empty() ? tr("nothing (no user folder: use Save As)")
-                                                      : save_path_);
+    // Where Save writes, short (a long label would make the window taller); the tooltip says
+    // which file the strategy reads.
+    QString file = !t.available          ? QString::fromStdString(t.error)
+                   : t.save_path.empty() ? tr("Save: no user folder, use Save As")
+                                         : tr("Save writes %1").arg(save_path_);
+    file_->setToolTip(!t.available ? QString()
+                      : t.save_path == t.path
+                          ? tr("The strategy reads this file; Save writes it back.")
+                          : tr("The strategy reads %1 (never written by Save).")
+                                .arg(QString::fromStdString(t.path)));
     if (!f.tree_reload_error.empty())
       file = tr("The edited file is refused (the old tree is kept): %1")
                  .arg(QString::fromStdString(f.tree_reload_error));

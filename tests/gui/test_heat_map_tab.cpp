@@ -282,8 +282,7 @@ TEST(HeatMapTab, SaveWritesTheUsersCopyAndANewSourceOnItsConfigReadsItBack) {
     ASSERT_GT(w.OpenWithMap(), 0);
     ASSERT_TRUE(fs::equivalent(w.frame().tuning.path, shipped));
     EXPECT_EQ(w.frame().tuning.save_path, user.player());
-    EXPECT_TRUE(
-        w.text("heat-file").endsWith("; Save writes " + QString::fromStdString(user.player())))
+    EXPECT_TRUE(w.text("heat-file") == "Save writes " + QString::fromStdString(user.player()))
         << w.text("heat-file").toStdString();
     state = StateWithPartialWeight(w.frame(), w, "distance");
     ASSERT_FALSE(state.empty());
@@ -366,7 +365,9 @@ TEST(HeatMapTab, SaveAsWritesTheFileTheDialogNames) {
   HeatWindow w(trees);
   w.Tick(60);
   ASSERT_GT(w.OpenWithMap(), 0);
-  EXPECT_EQ(w.text("heat-file").toStdString(), trees.player + " (Save writes it back)");
+  EXPECT_EQ(w.text("heat-file").toStdString(), "Save writes " + trees.player);
+  EXPECT_EQ(w.Find<QLabel>("heat-file")->toolTip(),
+            "The strategy reads this file; Save writes it back.");
   const std::string state = StateWithPartialWeight(w.frame(), w, "distance");
   ASSERT_FALSE(state.empty());
   w.slider("teammates")->setValue(41);
@@ -389,7 +390,9 @@ TEST(HeatMapTab, SaveAsWritesTheFileTheDialogNames) {
       saved.at(Json::json_pointer(LeafPointer(saved, state) + "/weights/teammates")).get<double>(),
       0.41);
   EXPECT_EQ(w.frame().tuning.save_path, target);
-  EXPECT_TRUE(w.text("heat-file").endsWith("; Save writes " + QString::fromStdString(target)));
+  EXPECT_EQ(w.text("heat-file").toStdString(), "Save writes " + target);
+  EXPECT_EQ(w.Find<QLabel>("heat-file")->toolTip().toStdString(),
+            "The strategy reads " + trees.player + " (never written by Save).");
 }
 
 TEST(HeatMapTab, FileEditedOnDiskMovesTheTrackbars) {
