@@ -51,9 +51,17 @@ add_test(NAME out_of_tree_skill
   COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_SOURCE_DIR}/scripts/test_out_of_tree_skill.sh
     ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/examples/skill_tutorial ${CMAKE_BINARY_DIR}/out_of_tree_skill)
 set_tests_properties(out_of_tree_skill PROPERTIES TIMEOUT 600)
-# Both install and compile: run alone, so the suites that time real loops (the station at 25 Hz,
+# The same for a formula and a tree condition (race_pass, ball_in_our_half): listed, scoring the
+# passes of `pbs eval` as the formula's arithmetic says, taking the condition's branches, played.
+add_test(NAME out_of_tree_formula_condition
+  COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_SOURCE_DIR}/scripts/test_out_of_tree_formula_condition.sh
+    ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/examples/formula_tutorial
+    ${CMAKE_SOURCE_DIR}/examples/condition_tutorial ${CMAKE_BINARY_DIR}/out_of_tree_formula_condition)
+set_tests_properties(out_of_tree_formula_condition PROPERTIES TIMEOUT 600)
+# All three install and compile: run alone, so the suites that time real loops (the station at 25 Hz,
 # the window's alerts) do not share the machine's two cores with a compiler.
-set_tests_properties(out_of_tree_plugin out_of_tree_skill PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(out_of_tree_plugin out_of_tree_skill out_of_tree_formula_condition
+  PROPERTIES RUN_SERIAL TRUE)
 
 # The command line, end to end.
 add_test(NAME cli_unknown_command COMMAND pbs frobnicate)
