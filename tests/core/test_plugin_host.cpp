@@ -20,7 +20,7 @@ TEST(PluginHost, LoadsRealLibraryAndAppliesManifestOverrides) {
   const PluginInfo& info = host.Load("disc_map");
   EXPECT_EQ(info.implementation, "disc_map");
   EXPECT_EQ(info.abi_major, 2u);
-  EXPECT_EQ(info.abi_minor, 0u);
+  EXPECT_EQ(info.abi_minor, ::pbs::sdk::kAbiMinor);  // the SDK it was built with
   EXPECT_THAT(info.toolchain, ::testing::StartsWith("GCC 12 ("));
   EXPECT_THAT(info.toolchain, ::testing::HasSubstr("libstdc++ with the C++11 ABI, C++ 202002"));
   ASSERT_EQ(info.decls.size(), 3u);
