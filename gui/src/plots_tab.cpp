@@ -16,6 +16,7 @@
 #include <QPen>
 #include <QPixmap>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QShowEvent>
 #include <QVBoxLayout>
 #include <QValueAxis>
@@ -251,7 +252,16 @@ PlotsTab::PlotsTab(Controller& controller, QWidget* parent)
   grid->addWidget(m.charts[kBatteryChart].view, 1, 1);
   m.reliability = new ReliabilityPanel(this);
   grid->addWidget(m.reliability, 2, 0, 1, 2);
-  layout->addLayout(grid, 1);
+  // The charts and the reliability diagram scroll together: their minimum heights add up to
+  // more than a 1280 x 720 window leaves the tab, and a tab must not make the window taller.
+  auto* scroll = new QScrollArea(this);
+  scroll->setObjectName("plots-scroll");
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  auto* content = new QWidget(scroll);
+  content->setLayout(grid);
+  scroll->setWidget(content);
+  layout->addWidget(scroll, 1);
 
   connect(m.window_box, &QComboBox::currentIndexChanged, this, [this] {
     impl_->window_s = impl_->window_box->currentData().toDouble();
