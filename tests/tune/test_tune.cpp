@@ -176,7 +176,7 @@ std::vector<MatchJob> SomeJobs(const TuningSpec& spec) {
     j.theirs_id = "other";
     j.theirs = other;
     j.seed = seed;
-    j.duration_s = 40;
+    j.duration_s = 120;
     jobs.push_back(j);
   }
   return jobs;
@@ -202,7 +202,8 @@ TEST_F(TuneTest, ResultsDoNotDependOnHowManyThreadsPlayThem) {
     EXPECT_GT(a[i].cpu_s, 0);
     goals += a[i].goals_for + a[i].goals_against;
   }
-  EXPECT_GT(goals, 0);  // 40 s against the ball-chaser: somebody scores
+  EXPECT_GT(goals,
+            0);  // 2 x 120 s against the ball-chaser: somebody scores (about 1.4 goals a minute)
   stop = true;
   EXPECT_TRUE(three.Run(jobs, {}, stop).empty());
 }
