@@ -225,21 +225,28 @@ TEST(CalibrationSplit, DeterministicAndDisjoint) {
   for (int s : seen) EXPECT_EQ(s, 1);
 }
 
-TEST(CalibrationRun, FitsTheBuiltInPassFormulaAndWritesAConfigThatLoads) {
-  PluginHost host;
-  host.AddStaticPlugins();
+/// `count` passes of 1-12 m scored by the shipped pass curve, of which only `rate` times that
+/// probability succeeds (the curve is optimistic by 1 / rate).
+SampleSet PassSamplesOfTheShippedCurve(int count, double rate, unsigned seed) {
   SampleSet set;
   set.logs = 1;
-  std::mt19937 rng(5);
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> length(1, 12), u(0, 1);
-  for (int i = 0; i < 400; ++i) {
+  for (int i = 0; i < count; ++i) {
     CalibrationSample s;
     s.formula = "pass_probability";
     s.to = {length(rng), 0};
     s.probability = std::exp(-(s.to.x - 5) * (s.to.x - 5) / 128);  // the shipped curve
-    s.success = u(rng) < 0.6 * s.probability;                      // but 60 % of it happens
+    s.success = u(rng) < rate * s.probability;
     set.samples.push_back(s);
   }
+  return set;
+}
+
+TEST(CalibrationRun, FitsTheBuiltInPassFormulaAndWritesAConfigThatLoads) {
+  PluginHost host;
+  host.AddStaticPlugins();
+  SampleSet set = PassSamplesOfTheShippedCurve(400, 0.6, 5);
   const CalibrationReport r = Calibrate(set, host, StrategyConfig{}, {});
   ASSERT_EQ(r.formulas.size(), 1u);
   const FormulaCalibration& f = r.formulas[0];
@@ -279,18 +286,7 @@ TEST(CalibrationRun, FitsTheBuiltInPassFormulaAndWritesAConfigThatLoads) {
 TEST(CalibrationRun, AllSkipsAFormulaShortOfSamplesAndNamesIt) {
   PluginHost host;
   host.AddStaticPlugins();
-  SampleSet set;
-  set.logs = 1;
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> length(1, 12), u(0, 1);
-  for (int i = 0; i < 200; ++i) {
-    CalibrationSample s;
-    s.formula = "pass_probability";
-    s.to = {length(rng), 0};
-    s.probability = std::exp(-(s.to.x - 5) * (s.to.x - 5) / 128);
-    s.success = u(rng) < 0.5 * s.probability;
-    set.samples.push_back(s);
-  }
+  SampleSet set = PassSamplesOfTheShippedCurve(200, 0.5, 9);
   for (int i = 0; i < 3; ++i) {
     CalibrationSample s;
     s.kind = SampleKind::kShot;
