@@ -6,8 +6,8 @@ record of a `.pbslog` (docs/log-format.md) while the game is played, as JSON Lin
   record_situations.py LOG [--every N] [--limit M] > situations.jsonl
 
 `pbs match --seed S --log LOG` makes such a log; bench/situations/match-5v5.jsonl came from
-`pbs match --seed 5 --log m5.pbslog` (a 20-minute self-play match) with --every 75 (one
-situation every 3 s of play).
+`pbs match --seed 5 --log m5.pbslog` (a 20-minute self-play match) with --every 150 (one
+situation every 6 s of play).
 """
 import json
 import struct

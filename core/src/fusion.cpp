@@ -10,6 +10,17 @@ sdk::Vec2 ToWorld(const sdk::Pose& pose, sdk::Vec2 relative) {
   return pose.position() + sdk::Rotate(relative, pose.theta);
 }
 
+// Speeds a finite difference may not exceed: a detection that jumps within the track gate (or a
+// ball seen by a new robot) over one short tick would otherwise read as 10-25 m/s. They are the
+// bounds of the situation format (world_json.cpp), so every fused world is a valid situation.
+constexpr double kMaxOpponentSpeed = 10;  // m/s; MSL robots do 4-5
+constexpr double kMaxBallSpeed = 50;      // m/s; a hard kick is 12
+
+sdk::Vec2 ClampSpeed(sdk::Vec2 v, double max) {
+  const double n = v.Norm();
+  return n > max ? v * (max / n) : v;
+}
+
 }  // namespace
 
 void Fusion::Reset() {
@@ -145,7 +156,7 @@ void Fusion::FuseBall(double time_s) {
     if (have_ball_ && dt > 1e-4 && dt < 0.5) {
       const sdk::Vec2 v = (position - last_ball_position_) * (1.0 / dt);
       const double a = params_.velocity_smoothing;
-      ball.velocity = v * a + last_ball_velocity_ * (1 - a);
+      ball.velocity = ClampSpeed(v * a + last_ball_velocity_ * (1 - a), kMaxBallSpeed);
     }
     have_ball_ = true;
     ball_seen_s_ = time_s;
@@ -259,7 +270,9 @@ void Fusion::FuseOpponents(double time_s) {
     const sdk::Vec2 c = clusters[p.c].centre();
     if (dt > 1e-4 && dt < 0.5) {
       const sdk::Vec2 v = (c - tr.position) * (1.0 / dt);
-      tr.velocity = v * params_.velocity_smoothing + tr.velocity * (1 - params_.velocity_smoothing);
+      tr.velocity = ClampSpeed(
+          v * params_.velocity_smoothing + tr.velocity * (1 - params_.velocity_smoothing),
+          kMaxOpponentSpeed);
     }
     tr.position = c;
     tr.last_seen_s = time_s;

@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include "pbs/core/fusion.h"
+#include "pbs/core/world_json.h"
 #include "test_util.h"
 
 namespace pbs {
@@ -84,6 +85,25 @@ TEST(Fusion, VelocityAndPredictionFromSuccessiveTicks) {
   }
   EXPECT_NEAR(f.last().world.ball.velocity.x, 2.5, 1e-6);
   EXPECT_NEAR(f.last().ball_prediction.x, 1.2 + 2.5 * 0.5, 1e-6);
+}
+
+// A detection that jumps within the track gate over one short tick is not a 25 m/s robot: the
+// fused speeds stay inside the situation format's bounds, so the world reads back as a situation.
+TEST(Fusion, JumpsWithinTheGateDoNotMakeImpossibleSpeeds) {
+  Fusion f(FusionParams{.velocity_smoothing = 1.0, .track_gate_m = 1.0});
+  auto a = Report(2, 0, {0, 0, 0});
+  SeeOpponent(a, {3.0, 0.0});
+  SeeBall(a, {1.0, 0}, 0.9);
+  f.Update({a}, 0.0);
+  a = Report(2, 0.01, {0, 0, 0});
+  SeeOpponent(a, {3.0, 0.9});  // 0.9 m in 10 ms: 90 m/s as a difference
+  SeeBall(a, {2.0, 0}, 0.9);   // 1 m in 10 ms: 100 m/s
+  const sdk::World& w = f.Update({a}, 0.01).world;
+  ASSERT_EQ(w.opponents.size(), 1u);
+  EXPECT_NEAR(w.opponents[0].velocity.Norm(), 10.0, 1e-9);
+  EXPECT_GT(w.opponents[0].velocity.y, 0);
+  EXPECT_NEAR(w.ball.velocity.Norm(), 50.0, 1e-9);
+  EXPECT_NO_THROW(WorldFromSituation(SituationToJson(w), "fused"));
 }
 
 TEST(Fusion, UnseenBallIsPredictedThenForgotten) {
