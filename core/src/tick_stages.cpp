@@ -198,6 +198,25 @@ void KickOutOfOwnThird(Context& c) {
   if (!c.listed(SkillRole::kAnyRobot).empty()) c.listed(SkillRole::kAnyRobot).pop_back();
 }
 
+/// The free field robot nearest `ball` whose player state's skill hint is a nearest-ball skill;
+/// -1 when no robot's state says so.
+int StatedChaser(const Context& c, sdk::Vec2 ball) {
+  int best = -1;
+  double best_d = 0;
+  for (int i = 0; i < c.team_size(); ++i) {
+    const Slot& s = c.slot(i);
+    if (!c.field_robot(i) || s.skill >= 0 || s.state == nullptr || s.state->skill_id < 0 ||
+        c.RoleOf(s.state->skill_id) != SkillRole::kNearestBall)
+      continue;
+    const double dist = sdk::Distance(c.robot(i).pose.position(), ball);
+    if (best < 0 || dist < best_d) {
+      best = i;
+      best_d = dist;
+    }
+  }
+  return best;
+}
+
 /// The ball roles: the holder's skill, the receiver's (a pass along the play needs one, even when
 /// the leaf listed only a free robot's skill), then the nearest-ball skills.
 void AssignBallRoles(Context& c, const sdk::BallHistory& history) {
@@ -224,14 +243,20 @@ void AssignBallRoles(Context& c, const sdk::BallHistory& history) {
     if (receiver >= 0 && c.field_robot(receiver) && c.slot(receiver).skill < 0)
       c.slot(receiver).skill = TakeFirst(c.listed(SkillRole::kReceiver));
   }
-  // The first robot for the ball keeps that role unless another is attacker_margin_m nearer.
+  // The first nearest-ball skill goes to the robot whose own player state goes for the ball
+  // (NearBall/!Timeout: the near_ball condition, with its hysteresis), so the state a robot is
+  // shown in and the skill it is sent agree. Without one, the nearest free robot, and the first
+  // robot for the ball keeps that role unless another is attacker_margin_m nearer.
   const sdk::Vec2 ball = c.world().ball.position;
   int first = -1;
   for (const int id : c.listed(SkillRole::kNearestBall)) {
-    int a = c.NearestFree(ball);
+    int a = first < 0 ? StatedChaser(c, ball) : -1;
+    const bool stated = a >= 0;
+    if (!stated) a = c.NearestFree(ball);
     if (a < 0) break;
     const int last = c.world().IndexOf(c.memory.ball_chaser_id);
-    if (first < 0 && last >= 0 && last != a && c.field_robot(last) && c.slot(last).skill < 0 &&
+    if (first < 0 && !stated && last >= 0 && last != a && c.field_robot(last) &&
+        c.slot(last).skill < 0 &&
         sdk::Distance(c.robot(last).pose.position(), ball) <
             sdk::Distance(c.robot(a).pose.position(), ball) + c.params.attacker_margin_m)
       a = last;

@@ -193,6 +193,32 @@ TEST_F(TickStages, TheRobotGoingForTheBallKeepsItWithinTheMargin) {
   EXPECT_EQ(memory_.ball_chaser_id, 2);
 }
 
+TEST_F(TickStages, TheRobotWhoseStateGoesForTheBallIsSentForIt) {
+  // The player tree put robot 4 (index 3) in a state whose hint is Attack (NearBall/!Timeout,
+  // by the near_ball condition's own hysteresis); robot 2 (index 1) is nearer the ball but in a
+  // state that moves. The skill follows the state, as the GUI shows it.
+  world_.ball.owner = sdk::BallOwner::kOpponent;
+  world_.ball.position = {-1.0, 1.0};
+  world_.team[3].pose = {-1.0, 3.5, 0};
+  TreeLeaf attack, move;
+  attack.skill = "Attack";
+  attack.skill_id = skills_->ByName("Attack")->decl.id;
+  move.skill = "Move";
+  move.skill_id = skills_->ByName("Move")->decl.id;
+  tick::Context c = Start({"Defend", "Attack", "Cover", "Cover", "Cover"});
+  for (int i = 1; i < 5; ++i) c.slot(i).state = i == 3 ? &attack : &move;
+  tick::AssignRoles(c, {});
+  EXPECT_EQ(SkillOf(c, 3), "Attack");
+  EXPECT_EQ(SkillOf(c, 1), "Cover");
+  EXPECT_EQ(memory_.ball_chaser_id, 4);
+  // With no state going for the ball, the nearest robot is sent.
+  memory_.ball_chaser_id = -1;
+  Start({"Defend", "Attack", "Cover", "Cover", "Cover"});
+  for (int i = 1; i < 5; ++i) c.slot(i).state = &move;
+  tick::AssignRoles(c, {});
+  EXPECT_EQ(SkillOf(c, 1), "Attack");
+}
+
 TEST_F(TickStages, OurHolderInOurOwnThirdKicksEvenWhenTheLeafListsOnlyMove) {
   world_.ball.owner = sdk::BallOwner::kOurs;
   world_.ball.owner_id = 2;
