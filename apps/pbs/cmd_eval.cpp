@@ -26,25 +26,15 @@ std::string ReadInput(const std::string& path) {
   return ReadStream(std::cin, "<stdin>", kMaxSituationBytes);
 }
 
-// The maps of the last decision into `dir` (Strategy::WriteMaps), each field robot's own map
-// then drawn again with the world's robots, ball and the robot's target over it; a map whose
-// maximum is a plateau over kPlateauWarnShare of the field gets a warning on stderr.
+// The maps of the last decision into `dir` (Strategy::WriteMaps: each with the world's robots,
+// ball and the robot's target drawn over it); a map whose maximum is a plateau over
+// kPlateauWarnShare of the field gets a warning on stderr.
 void WriteMarkedMaps(Strategy& strategy, const std::string& dir, bool detail) {
   strategy.WriteMaps(dir, detail);
-  const sdk::World& world = strategy.last().world;
   const float tolerance = strategy.heat_maps().target_tolerance();
   MapSnapshot snap;
-  for (const sdk::TeamRobot& t : world.team) {
+  for (const sdk::TeamRobot& t : strategy.last().world.team) {
     if (!strategy.MapOf(t.id, "", snap)) continue;
-    const MapMarkers markers = MarkersFor(world, t.id, snap.has_target, snap.target);
-    MapExportInfo info;
-    info.robot_id = t.id;
-    info.player_state = snap.player_state;
-    info.has_target = snap.has_target;
-    info.target = snap.target;
-    info.markers = &markers;
-    info.target_tolerance = tolerance;
-    WriteMapFiles(dir, "robot-" + std::to_string(t.id), snap.grid, snap.values.data(), info);
     const std::string warning = PlateauWarning(
         t.id, snap.player_state, MaxPlateauShare(snap.grid, snap.values.data(), tolerance));
     if (!warning.empty()) std::cerr << "pbs eval: warning: " << warning << "\n";

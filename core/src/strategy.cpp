@@ -147,6 +147,9 @@ void Strategy::WriteMaps(const std::string& dir, bool detail) {
     info.player_state = r.player_state;
     info.has_target = r.has_target;
     info.target = r.target;
+    info.target_tolerance = maps_->target_tolerance();
+    const MapMarkers markers = MarkersFor(decision_.world, r.id, r.has_target, r.target);
+    info.markers = &markers;  // on the contributions too: where each one pulls the robot
     const std::string stem = "robot-" + std::to_string(r.id);
     WriteMapFiles(dir, stem, maps_->grid(), maps_->final_map(static_cast<int>(k)), info);
     if (!detail) continue;

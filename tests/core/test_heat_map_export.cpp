@@ -343,6 +343,14 @@ TEST(HeatMapExport, PbsEvalWritesEveryFieldRobotsMap) {
   const Json t4 = decision["robots"][3]["target"];
   ASSERT_EQ(decision["robots"][3]["id"], 4);
   EXPECT_EQ(FieldPixel(d, g, t4[0], t4[1]), kMarkerTarget);
+  // A contribution's PNG is marked alike: where the dribble rule pulls the holder, and where
+  // the holder and its target are.
+  const DecodedPng part = Decode(ReadTextFile((dir / "robot-2-dribble_radius.png").string()));
+  EXPECT_EQ(FieldPixel(part, g, -3.0, 1.0), kMarkerSelf);
+  EXPECT_EQ(FieldPixel(part, g, 0.5, -1.0), kMarkerOpponent);
+  const Json t2 = decision["robots"][1]["target"];
+  ASSERT_EQ(decision["robots"][1]["id"], 2);
+  EXPECT_EQ(FieldPixel(part, g, t2[0], t2[1]), kMarkerTarget);
   const Json side = LoadJsonFile((dir / "robot-4.json").string());
   EXPECT_EQ(side["png_cell_px"], 3);
   EXPECT_EQ(side["png_legend_px"], AnnotatedPngLegendPixels());

@@ -146,8 +146,9 @@ class Strategy {
   void Reset();
 
   /// Writes the last decision's heat maps into `dir`: per field robot `robot-<id>.csv`, `.json`
-  /// (sidecar: robot, player_state, origin_m, cell_m, rows, cols, rows_run) and `.png` (eq 8.1);
-  /// with `detail` also `robot-<id>-<map>.*`, each base map's weighted contribution.
+  /// (sidecar: robot, player_state, origin_m, cell_m, rows, cols, rows_run) and `.png` (eq 8.1,
+  /// with the world's robots, ball and the robot's target drawn over it and a legend); with
+  /// `detail` also `robot-<id>-<map>.*`, each base map's weighted contribution, marked alike.
   void WriteMaps(const std::string& dir, bool detail);
 
   /// One robot's heat map, for the GUI. `state` empty: a copy of the map robot `robot_id` had in
