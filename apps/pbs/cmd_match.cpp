@@ -142,7 +142,11 @@ int RunMatch(const Args& args) {
                 << " " << sim::TeamName(om, 1) << "\n"
                 << std::flush;
   }
-  if (recorder) recorder->Flush();
+  if (recorder) {
+    recorder->Flush();
+    // A taken name gets -2, -3, ...: say which file the match went to.
+    std::cerr << "pbs match: recorded " << recorder->path() << "\n";
+  }
   const double rtf = wall_s > 0 ? sim_s / wall_s : 0;
   // The mean goal difference per match and its 95 % confidence interval over the seeds (Student's
   // t on the per-match differences): whether A beats B, or the difference is noise.

@@ -184,6 +184,22 @@ TEST(MatchCli, HelpAndBadFlagsExitTwo) {
   EXPECT_EQ(r.status, 2);
 }
 
+// The log never overwrites: a second match with the same --log goes to NAME-2, and says so.
+TEST(MatchCli, LogNamesTheFileItWrote) {
+  const std::string dir = test::FreshDir("match_cli", "log").string();
+  std::filesystem::create_directories(dir);
+  const std::string log = dir + "/m.pbslog";
+  CliRun r = test::RunPbs("match --duration 2 --log " + log);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.err, ::testing::HasSubstr("recorded " + log + "\n"));
+  r = test::RunPbs("match --duration 2 --json --log " + log);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.err, ::testing::HasSubstr("recorded " + dir + "/m-2.pbslog"));
+  EXPECT_NO_THROW(Json::parse(r.out)) << "stdout stays JSON";
+  EXPECT_TRUE(std::filesystem::exists(dir + "/m-2.pbslog"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(MatchCli, OpponentFromAStrategyConfigFilePlaysPbsWithThatConfig) {
   const CliRun r = test::RunPbs("match --duration 8 --json --codec lar-text --opponent " +
                                 std::string(PBS_SOURCE_DIR) + "/config/strategy.json");
