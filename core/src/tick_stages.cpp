@@ -23,20 +23,26 @@ int TakeFirst(std::vector<int>& listed) {
   return id;
 }
 
-}  // namespace
-
-int Context::NearestFree(sdk::Vec2 p) const {
+/// The free field robot nearest `p` among those `accept(index)` lets through; -1 when none.
+template <typename Accept>
+int NearestFreeWhere(const Context& c, sdk::Vec2 p, Accept accept) {
   int best = -1;
   double best_d = 0;
-  for (int i = 0; i < team_size(); ++i) {
-    if (!field_robot(i) || slot(i).skill >= 0) continue;
-    const double dist = sdk::Distance(robot(i).pose.position(), p);
+  for (int i = 0; i < c.team_size(); ++i) {
+    if (!c.field_robot(i) || c.slot(i).skill >= 0 || !accept(i)) continue;
+    const double dist = sdk::Distance(c.robot(i).pose.position(), p);
     if (best < 0 || dist < best_d) {
       best = i;
       best_d = dist;
     }
   }
   return best;
+}
+
+}  // namespace
+
+int Context::NearestFree(sdk::Vec2 p) const {
+  return NearestFreeWhere(*this, p, [](int) { return true; });
 }
 
 // --- 2. game state ----------------------------------------------------------------------------
@@ -201,20 +207,11 @@ void KickOutOfOwnThird(Context& c) {
 /// The free field robot nearest `ball` whose player state's skill hint is a nearest-ball skill;
 /// -1 when no robot's state says so.
 int StatedChaser(const Context& c, sdk::Vec2 ball) {
-  int best = -1;
-  double best_d = 0;
-  for (int i = 0; i < c.team_size(); ++i) {
-    const Slot& s = c.slot(i);
-    if (!c.field_robot(i) || s.skill >= 0 || s.state == nullptr || s.state->skill_id < 0 ||
-        c.RoleOf(s.state->skill_id) != SkillRole::kNearestBall)
-      continue;
-    const double dist = sdk::Distance(c.robot(i).pose.position(), ball);
-    if (best < 0 || dist < best_d) {
-      best = i;
-      best_d = dist;
-    }
-  }
-  return best;
+  return NearestFreeWhere(c, ball, [&](int i) {
+    const TreeLeaf* state = c.slot(i).state;
+    return state != nullptr && state->skill_id >= 0 &&
+           c.RoleOf(state->skill_id) == SkillRole::kNearestBall;
+  });
 }
 
 /// The ball roles: the holder's skill, the receiver's (a pass along the play needs one, even when
