@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include "commands.h"
@@ -49,7 +50,7 @@ int RunMatch(const Args& args) {
               "as the machine allows, and prints the score and statistics.",
               "[--config FILE] [--opponent pbs|ball-chaser|static|zone|press|CONFIG] [--seed N] "
               "[--duration SECONDS] [--half SECONDS] [--matches N] [--codec native|lar-text] "
-              "[--log FILE] [--json]");
+              "[--threads 1|2] [--log FILE] [--json]");
   p.Option("--config", "FILE", "our strategy config (default: the shipped one)")
       .Option("--opponent", "KIND",
               "pbs (the shipped strategy config, default), ball-chaser, static, zone, press, or "
@@ -59,6 +60,9 @@ int RunMatch(const Args& args) {
       .Option("--half", "SECONDS", "one half (default: half the duration)")
       .Option("--matches", "N", "play N seeded matches and print the totals (default 1)")
       .Option("--codec", "NAME", "robot-link codec between our robots and our strategy")
+      .Option("--threads", "N",
+              "1 or 2: in self-play, 2 ticks the two teams' strategies side by side, the same "
+              "match in less wall time (default: 2 on a machine with two cores or more)")
       .Option("--log", "FILE", "record the match (one match only)")
       .Switch("--json", "print JSON for machines")
       .Epilog(
@@ -79,6 +83,8 @@ int RunMatch(const Args& args) {
     throw UsageError("--codec: expected native or lar-text, not '" + o.codec + "'" +
                      DidYouMean(o.codec, {"native", "lar-text"}));
   const long matches = p.Integer("--matches", 1, 1, 100000);
+  o.team_threads =
+      p.Integer("--threads", std::thread::hardware_concurrency() >= 2 ? 2 : 1, 1, 2) == 2;
   if (p.Has("--log") && matches != 1) throw UsageError("--log records one match: drop --matches");
   std::string opponent_config;
   o.opponent = ParseOpponent(p.Value("--opponent"), &opponent_config);

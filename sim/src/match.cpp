@@ -1,10 +1,15 @@
 #include "pbs/sim/match.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
+#include <exception>
+#include <functional>
 #include <iomanip>
 #include <sstream>
+#include <thread>
 
 #include "pbs/core/calibration.h"
 #include "pbs/core/error.h"
@@ -38,6 +43,71 @@ link::NetworkConfig MatchNetwork(const std::string& codec) {
 double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// One job at a time on a thread of its own, handed over and awaited every tick (some 30,000
+// times a match), so the hand-over spins briefly before it sleeps: a tick is about 100 us, a
+// sleeping thread takes tens of microseconds to wake. The job's exception is rethrown by Wait.
+class TeamThread {
+ public:
+  TeamThread() : thread_([this] { Loop(); }) {}
+  ~TeamThread() {
+    Post(kStop);
+    thread_.join();
+  }
+  TeamThread(const TeamThread&) = delete;
+  TeamThread& operator=(const TeamThread&) = delete;
+
+  void Start(std::function<void()> job) {
+    job_ = std::move(job);
+    Post(kJob);
+  }
+  void Wait() {
+    for (int spin = 0; state_.load(std::memory_order_acquire) == kJob; ++spin) {
+      if (spin < kSpins) continue;
+      state_.wait(kJob, std::memory_order_acquire);
+    }
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+  double cpu_s() const { return cpu_s_; }  // read after Wait
+
+ private:
+  enum State : int { kIdle, kJob, kStop };
+  static constexpr int kSpins = 20000;
+
+  void Post(State s) {
+    state_.store(s, std::memory_order_release);
+    state_.notify_one();
+  }
+  void Loop() {
+    for (;;) {
+      for (int spin = 0; state_.load(std::memory_order_acquire) == kIdle; ++spin) {
+        if (spin < kSpins) continue;
+        state_.wait(kIdle, std::memory_order_acquire);
+      }
+      if (state_.load(std::memory_order_acquire) == kStop) return;
+      const double cpu0 = ThreadCpuSeconds();
+      try {
+        job_();
+      } catch (...) {
+        error_ = std::current_exception();
+      }
+      cpu_s_ += ThreadCpuSeconds() - cpu0;
+      Post(kIdle);
+    }
+  }
+
+  std::atomic<int> state_{kIdle};
+  std::function<void()> job_;
+  std::exception_ptr error_;
+  double cpu_s_ = 0;
+  std::thread thread_;  // last: started once the members it uses exist
+};
 
 }  // namespace
 
@@ -104,6 +174,7 @@ struct Match::Impl {
     }
     steps_per_tick = std::max<int>(
         1, static_cast<int>(std::lround(1.0 / options.tick_hz / world.config().step_s)));
+    if (options.team_threads && strategies[1]) team_thread = std::make_unique<TeamThread>();
   }
 
   static const MatchOptions& Checked(const MatchOptions& o) {
@@ -226,11 +297,12 @@ struct Match::Impl {
     }
   }
 
+  // Each team's tick times in its own vector: with team_threads the two are timed at once.
   const Decision& TimedTick(int team, const TickInput& in) {
     const auto a = std::chrono::steady_clock::now();
     const Decision& d = strategies[static_cast<std::size_t>(team)]->Tick(in);
-    tick_us.push_back(static_cast<float>(Seconds(a, std::chrono::steady_clock::now()) * 1e6));
-    stats.ticks++;
+    tick_us[static_cast<std::size_t>(team)].push_back(
+        static_cast<float>(Seconds(a, std::chrono::steady_clock::now()) * 1e6));
     return d;
   }
 
@@ -271,20 +343,28 @@ struct Match::Impl {
     }
   }
 
+  // Team 1's input: its robots' reports of this tick, handed over directly (docs/simulator.md).
+  void TheirInput(double t) {
+    theirs_in.time_s = t;
+    theirs_in.refbox = refbox_in[1];
+    theirs_in.reports.clear();
+    for (const SimReport& r : pending)
+      if (r.team == 1) {
+        theirs_in.reports.push_back(r.report);
+        theirs_in.reports.back().time_s = t;
+      }
+  }
+  // What team 1's tick decided, given to its robots (after the tick, on the caller's thread).
+  void ApplyTheirs(const Decision& d) {
+    NoteReceivers(1, d);
+    for (const RobotCommand& c : strategies[1]->Commands())
+      runner.SetCommand(1, c.robot_id, c.command);
+  }
+
   void TickTheirs(double t) {
     if (options.opponent == OpponentKind::kPbs) {
-      TickInput in;
-      in.time_s = t;
-      in.refbox = refbox_in[1];
-      for (const SimReport& r : pending)
-        if (r.team == 1) {
-          in.reports.push_back(r.report);
-          in.reports.back().time_s = t;
-        }
-      const Decision& d = TimedTick(1, in);
-      NoteReceivers(1, d);
-      for (const RobotCommand& c : strategies[1]->Commands())
-        runner.SetCommand(1, c.robot_id, c.command);
+      TheirInput(t);
+      ApplyTheirs(TimedTick(1, theirs_in));
       return;
     }
     yardstick->Command(world.State(), world.config(), 1, referee.playing(), runner);
@@ -300,6 +380,7 @@ struct Match::Impl {
   bool Tick() {
     if (referee.finished()) return false;
     const auto wall0 = std::chrono::steady_clock::now();
+    const double cpu0 = ThreadCpuSeconds();
     const double step_s = world.config().step_s;
     pending.clear();
     for (const RefereeCall& call : manual_calls) referee.Manual(world, call, calls);
@@ -314,12 +395,30 @@ struct Match::Impl {
     const double t = world.State().time_s;
     DeliverRefbox(t);
     if (!referee.finished()) {
-      TickOurs(t);
-      TickTheirs(t);
+      if (team_thread) {
+        // Team 1's strategy reads only its own input and state: it ticks beside team 0's.
+        TheirInput(t);
+        const Decision* theirs = nullptr;
+        team_thread->Start([this, &theirs] { theirs = &TimedTick(1, theirs_in); });
+        try {
+          TickOurs(t);
+        } catch (...) {
+          team_thread->Wait();
+          throw;
+        }
+        team_thread->Wait();
+        ApplyTheirs(*theirs);
+      } else {
+        TickOurs(t);
+        TickTheirs(t);
+      }
       ApplyManualTheirs();
     }
     stats.sim_s = t;
     stats.wall_s += Seconds(wall0, std::chrono::steady_clock::now());
+    stats.ticks = tick_us[0].size() + tick_us[1].size();
+    cpu_s += ThreadCpuSeconds() - cpu0;
+    stats.cpu_s = cpu_s + (team_thread ? team_thread->cpu_s() : 0);
     if (referee.finished()) Finish();
     return !referee.finished();
   }
@@ -336,13 +435,14 @@ struct Match::Impl {
     for (const auto& side : sides)
       for (std::uint64_t n : side->drops()) drops += n;
     stats.link_drops = drops;
-    if (!tick_us.empty()) {
+    std::vector<float> all = tick_us[0];
+    all.insert(all.end(), tick_us[1].begin(), tick_us[1].end());
+    if (!all.empty()) {
       double sum = 0;
-      for (float v : tick_us) sum += v;
-      stats.tick_mean_us = sum / static_cast<double>(tick_us.size());
-      std::vector<float> sorted = tick_us;
-      stats.tick_p99_us = Percentile(sorted, 0.99);
-      stats.tick_max_us = *std::max_element(tick_us.begin(), tick_us.end());
+      for (float v : all) sum += v;
+      stats.tick_mean_us = sum / static_cast<double>(all.size());
+      stats.tick_max_us = *std::max_element(all.begin(), all.end());
+      stats.tick_p99_us = Percentile(all, 0.99);
     }
   }
 
@@ -368,7 +468,10 @@ struct Match::Impl {
   std::vector<std::string> messages;
   std::vector<SimReport> pending;
   std::vector<RobotCommand> commands;
-  std::vector<float> tick_us;
+  std::array<std::vector<float>, kTeams> tick_us;
+  TickInput theirs_in;
+  std::unique_ptr<TeamThread> team_thread;  // with options.team_threads in self-play
+  double cpu_s = 0;                         // the caller's thread, over the ticks so far
   PendingPass pass;
   PendingPass kick;  // any kick in flight, for interceptions (receiver unused)
   int goals_seen = 0;
@@ -466,6 +569,9 @@ Json MatchStatsToJson(const MatchStats& s, const MatchOptions& o) {
           {"in_play_s", s.in_play_s},
           {"wall_s", s.wall_s},
           {"real_time_factor", s.real_time_factor()},
+          {"cpu_s", s.cpu_s},
+          {"cpu_real_time_factor", s.cpu_real_time_factor()},
+          {"team_threads", o.team_threads && o.opponent == OpponentKind::kPbs},
           {"ticks", s.ticks},
           {"tick_mean_us", s.tick_mean_us},
           {"tick_p99_us", s.tick_p99_us},
@@ -516,7 +622,10 @@ std::string FormatMatchStats(const MatchStats& s, const MatchOptions& o) {
   for (const auto& [k, v] : s.leaf_s) out << " " << k << " " << v << " s;";
   out << "\n  strategy tick: mean " << s.tick_mean_us << " us, p99 " << s.tick_p99_us << " us ("
       << s.ticks << " ticks)\n";
-  out << "  real-time factor " << s.real_time_factor() << "x (" << s.wall_s << " s wall)\n";
+  out << "  real-time factor " << s.real_time_factor() << "x (" << s.wall_s << " s wall, "
+      << s.cpu_s << " s CPU"
+      << (o.team_threads && o.opponent == OpponentKind::kPbs ? ", the teams on two threads" : "")
+      << ")\n";
   return out.str();
 }
 

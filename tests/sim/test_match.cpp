@@ -86,7 +86,7 @@ struct Logged {
 };
 
 Logged PlayLogged(const std::string& name, std::uint32_t seed, const std::string& codec,
-                  OpponentKind opponent) {
+                  OpponentKind opponent, bool team_threads = false, double duration_s = 20) {
   PluginHost host;
   host.AddStaticPlugins();
   const fs::path path = fs::path(::testing::TempDir()) / name;
@@ -94,8 +94,9 @@ Logged PlayLogged(const std::string& name, std::uint32_t seed, const std::string
   Logged out;
   {
     Recorder recorder({.path = path.string()}, LogHeader{});
-    MatchOptions o = test::ShippedMatch(seed, 20, opponent);
+    MatchOptions o = test::ShippedMatch(seed, duration_s, opponent);
     o.codec = codec;
+    o.team_threads = team_threads;
     o.recorder = &recorder;
     Match match(o, host, host);
     match.Run();
@@ -137,6 +138,35 @@ TEST_F(MatchTest, SameSeedSameLogStatisticsAndFinalState) {
   EXPECT_GE(refbox, 6);
   const Logged c = PlayLogged("c.pbslog", 6, "native", OpponentKind::kPbs);
   EXPECT_FALSE(a.records == c.records);
+}
+
+// The second team's tick on its own thread changes the wall time, nothing else: the same
+// records, statistics (but the timings) and final state as one thread, tick by tick.
+TEST_F(MatchTest, TeamThreadsPlayTheSameMatch) {
+  const Logged one = PlayLogged("one.pbslog", 11, "native", OpponentKind::kPbs, false, 90);
+  const Logged two = PlayLogged("two.pbslog", 11, "native", OpponentKind::kPbs, true, 90);
+  ASSERT_FALSE(one.records.empty());
+  EXPECT_TRUE(one.records == two.records);
+  EXPECT_EQ(one.decisions, two.decisions);
+  EXPECT_EQ(two.stats.ticks, 2u * 25 * 90);  // both teams' ticks are counted and timed
+  EXPECT_GT(two.stats.cpu_s, 0);
+  EXPECT_GT(two.stats.tick_mean_us, 0);
+  MatchOptions o = test::ShippedMatch(11, 90, OpponentKind::kPbs);
+  Json a = MatchStatsToJson(one.stats, o);
+  o.team_threads = true;
+  Json b = MatchStatsToJson(two.stats, o);
+  EXPECT_EQ(b["team_threads"], true);
+  EXPECT_EQ(a["team_threads"], false);
+  for (const char* k : {"wall_s", "cpu_s", "real_time_factor", "cpu_real_time_factor",
+                        "tick_mean_us", "tick_p99_us", "tick_max_us", "team_threads"}) {
+    a.erase(k);
+    b.erase(k);
+  }
+  EXPECT_EQ(a.dump(), b.dump());
+  EXPECT_GT(one.stats.teams[0].kicks + one.stats.teams[1].kicks, 0);
+  EXPECT_TRUE(SameBits(one.state.ball.position.x, two.state.ball.position.x));
+  EXPECT_TRUE(SameBits(one.state.robot(1, 3).pose.x, two.state.robot(1, 3).pose.x));
+  EXPECT_TRUE(SameBits(one.state.robot(0, 2).pose.y, two.state.robot(0, 2).pose.y));
 }
 
 TEST_F(MatchTest, LarTextCodecCarriesTheLinkToo) {

@@ -79,6 +79,10 @@ struct MatchOptions {
   /// Team 0's simulated cameras (camera.h) get every tick's moment. Not owned; may be null
   /// (nothing is copied then).
   CameraFeed* cameras = nullptr;
+  /// In self-play, team 1's strategy ticks on a second thread while team 0's ticks on the
+  /// caller's: the same match bit for bit (the two strategies share nothing), in less wall time
+  /// when two cores are free. Off where matches already run in parallel (`pbs tune`).
+  bool team_threads = false;
 };
 
 /// Figures of one team. Definitions in docs/simulator.md ("Match statistics").
@@ -97,6 +101,9 @@ struct MatchStats {
   std::array<TeamStats, kTeams> teams{};
   double sim_s = 0;
   double wall_s = 0;
+  /// CPU time of the match's threads over its ticks (the caller's and, with team_threads, the
+  /// second team's): what a batch of matches on every core costs, whatever the threads.
+  double cpu_s = 0;
   double in_play_s = 0;  ///< between START and STOP
   std::uint64_t ticks = 0;
   /// Team 0's time per game phase (the tick's GamePhase) and per game-tree leaf, in seconds.
@@ -109,6 +116,7 @@ struct MatchStats {
   std::uint64_t link_drops = 0;  ///< datagrams either end of the link refused
   std::uint64_t reports_delivered = 0, commands_delivered = 0;
   double real_time_factor() const { return wall_s > 0 ? sim_s / wall_s : 0; }
+  double cpu_real_time_factor() const { return cpu_s > 0 ? sim_s / cpu_s : 0; }
   /// Possession of team t in percent of the time either team held the ball (50/50 if never).
   double possession_pct(int team) const;
 };
