@@ -260,6 +260,7 @@ struct HeatMapEngine::Impl {
     std::vector<float> key;
     std::vector<float> values;
     heat::TileBounds bounds;
+    bool prepared = false;  // made for PrepareWeights: never dropped to bound the cache
   };
   // The robots of the last Compute(), copied.
   struct Robot {
@@ -268,6 +269,9 @@ struct HeatMapEngine::Impl {
     sdk::RobotAnchors anchors;
   };
   static constexpr std::size_t kCacheEntries = 32;
+  // Robots whose whole-map buffers are made with the maps: an MSL team's five (a sixth or more,
+  // as in 11 v 11, on the first tick that has them).
+  static constexpr std::size_t kReservedRobots = 5;
 
   Impl(const sdk::Field& f, const sdk::GridSpec& g, float tol)
       : field(f), grid(g), tolerance(tol), tiling(heat::Tiling::For(g, f)) {}
@@ -279,6 +283,8 @@ struct HeatMapEngine::Impl {
   std::vector<std::unique_ptr<Slot>> slots;
   std::vector<int> static_influences, static_rules;
   std::vector<std::unique_ptr<Cached>> influence_cache, rule_cache;
+  std::vector<MapWeights> prepared;  // PrepareWeights'
+  int static_sums_made = 0;
   std::atomic<int> precompute_count{0};
   PluginFaults* faults = nullptr;  // where the tick's base-map faults go (SetFaults)
   std::uint64_t serial = 0;
@@ -313,9 +319,13 @@ struct HeatMapEngine::Impl {
   void Install(int index, std::shared_ptr<const Prepared> prep);
   void SwapInFinished();
   void ReportPending();
-  const Cached& CachedStatic(bool rule, const MapWeights& w);
+  Cached& CachedStatic(bool rule, const MapWeights& w);
   const Cached& StaticInfluenceSum(const MapWeights& w);
   const Cached* StaticRuleProduct(const MapWeights& w);
+  void MakePrepared();
+  void Reserve();
+  void ReserveRobots(std::size_t n);
+  static void Bound(std::vector<std::unique_ptr<Cached>>& cache);
   void TeamWork();
   bool BuildPlan(std::size_t k, bool with_bounds);
   void RobotTerm(const Slot& s, float weight, const sdk::MapContext& ctx, std::size_t& pool,
@@ -339,7 +349,69 @@ void HeatMapEngine::Impl::Install(int index, std::shared_ptr<const Prepared> pre
   if (was_static || s.prep->is_static) {
     influence_cache.clear();
     rule_cache.clear();
+    MakePrepared();
   }
+}
+
+// Scratch as large as a tick may need, made (and its pages touched) when a map is added, not
+// in a tick: the first tick that needs a new buffer would otherwise fault in its pages one by
+// one, which costs several hundred microseconds on a virtual machine.
+void HeatMapEngine::Impl::Reserve() {
+  placement_pool.resize(slots.size());
+  placed_pool.resize(slots.size());
+  bound_pool.resize(slots.size());
+  field_pool.resize(slots.size());
+  // A robot's terms take pool entries in turn, so any entry up to the number of robot maps may
+  // hold a field.
+  std::size_t robot_maps = 0;
+  bool robot_fields = false;
+  for (const auto& slot : slots)
+    if (!slot->team()) {
+      ++robot_maps;
+      robot_fields = robot_fields || !slot->stamp();
+    }
+  if (robot_fields)
+    for (std::size_t i = 0; i < robot_maps; ++i) field_pool[i].resize(cells());
+  // Tiles are composed at most once each, in stretches that may overshoot by one stretch.
+  tiles.values.resize(std::max(tiles.values.size(), 2 * cells()));
+  tiles.q.resize(std::max(tiles.q.size(), 2 * cells()));
+  tiles.layer.resize(std::max(tiles.layer.size(), cells()));
+  layer.resize(std::max(layer.size(), cells()));
+  row_max.resize(static_cast<std::size_t>(grid.rows));
+  ReserveRobots(kReservedRobots);
+}
+
+// The same for robots' whole maps, when Compute() first sees `n` robots.
+void HeatMapEngine::Impl::ReserveRobots(std::size_t n) {
+  const std::size_t had = robots.size();
+  if (had >= n) return;
+  robots.resize(n);
+  finals.resize(n);
+  robot_rules.resize(n);
+  for (std::size_t k = had; k < n; ++k) {
+    finals[k].resize(cells());
+    robot_rules[k].resize(cells());
+  }
+}
+
+void HeatMapEngine::Impl::MakePrepared() {
+  for (const MapWeights& w : prepared) {
+    CachedStatic(false, w).prepared = true;
+    for (int i : static_rules)
+      if (w[static_cast<std::size_t>(i)] > 0) {
+        CachedStatic(true, w).prepared = true;
+        break;
+      }
+  }
+}
+
+// Drops the sums no PrepareWeights asked for once there are kCacheEntries of them (between
+// ticks only, so a tick's pointers stay valid).
+void HeatMapEngine::Impl::Bound(std::vector<std::unique_ptr<Cached>>& cache) {
+  const auto others = std::count_if(cache.begin(), cache.end(),
+                                    [](const std::unique_ptr<Cached>& c) { return !c->prepared; });
+  if (static_cast<std::size_t>(others) < kCacheEntries) return;
+  std::erase_if(cache, [](const std::unique_ptr<Cached>& c) { return !c->prepared; });
 }
 
 void HeatMapEngine::Impl::SwapInFinished() {
@@ -426,6 +498,7 @@ int HeatMapEngine::AddMap(std::string name, std::shared_ptr<const sdk::BaseMap> 
   ++m.precompute_count;
   m.slots.push_back(std::move(slot));
   m.Install(index, std::move(prep));
+  m.Reserve();
   return index;
 }
 
@@ -455,6 +528,10 @@ const sdk::Params& HeatMapEngine::params(int index) const {
 
 int HeatMapEngine::precompute_count() const {
   return impl_->precompute_count.load();
+}
+
+int HeatMapEngine::static_sums_made() const {
+  return impl_->static_sums_made;
 }
 
 void HeatMapEngine::SetParams(int index, sdk::Params params) {
@@ -539,15 +616,16 @@ MapWeights HeatMapEngine::MakeWeights(const std::vector<WeightEntry>& entries,
 }
 
 // The weighted sum of the static influences, or product of the static rules, for the weights
-// `w`: looked up by the weights of those maps, made and cached on the first tick that uses them.
-const HeatMapEngine::Impl::Cached& HeatMapEngine::Impl::CachedStatic(bool rule,
-                                                                     const MapWeights& w) {
+// `w`: looked up by the weights of those maps, made and cached by PrepareWeights or else on the
+// first tick that uses them.
+HeatMapEngine::Impl::Cached& HeatMapEngine::Impl::CachedStatic(bool rule, const MapWeights& w) {
   const std::vector<int>& indices = rule ? static_rules : static_influences;
   auto& cache = rule ? rule_cache : influence_cache;
   key.clear();
   for (int i : indices) key.push_back(w[static_cast<std::size_t>(i)]);
   for (const auto& c : cache)
     if (c->key == key) return *c;
+  ++static_sums_made;
   auto c = std::make_unique<Cached>();
   c->key = key;
   c->values.assign(cells(), rule ? 1.0f : 0.0f);
@@ -697,6 +775,14 @@ void HeatMapEngine::Impl::ComposeWhole(std::size_t k, bool plan_built) {
   whole_ready[k] = 1;
 }
 
+void HeatMapEngine::PrepareWeights(std::span<const MapWeights> weights) {
+  Impl& m = *impl_;
+  m.prepared.assign(weights.begin(), weights.end());
+  for (auto* cache : {&m.influence_cache, &m.rule_cache})
+    for (auto& c : *cache) c->prepared = false;
+  m.MakePrepared();
+}
+
 void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInput> robots) {
   Impl& m = *impl_;
   for (const RobotMapInput& r : robots)
@@ -705,16 +791,11 @@ void HeatMapEngine::Compute(const sdk::World& world, std::span<const RobotMapInp
                   " is not in the team (" + std::to_string(world.team.size()) + " robots)");
   m.SwapInFinished();
   m.ReportPending();
-  // Cached sums are only dropped between ticks, so this tick's pointers stay valid.
-  if (m.influence_cache.size() >= Impl::kCacheEntries) m.influence_cache.clear();
-  if (m.rule_cache.size() >= Impl::kCacheEntries) m.rule_cache.clear();
+  Impl::Bound(m.influence_cache);
+  Impl::Bound(m.rule_cache);
   m.world = world;
   m.count = robots.size();
-  if (m.robots.size() < m.count) {
-    m.robots.resize(m.count);
-    m.finals.resize(m.count);
-    m.robot_rules.resize(m.count);
-  }
+  m.ReserveRobots(m.count);
   static const MapWeights kNoWeights;
   static const sdk::RobotAnchors kNoAnchors;
   for (std::size_t k = 0; k < m.count; ++k) {

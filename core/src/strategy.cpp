@@ -21,6 +21,15 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Every player state's static sums made when its tree is loaded, not by the tick that first
+// meets the state (1-2 ms at a kickoff, where several states appear at once).
+void PrepareLeafWeights(const Tree& player_tree, HeatMapEngine& maps) {
+  std::vector<MapWeights> weights;
+  for (const auto& leaf : player_tree.leaves())
+    weights.emplace_back(std::vector<float>(leaf.map_weights.begin(), leaf.map_weights.end()));
+  maps.PrepareWeights(weights);
+}
+
 double Micros(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
 }
@@ -72,6 +81,7 @@ Strategy::Strategy(const StrategyConfig& config, PluginHost& host)
       TreeKind::kPlayer, options);
   formations_ = config.formations.empty() ? DefaultFormations()
                                           : LoadFormations(config.formations, config.field);
+  PrepareLeafWeights(*player_tree_->tree(), *maps_);
 }
 
 Strategy::~Strategy() = default;
@@ -170,6 +180,7 @@ std::string Strategy::ReloadTreesIfChanged() {
   for (TreeSource* t : {game_tree_.get(), player_tree_.get()}) {
     const TreeReload r = t->ReloadIfChanged();
     if (!r.ok) error += (error.empty() ? "" : "; ") + r.error;
+    if (r.changed && t == player_tree_.get()) PrepareLeafWeights(*t->tree(), *maps_);
   }
   return error;
 }

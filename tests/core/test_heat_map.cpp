@@ -167,6 +167,42 @@ TEST(HeatMapEngine, PrecomputesWhenAddedAndOncePerParameterChange) {
   EXPECT_EQ(f.engine.precompute_count(), builtins + 3);
 }
 
+// A player tree's states' static sums are made when the tree is loaded (PrepareWeights), so no
+// tick makes one; they outlast the cache's bound and are made again, at once, when a static
+// map's parameters change.
+TEST(HeatMapEngine, PreparedWeightsLeaveNoStaticSumToATick) {
+  MapFixture f;
+  f.AddRobot({0.05, 0.05});
+  f.Weights({{"forward_field", 0.6}, {"ideal_goal", 0.3}, {"outside_field", 1.0}});
+  const MapWeights prepared = f.weights[0];
+  f.engine.PrepareWeights(std::span<const MapWeights>(&prepared, 1));
+  const int made = f.engine.static_sums_made();
+  EXPECT_EQ(made, 2);  // the static influences' sum and the static rules' product
+  f.Compute();
+  EXPECT_EQ(f.engine.static_sums_made(), made);
+  const std::vector<float> first(f.engine.final_map(0),
+                                 f.engine.final_map(0) + f.engine.grid().size());
+  const auto forward = static_cast<std::size_t>(f.engine.IndexOf("forward_field"));
+  for (int i = 1; i <= 40; ++i) {  // other weights, made by the ticks, past the cache's bound
+    f.weights[0].Set(forward, 0.01f * static_cast<float>(i));
+    f.Compute();
+  }
+  EXPECT_EQ(f.engine.static_sums_made(), made + 40);
+  f.weights[0] = prepared;
+  f.Compute();
+  EXPECT_EQ(f.engine.static_sums_made(), made + 40);
+  for (int i = 0; i < f.engine.grid().size(); ++i)
+    ASSERT_EQ(f.engine.final_map(0)[i], first[static_cast<std::size_t>(i)]);
+  const int goal = f.engine.IndexOf("ideal_goal");
+  sdk::Params g = f.engine.params(goal);
+  g.Set(0, 8.0);
+  f.engine.SetParams(goal, g);
+  const int after_params = f.engine.static_sums_made();
+  EXPECT_EQ(after_params, made + 40 + 2);
+  f.Compute();
+  EXPECT_EQ(f.engine.static_sums_made(), after_params);
+}
+
 TEST(HeatMapEngine, RobotsSharingWeightsGetTheSameMapsAsAlone) {
   MapFixture f;
   f.AddRobot({-3.05, 1.05});

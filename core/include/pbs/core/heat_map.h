@@ -131,6 +131,12 @@ class HeatMapEngine {
   /// 'y'?)" for an unknown name and "FILE: POINTER: weight W is out of [0, 1]" for a bad value.
   MapWeights MakeWeights(const std::vector<WeightEntry>& entries, const std::string& file) const;
 
+  /// Makes the sum of the static influences and the product of the static rules for each of
+  /// these weights now (a player tree's leaves, when the tree is loaded), so that no tick has to
+  /// make them; they stay cached, and are made again when a static map's parameters change.
+  /// Weights not given here are made by the first tick that uses them. Replaces the last call's.
+  void PrepareWeights(std::span<const MapWeights> weights);
+
   /// Finds the target of every robot in `robots`, read with target(k), k the position in
   /// `robots`. The world, weights and anchors are copied: they need not outlive the call.
   void Compute(const sdk::World& world, std::span<const RobotMapInput> robots);
@@ -149,6 +155,8 @@ class HeatMapEngine {
 
   /// How many times stamps or static fields were precomputed (tests check the caching).
   int precompute_count() const;
+  /// How many static sums and products were made, by PrepareWeights or by a tick (tests).
+  int static_sums_made() const;
   /// How many tiles the last Compute() composed cell by cell for robot k, of tile_count()
   /// (benchmarks; 0 when robot k's whole map was composed instead).
   int composed_tiles(int k) const;
