@@ -136,7 +136,7 @@ void BuildWindowBounds(Prepared& p) {
   for (const float v : p.stamps) p.stamp_abs_max = std::max(p.stamp_abs_max, std::abs(v));
 }
 
-void FieldTileBounds(const float* values, const Tiling& tiling, TileBounds& out) {
+PBS_HEAT_KERNEL void FieldTileBounds(const float* values, const Tiling& tiling, TileBounds& out) {
   const std::size_t n = static_cast<std::size_t>(tiling.count());
   out.lo.assign(n, std::numeric_limits<float>::max());
   out.hi.assign(n, kNone);
@@ -162,8 +162,8 @@ void FieldTileBounds(const float* values, const Tiling& tiling, TileBounds& out)
   }
 }
 
-void Resolve(const Prepared& p, const std::vector<sdk::Placement>& placements,
-             const sdk::GridSpec& grid, std::vector<Placed>& out) {
+PBS_HEAT_KERNEL void Resolve(const Prepared& p, const std::vector<sdk::Placement>& placements,
+                             const sdk::GridSpec& grid, std::vector<Placed>& out) {
   out.clear();
   for (const sdk::Placement& pl : placements)
     out.push_back(
@@ -201,8 +201,9 @@ void ForEachTileOfStamp(const Prepared& p, const Placed& pl, const Tiling& tilin
 
 }  // namespace
 
-void StampTileBounds(const Prepared& p, bool rule, const std::vector<Placed>& placed,
-                     const Tiling& tiling, TileBounds& out) {
+PBS_HEAT_KERNEL void StampTileBounds(const Prepared& p, bool rule,
+                                     const std::vector<Placed>& placed, const Tiling& tiling,
+                                     TileBounds& out) {
   const std::size_t n = static_cast<std::size_t>(tiling.count());
   const float bg = p.background, neutral = rule ? bg : 0.0f;
   // A rule's layer is its background, or one of the stamp values over the cell: `lo`/`hi` hold
@@ -237,8 +238,8 @@ void StampTileBounds(const Prepared& p, bool rule, const std::vector<Placed>& pl
   }
 }
 
-void AddStampsRect(const Prepared& p, const std::vector<Placed>& placed, float weight,
-                   const Rect& rect, float* dst, int stride) {
+PBS_HEAT_KERNEL void AddStampsRect(const Prepared& p, const std::vector<Placed>& placed,
+                                   float weight, const Rect& rect, float* dst, int stride) {
   const int h = p.half, side = p.side;
   for (const Placed& pl : placed) {
     const int r0 = std::max(rect.y0, pl.row - h), r1 = std::min(rect.y1, pl.row + h);
@@ -254,8 +255,8 @@ void AddStampsRect(const Prepared& p, const std::vector<Placed>& placed, float w
   }
 }
 
-void StampLayerRect(const Prepared& p, const std::vector<Placed>& placed, const Rect& rect,
-                    float* dst, int stride) {
+PBS_HEAT_KERNEL void StampLayerRect(const Prepared& p, const std::vector<Placed>& placed,
+                                    const Rect& rect, float* dst, int stride) {
   const float bg = p.background;
   for (int r = 0; r < rect.height(); ++r)
     std::fill(dst + r * stride, dst + r * stride + rect.width(), bg);
@@ -338,8 +339,9 @@ void ComposeRules(const RobotPlan& plan, const sdk::GridSpec& grid, const Rect& 
 
 }  // namespace
 
-float ComposeRect(const RobotPlan& plan, const sdk::GridSpec& grid, const Rect& rect, float* values,
-                  float* q, int stride, std::vector<float>& layer, float* row_max) {
+PBS_HEAT_KERNEL float ComposeRect(const RobotPlan& plan, const sdk::GridSpec& grid,
+                                  const Rect& rect, float* values, float* q, int stride,
+                                  std::vector<float>& layer, float* row_max) {
   const int w = rect.width();
   for (int r = rect.y0; r <= rect.y1; ++r)
     std::memcpy(values + (r - rect.y0) * stride, plan.static_sum + r * grid.cols + rect.x0,
@@ -385,7 +387,8 @@ float ComposeRect(const RobotPlan& plan, const sdk::GridSpec& grid, const Rect& 
   return best_all;
 }
 
-float ComposeCell(const RobotPlan& plan, const sdk::GridSpec& grid, int c, int r, bool& allowed) {
+PBS_HEAT_KERNEL float ComposeCell(const RobotPlan& plan, const sdk::GridSpec& grid, int c, int r,
+                                  bool& allowed) {
   const std::size_t i = static_cast<std::size_t>(r) * static_cast<std::size_t>(grid.cols) +
                         static_cast<std::size_t>(c);
   auto stamp_at = [c, r](const Prepared& p, const Placed& pl, float& out) {
@@ -739,10 +742,11 @@ void SettleTiles(const RobotPlan& plan, const sdk::GridSpec& grid, const Tiling&
 
 }  // namespace
 
-std::optional<TargetResult> FindTargetByTiles(const RobotPlan& plan, const sdk::GridSpec& grid,
-                                              const Tiling& tiling, float tolerance,
-                                              sdk::Vec2 robot, TileScratch& ts,
-                                              PositioningScratch& positioning) {
+PBS_HEAT_KERNEL std::optional<TargetResult> FindTargetByTiles(const RobotPlan& plan,
+                                                              const sdk::GridSpec& grid,
+                                                              const Tiling& tiling, float tolerance,
+                                                              sdk::Vec2 robot, TileScratch& ts,
+                                                              PositioningScratch& positioning) {
   const std::size_t n = static_cast<std::size_t>(tiling.count());
   ts.offset.resize(n);
   ts.stride.resize(n);
