@@ -298,11 +298,15 @@ struct Match::Impl {
   }
 
   // Each team's tick times in its own vector: with team_threads the two are timed at once.
+  // Its CPU time too: a tick whose wall time is far above it was preempted (another process,
+  // the virtual machine), not slow.
   const Decision& TimedTick(int team, const TickInput& in) {
     const auto a = std::chrono::steady_clock::now();
+    const double cpu0 = ThreadCpuSeconds();
     const Decision& d = strategies[static_cast<std::size_t>(team)]->Tick(in);
-    tick_us[static_cast<std::size_t>(team)].push_back(
-        static_cast<float>(Seconds(a, std::chrono::steady_clock::now()) * 1e6));
+    const auto i = static_cast<std::size_t>(team);
+    tick_us[i].push_back(static_cast<float>(Seconds(a, std::chrono::steady_clock::now()) * 1e6));
+    tick_max_cpu_us[i] = std::max(tick_max_cpu_us[i], (ThreadCpuSeconds() - cpu0) * 1e6);
     return d;
   }
 
@@ -444,6 +448,7 @@ struct Match::Impl {
       stats.tick_max_us = *std::max_element(all.begin(), all.end());
       stats.tick_p99_us = Percentile(all, 0.99);
     }
+    stats.tick_max_cpu_us = std::max(tick_max_cpu_us[0], tick_max_cpu_us[1]);
   }
 
   MatchOptions options;
@@ -469,6 +474,7 @@ struct Match::Impl {
   std::vector<SimReport> pending;
   std::vector<RobotCommand> commands;
   std::array<std::vector<float>, kTeams> tick_us;
+  std::array<double, kTeams> tick_max_cpu_us{};
   TickInput theirs_in;
   std::unique_ptr<TeamThread> team_thread;  // with options.team_threads in self-play
   double cpu_s = 0;                         // the caller's thread, over the ticks so far
@@ -576,6 +582,7 @@ Json MatchStatsToJson(const MatchStats& s, const MatchOptions& o) {
           {"tick_mean_us", s.tick_mean_us},
           {"tick_p99_us", s.tick_p99_us},
           {"tick_max_us", s.tick_max_us},
+          {"tick_max_cpu_us", s.tick_max_cpu_us},
           {"phase_s", phases},
           {"game_leaf_s", leaves},
           {"restarts",

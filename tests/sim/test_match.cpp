@@ -151,14 +151,17 @@ TEST_F(MatchTest, TeamThreadsPlayTheSameMatch) {
   EXPECT_EQ(two.stats.ticks, 2u * 25 * 90);  // both teams' ticks are counted and timed
   EXPECT_GT(two.stats.cpu_s, 0);
   EXPECT_GT(two.stats.tick_mean_us, 0);
+  EXPECT_GT(two.stats.tick_max_cpu_us, 0);
+  EXPECT_LE(two.stats.tick_max_cpu_us, two.stats.tick_max_us * 1.05 + 50);  // CPU within wall
   MatchOptions o = test::ShippedMatch(11, 90, OpponentKind::kPbs);
   Json a = MatchStatsToJson(one.stats, o);
   o.team_threads = true;
   Json b = MatchStatsToJson(two.stats, o);
   EXPECT_EQ(b["team_threads"], true);
   EXPECT_EQ(a["team_threads"], false);
-  for (const char* k : {"wall_s", "cpu_s", "real_time_factor", "cpu_real_time_factor",
-                        "tick_mean_us", "tick_p99_us", "tick_max_us", "team_threads"}) {
+  for (const char* k :
+       {"wall_s", "cpu_s", "real_time_factor", "cpu_real_time_factor", "tick_mean_us",
+        "tick_p99_us", "tick_max_us", "tick_max_cpu_us", "team_threads"}) {
     a.erase(k);
     b.erase(k);
   }

@@ -110,6 +110,9 @@ struct MatchStats {
   std::map<std::string, double> phase_s, leaf_s;
   /// Strategy tick wall time of the PBS teams, microseconds.
   double tick_mean_us = 0, tick_p99_us = 0, tick_max_us = 0;
+  /// The largest CPU time of one tick (its thread's): far below tick_max_us, the slowest tick
+  /// was preempted rather than slow.
+  double tick_max_cpu_us = 0;
   int throw_ins = 0, corners = 0, goal_kicks = 0, drop_balls = 0;
   std::uint64_t refbox_messages = 0;  ///< framed and parsed, both teams
   std::uint64_t refbox_rejected = 0;
