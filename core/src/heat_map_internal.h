@@ -187,9 +187,10 @@ struct TileScratch {
   std::size_t used = 0;             // of `values`
   std::vector<float> tile_max;
   std::vector<float> layer;
-  std::vector<std::uint64_t> bits;  // one row of the binary map
-  std::vector<int> active;          // the tiles of one tile row in it
-  int composed = 0;                 // tiles composed in the last search (for the benchmarks)
+  std::vector<std::uint64_t> bits;       // one row of the binary map
+  std::vector<std::uint64_t> full_bits;  // that row's bits of the tiles wholly in it
+  std::vector<int> active;               // the tiles of one tile row in it
+  int composed = 0;                      // tiles composed in the last search (for the benchmarks)
 };
 
 /// The target of one robot's map, as FindTarget() would find it on the whole composed map; or

@@ -600,25 +600,35 @@ void BuildRuns(TileScratch& ts, const Tiling& tiling, float threshold, bool rule
   ts.bits.resize(static_cast<std::size_t>(words) + 1);
   std::uint64_t* bits = ts.bits.data();
   out.runs.clear();
-  std::vector<int>& active = ts.active;
+  ts.full_bits.resize(ts.bits.size());
+  std::vector<int>& active = ts.active;  // the tile row's composed tiles
   for (int ty = 0; ty < tiling.ny; ++ty) {
+    // The whole tiles in the map give every row of the tile row the same bits: once.
     active.clear();
+    std::fill(ts.full_bits.begin(), ts.full_bits.end(), 0);
+    bool any = false;
     for (int tx = 0; tx < tiling.nx; ++tx) {
       const std::uint8_t state = ts.state[static_cast<std::size_t>(ty * tiling.nx + tx)];
-      if (state == kFull || state == kComposed) active.push_back(tx);
+      if (state == kComposed) active.push_back(tx);
+      if (state != kFull) continue;
+      const int x0 = tiling.X0(tx), width = tiling.X1(tx) - x0 + 1;
+      OrBits(ts.full_bits.data(), x0, (std::uint64_t{1} << width) - 1);
+      any = true;
     }
-    if (active.empty()) continue;
-    for (int r = tiling.Y0(ty), r1 = tiling.Y1(ty); r <= r1; ++r) {
-      std::fill(ts.bits.begin(), ts.bits.end(), 0);
+    if (!any && active.empty()) continue;
+    const int y0 = tiling.Y0(ty), y1 = tiling.Y1(ty);
+    const std::size_t first = out.runs.size();
+    for (int r = y0; r <= y1; ++r) {
+      if (active.empty() && r > y0) {  // the same runs as the row above
+        for (std::size_t i = first, n = out.runs.size(); i < n && out.runs[i].row == y0; ++i)
+          out.AddRun(r, out.runs[i].c0, out.runs[i].c1);
+        continue;
+      }
+      std::copy(ts.full_bits.begin(), ts.full_bits.end(), ts.bits.begin());
       for (const int tx : active) {
         const std::size_t t = static_cast<std::size_t>(ty * tiling.nx + tx);
         const int x0 = tiling.X0(tx), width = tiling.X1(tx) - x0 + 1;
-        if (ts.state[t] == kFull) {
-          OrBits(bits, x0, (std::uint64_t{1} << width) - 1);
-          continue;
-        }
-        const std::size_t at =
-            ts.offset[t] + static_cast<std::size_t>((r - tiling.Y0(ty)) * ts.stride[t]);
+        const std::size_t at = ts.offset[t] + static_cast<std::size_t>((r - y0) * ts.stride[t]);
         OrBits(bits, x0, RowMask(ts.values.data() + at, ts.q.data() + at, width, threshold, rules));
       }
       for (int c = NextBit(bits, words, 0, true); c < tiling.cols;
