@@ -42,17 +42,19 @@ mkdir -p "$out"
 config_args=()
 [[ -n "$config" ]] && config_args=(--config "$config")
 
+# Two processes, one a core: each plays its matches on one thread (--threads 1), also when the
+# opponent is a PBS config.
 first=$(( (matches + 1) / 2 ))
 second=$(( matches - first ))
 for opp in $opponents; do
   name="$out/${opp}-s${seed}-n${matches}-d${duration}"
   if [[ $table_only == 0 ]]; then
     nice -n 5 "$pbs" match "${config_args[@]}" --opponent "$opp" --seed "$seed" \
-      --matches "$first" --duration "$duration" --json > "$name.a.json" &
+      --matches "$first" --duration "$duration" --threads 1 --json > "$name.a.json" &
     a=$!
     if (( second > 0 )); then
       nice -n 5 "$pbs" match "${config_args[@]}" --opponent "$opp" --seed $(( seed + first )) \
-        --matches "$second" --duration "$duration" --json > "$name.b.json" &
+        --matches "$second" --duration "$duration" --threads 1 --json > "$name.b.json" &
       b=$!
       wait "$b"
     else
