@@ -320,8 +320,8 @@ struct HeatMapEngine::Impl {
   void SwapInFinished();
   void ReportPending();
   Cached& CachedStatic(bool rule, const MapWeights& w);
-  const Cached& StaticInfluenceSum(const MapWeights& w);
-  const Cached* StaticRuleProduct(const MapWeights& w);
+  Cached& StaticInfluenceSum(const MapWeights& w);
+  Cached* StaticRuleProduct(const MapWeights& w);
   void MakePrepared();
   void Reserve();
   void ReserveRobots(std::size_t n);
@@ -357,6 +357,7 @@ void HeatMapEngine::Impl::Install(int index, std::shared_ptr<const Prepared> pre
 // in a tick: the first tick that needs a new buffer would otherwise fault in its pages one by
 // one, which costs several hundred microseconds on a virtual machine.
 void HeatMapEngine::Impl::Reserve() {
+  // One pool entry per robot map at most; a tick's terms point into them.
   placement_pool.resize(slots.size());
   placed_pool.resize(slots.size());
   bound_pool.resize(slots.size());
@@ -396,12 +397,8 @@ void HeatMapEngine::Impl::ReserveRobots(std::size_t n) {
 
 void HeatMapEngine::Impl::MakePrepared() {
   for (const MapWeights& w : prepared) {
-    CachedStatic(false, w).prepared = true;
-    for (int i : static_rules)
-      if (w[static_cast<std::size_t>(i)] > 0) {
-        CachedStatic(true, w).prepared = true;
-        break;
-      }
+    StaticInfluenceSum(w).prepared = true;
+    if (Cached* rules = StaticRuleProduct(w)) rules->prepared = true;
   }
 }
 
@@ -645,11 +642,11 @@ HeatMapEngine::Impl::Cached& HeatMapEngine::Impl::CachedStatic(bool rule, const 
   return *cache.back();
 }
 
-const HeatMapEngine::Impl::Cached& HeatMapEngine::Impl::StaticInfluenceSum(const MapWeights& w) {
+HeatMapEngine::Impl::Cached& HeatMapEngine::Impl::StaticInfluenceSum(const MapWeights& w) {
   return CachedStatic(false, w);
 }
 
-const HeatMapEngine::Impl::Cached* HeatMapEngine::Impl::StaticRuleProduct(const MapWeights& w) {
+HeatMapEngine::Impl::Cached* HeatMapEngine::Impl::StaticRuleProduct(const MapWeights& w) {
   for (int i : static_rules)
     if (w[static_cast<std::size_t>(i)] > 0) return &CachedStatic(true, w);
   return nullptr;  // no static rule applies
@@ -712,12 +709,6 @@ void HeatMapEngine::Impl::RobotTerm(const Slot& s, float weight, const sdk::MapC
 bool HeatMapEngine::Impl::BuildPlan(std::size_t k, bool with_bounds) {
   const Robot& in = robots[k];
   const MapWeights& w = in.weights;
-  if (placement_pool.size() < slots.size()) {  // one entry per robot map at most; terms point in
-    placement_pool.resize(slots.size());
-    placed_pool.resize(slots.size());
-    field_pool.resize(slots.size());
-    bound_pool.resize(slots.size());
-  }
   plan.influences.clear();
   plan.rules.clear();
   plan.offset = 0;

@@ -21,10 +21,10 @@
 #include "pbs/core/positioning.h"
 #include "pbs/sdk/base_map.h"
 
-// The tick's two heat-map kernels are built twice, for any x86-64 CPU and for one with AVX2
-// (twice the floats per instruction), and the loader picks one for the CPU it runs on. Each
-// version has every function it calls inlined, so the whole search is built for its CPU. AVX2
-// does not bring FMA, so no multiply and add is contracted: both give the same floats.
+// The functions of the tile search a tick calls are built twice, for any x86-64 CPU and for one
+// with AVX2 (twice the floats per instruction), and the loader picks one for the CPU it runs
+// on. Each version has every function it calls inlined, so the whole search is built for its CPU.
+// AVX2 does not bring FMA, so no multiply and add is contracted: both give the same floats.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__)
 #define PBS_HEAT_KERNEL __attribute__((target_clones("avx2", "default"), flatten))
 #else

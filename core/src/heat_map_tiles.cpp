@@ -619,7 +619,7 @@ void BuildRuns(TileScratch& ts, const Tiling& tiling, float threshold, bool rule
     const int y0 = tiling.Y0(ty), y1 = tiling.Y1(ty);
     const std::size_t first = out.runs.size();
     for (int r = y0; r <= y1; ++r) {
-      if (active.empty() && r > y0) {  // the same runs as the row above
+      if (active.empty() && r > y0) {  // only whole tiles: the first row's runs again
         for (std::size_t i = first, n = out.runs.size(); i < n && out.runs[i].row == y0; ++i)
           out.AddRun(r, out.runs[i].c0, out.runs[i].c1);
         continue;

@@ -21,15 +21,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Every player state's static sums made when its tree is loaded, not by the tick that first
-// meets the state (1-2 ms at a kickoff, where several states appear at once).
-void PrepareLeafWeights(const Tree& player_tree, HeatMapEngine& maps) {
-  std::vector<MapWeights> weights;
-  for (const auto& leaf : player_tree.leaves())
-    weights.emplace_back(std::vector<float>(leaf.map_weights.begin(), leaf.map_weights.end()));
-  maps.PrepareWeights(weights);
-}
-
 double Micros(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
 }
@@ -81,7 +72,9 @@ Strategy::Strategy(const StrategyConfig& config, PluginHost& host)
       TreeKind::kPlayer, options);
   formations_ = config.formations.empty() ? DefaultFormations()
                                           : LoadFormations(config.formations, config.field);
-  PrepareLeafWeights(*player_tree_->tree(), *maps_);
+  // Every player state's static sums now, not in the tick that first meets the state (1-2 ms
+  // at a kickoff, where several states appear at once); again when the tree is reloaded.
+  maps_->PrepareWeights(tick::LeafMapWeights(*player_tree_->tree()));
 }
 
 Strategy::~Strategy() = default;
@@ -131,8 +124,7 @@ bool Strategy::MapOf(int robot_id, const std::string& state, MapSnapshot& out) {
   }
   // The leaf's weights are in the tree's base-map order, which is the engine's (the trees are
   // loaded with the engine's names).
-  im.override_weights =
-      MapWeights(std::vector<float>(leaf->map_weights.begin(), leaf->map_weights.end()));
+  im.override_weights = tick::LeafMapWeights(*leaf);
   const RobotMapInput input{inputs[k].robot_index, &im.override_weights, inputs[k].anchors};
   im.maps_overridden = true;  // from here the engine holds the override's results
   maps_->Compute(decision_.world, std::span<const RobotMapInput>(&input, 1));
@@ -180,7 +172,8 @@ std::string Strategy::ReloadTreesIfChanged() {
   for (TreeSource* t : {game_tree_.get(), player_tree_.get()}) {
     const TreeReload r = t->ReloadIfChanged();
     if (!r.ok) error += (error.empty() ? "" : "; ") + r.error;
-    if (r.changed && t == player_tree_.get()) PrepareLeafWeights(*t->tree(), *maps_);
+    if (r.changed && t == player_tree_.get())
+      maps_->PrepareWeights(tick::LeafMapWeights(*t->tree()));
   }
   return error;
 }

@@ -67,13 +67,20 @@ sdk::Vec2 SetPieceTarget(const Context& c, int i, sdk::Vec2 target) {
 
 // --- 6. maps and targets ----------------------------------------------------------------------
 
+MapWeights LeafMapWeights(const TreeLeaf& leaf) {
+  return MapWeights(std::vector<float>(leaf.map_weights.begin(), leaf.map_weights.end()));
+}
+
+std::vector<MapWeights> LeafMapWeights(const Tree& player_tree) {
+  std::vector<MapWeights> weights;
+  for (const TreeLeaf& leaf : player_tree.leaves()) weights.push_back(LeafMapWeights(leaf));
+  return weights;
+}
+
 void ComputeTargets(Context& c, HeatMapEngine& maps, const Tree& player_tree) {
   Work& w = c.work;
   if (w.weights_serial != player_tree.serial()) {
-    w.leaf_weights.clear();
-    for (const auto& leaf : player_tree.leaves())
-      w.leaf_weights.emplace_back(
-          std::vector<float>(leaf.map_weights.begin(), leaf.map_weights.end()));
+    w.leaf_weights = LeafMapWeights(player_tree);
     w.weights_serial = player_tree.serial();
   }
   w.map_inputs.clear();

@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <exception>
 #include <functional>
 #include <iomanip>
@@ -12,6 +11,7 @@
 #include <thread>
 
 #include "pbs/core/calibration.h"
+#include "pbs/core/cpu_time.h"
 #include "pbs/core/error.h"
 #include "pbs/core/link/clock.h"
 #include "pbs/core/link/codec.h"
@@ -44,12 +44,6 @@ double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_cloc
   return std::chrono::duration<double>(b - a).count();
 }
 
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 // One job at a time on a thread of its own, handed over and awaited every tick (some 30,000
 // times a match), so the hand-over spins briefly before it sleeps: a tick is about 100 us, a
 // sleeping thread takes tens of microseconds to wake. The job's exception is rethrown by Wait.
@@ -68,10 +62,7 @@ class TeamThread {
     Post(kJob);
   }
   void Wait() {
-    for (int spin = 0; state_.load(std::memory_order_acquire) == kJob; ++spin) {
-      if (spin < kSpins) continue;
-      state_.wait(kJob, std::memory_order_acquire);
-    }
+    AwaitNot(kJob);
     if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
   }
   double cpu_s() const { return cpu_s_; }  // read after Wait
@@ -84,12 +75,14 @@ class TeamThread {
     state_.store(s, std::memory_order_release);
     state_.notify_one();
   }
+  // Until the state is no longer `s`: spinning first, then asleep.
+  void AwaitNot(State s) {
+    for (int spin = 0; state_.load(std::memory_order_acquire) == s; ++spin)
+      if (spin >= kSpins) state_.wait(s, std::memory_order_acquire);
+  }
   void Loop() {
     for (;;) {
-      for (int spin = 0; state_.load(std::memory_order_acquire) == kIdle; ++spin) {
-        if (spin < kSpins) continue;
-        state_.wait(kIdle, std::memory_order_acquire);
-      }
+      AwaitNot(kIdle);
       if (state_.load(std::memory_order_acquire) == kStop) return;
       const double cpu0 = ThreadCpuSeconds();
       try {
@@ -108,6 +101,11 @@ class TeamThread {
   double cpu_s_ = 0;
   std::thread thread_;  // last: started once the members it uses exist
 };
+
+// Only a self-play match has a second strategy to tick beside the first.
+bool TeamsOnTwoThreads(const MatchOptions& o) {
+  return o.team_threads && o.opponent == OpponentKind::kPbs;
+}
 
 }  // namespace
 
@@ -174,7 +172,7 @@ struct Match::Impl {
     }
     steps_per_tick = std::max<int>(
         1, static_cast<int>(std::lround(1.0 / options.tick_hz / world.config().step_s)));
-    if (options.team_threads && strategies[1]) team_thread = std::make_unique<TeamThread>();
+    if (TeamsOnTwoThreads(options)) team_thread = std::make_unique<TeamThread>();
   }
 
   static const MatchOptions& Checked(const MatchOptions& o) {
@@ -577,7 +575,7 @@ Json MatchStatsToJson(const MatchStats& s, const MatchOptions& o) {
           {"real_time_factor", s.real_time_factor()},
           {"cpu_s", s.cpu_s},
           {"cpu_real_time_factor", s.cpu_real_time_factor()},
-          {"team_threads", o.team_threads && o.opponent == OpponentKind::kPbs},
+          {"team_threads", TeamsOnTwoThreads(o)},
           {"ticks", s.ticks},
           {"tick_mean_us", s.tick_mean_us},
           {"tick_p99_us", s.tick_p99_us},
@@ -630,9 +628,7 @@ std::string FormatMatchStats(const MatchStats& s, const MatchOptions& o) {
   out << "\n  strategy tick: mean " << s.tick_mean_us << " us, p99 " << s.tick_p99_us << " us ("
       << s.ticks << " ticks)\n";
   out << "  real-time factor " << s.real_time_factor() << "x (" << s.wall_s << " s wall, "
-      << s.cpu_s << " s CPU"
-      << (o.team_threads && o.opponent == OpponentKind::kPbs ? ", the teams on two threads" : "")
-      << ")\n";
+      << s.cpu_s << " s CPU" << (TeamsOnTwoThreads(o) ? ", the teams on two threads" : "") << ")\n";
   return out.str();
 }
 

@@ -1,7 +1,5 @@
 #include "pbs/tune/evaluate.h"
 
-#include <time.h>
-
 #include <chrono>
 #include <condition_variable>
 #include <exception>
@@ -9,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "pbs/core/cpu_time.h"
 #include "pbs/core/error.h"
 #include "pbs/core/plugin_host.h"
 #include "pbs/sim/opponents.h"
@@ -72,16 +71,6 @@ Score Objective(const std::vector<MatchResult>& results) {
   s.fitness = -(s.goal_difference + s.points / 1000.0);
   return s;
 }
-
-namespace {
-
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-}
-
-}  // namespace
 
 struct MatchPlayer::Impl {
   PlayerSetup setup;

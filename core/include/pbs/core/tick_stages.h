@@ -157,6 +157,11 @@ void AssignRoles(Context& c, const sdk::BallHistory& history);
 
 /// Each field robot's heat map and target, from its player state's weights and its anchors
 /// (pass partner, zone, grab point); none while stopped or parked.
+/// A player-tree leaf's base-map weights as the heat-map engine takes them; every leaf's, in
+/// the tree's order.
+MapWeights LeafMapWeights(const TreeLeaf& leaf);
+std::vector<MapWeights> LeafMapWeights(const Tree& player_tree);
+
 void ComputeTargets(Context& c, HeatMapEngine& maps, const Tree& player_tree);
 /// The RefBox's constraints on the targets: parked robots along our side line, our taker
 /// behind the ball, the distance to the ball at their restart and our half at a kick-off.
