@@ -6,6 +6,7 @@
 #include <csignal>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
@@ -16,6 +17,7 @@
 #include "pbs/core/link/network_config.h"
 #include "pbs/core/link/transport.h"
 #include "pbs/core/plugin_host.h"
+#include "pbs/core/realtime.h"
 #include "pbs/core/recorder.h"
 #include "pbs/core/refbox/client.h"
 #include "pbs/core/station.h"
@@ -41,7 +43,8 @@ int RunStation(const Args& args) {
       "records the match. Stops on Ctrl-C (SIGINT) or SIGTERM, flushing the log.",
       "[--network FILE [--port-offset N]] [--config FILE] [--refbox HOST:PORT | --no-refbox] "
       "[--rate HZ] "
-      "[--log FILE | --log-dir DIR | --no-log] [--duration S] [--loopback-only] [--json]");
+      "[--log FILE | --log-dir DIR | --no-log] [--duration S] [--realtime] [--loopback-only] "
+      "[--json]");
   p.Option("--config", "FILE", "strategy config (default: the shipped config/strategy.json)")
       .Option("--network", "FILE",
               "network config (default: config/network/loopback.json of the share folder)")
@@ -57,6 +60,10 @@ int RunStation(const Args& args) {
               "$XDG_STATE_HOME/pbs/logs)")
       .Switch("--no-log", "do not record")
       .Option("--duration", "S", "stop by itself after S seconds")
+      .Switch("--realtime",
+              "tick under SCHED_FIFO with the memory locked (root, CAP_SYS_NICE or an rtprio "
+              "limit), so that other processes cannot delay a tick; refused, it runs on and says "
+              "why")
       .Switch("--loopback-only", "refuse to send anything outside 127.0.0.0/8 (tests)")
       .Switch("--json", "print the status as one JSON object per line")
       .Positionals(0, 0);
@@ -105,6 +112,18 @@ int RunStation(const Args& args) {
               << (station.recorder() ? ", log " + station.recorder()->path() : ", no log")
               << std::endl;
 
+  // The tick runs on this thread: real-time scheduling, when asked, from here on. The log's
+  // writer keeps its ordinary priority.
+  std::optional<RealtimeResult> realtime;
+  if (p.Has("--realtime")) {
+    realtime = EnterRealtime(kRealtimePriority);
+    if (!realtime->ok())
+      std::cerr << "pbs station: --realtime: " << realtime->Describe(kRealtimePriority)
+                << "; running without it\n";
+    else if (!json)
+      std::cout << "pbs station: " << realtime->Describe(kRealtimePriority) << std::endl;
+  }
+
   g_stop.store(false);
   std::signal(SIGINT, OnStopSignal);
   std::signal(SIGTERM, OnStopSignal);
@@ -134,19 +153,23 @@ int RunStation(const Args& args) {
     // The last line stays a status (readers take the last line as the final status), with the
     // summary added to it.
     Json closing = StatusToJson(last);
-    closing["summary"] = {{"time_s", last.time_s},
-                          {"ticks", last.ticks},
-                          {"late_ticks", last.late_ticks},
-                          {"score", {game.score_ours(), game.score_theirs()}},
-                          {"refbox_events", last.refbox_events},
-                          {"robots", robots},
-                          {"log", log}};
+    closing["summary"] = {
+        {"time_s", last.time_s},
+        {"ticks", last.ticks},
+        {"late_ticks", last.late_ticks},
+        {"start_lag_max_us", last.start_lag_run_max_us},
+        {"score", {game.score_ours(), game.score_theirs()}},
+        {"refbox_events", last.refbox_events},
+        {"robots", robots},
+        {"log", log},
+        {"realtime", realtime ? Json(realtime->Describe(kRealtimePriority)) : Json(nullptr)}};
     std::cout << closing.dump() << std::endl;
   } else {
     std::ostringstream out;
     out << std::fixed << std::setprecision(1);
     out << "pbs station: stopped after " << last.time_s << " s, " << last.ticks << " ticks ("
-        << last.late_ticks << " late); score " << game.score_ours() << " : " << game.score_theirs()
+        << last.late_ticks << " late, started at most " << last.start_lag_run_max_us / 1000
+        << " ms after their time); score " << game.score_ours() << " : " << game.score_theirs()
         << " (ours : theirs, from the RefBox, " << last.refbox_events << " events)\n";
     for (const link::RobotLinkStats& r : last.robots)
       out << "  robot " << r.robot_id << ": " << link::LinkStateName(r.state) << ", " << r.accepted

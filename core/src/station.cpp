@@ -208,6 +208,9 @@ void Station::Run(const std::function<bool()>& keep_running, double duration_s,
       link_->WaitAndDrain(wait_s);
       continue;
     }
+    const double lag_us = (now - next_tick_s) * 1e6;
+    start_lag_max_us_ = std::max(start_lag_max_us_, lag_us);
+    start_lag_run_max_us_ = std::max(start_lag_run_max_us_, lag_us);
     if (now - next_tick_s >= period_s) {
       ++late_ticks_;
       next_tick_s = now;  // skip the missed ticks: a late command is no use to a robot
@@ -240,6 +243,8 @@ StationStatus Station::TakeStatus() {
   s.tick_max_us = tick_max_us_;
   s.loop_max_us = loop_max_us_;
   s.late_ticks = late_ticks_;
+  s.start_lag_max_us = start_lag_max_us_;
+  s.start_lag_run_max_us = start_lag_run_max_us_;
   s.robots = link_->AllStats();
   if (client_) {
     s.refbox = refbox::ToString(client_->connection());
@@ -265,7 +270,7 @@ StationStatus Station::TakeStatus() {
   s.plugin_faults_by_plugin = faults.by_plugin();
   if (faults.total() > 0) s.last_plugin_fault = FormatFault(faults.last());
   period_ticks_ = 0;
-  tick_sum_us_ = tick_max_us_ = loop_sum_us_ = loop_max_us_ = 0;
+  tick_sum_us_ = tick_max_us_ = loop_sum_us_ = loop_max_us_ = start_lag_max_us_ = 0;
   return s;
 }
 
@@ -296,6 +301,7 @@ Json StatusToJson(const StationStatus& s) {
          {"tick_us", {{"mean", s.tick_mean_us}, {"max", s.tick_max_us}}},
          {"loop_us", {{"mean", s.loop_mean_us}, {"max", s.loop_max_us}}},
          {"late_ticks", s.late_ticks},
+         {"start_lag_us", {{"max", s.start_lag_max_us}, {"run_max", s.start_lag_run_max_us}}},
          {"game_leaf", s.game_leaf},
          {"refbox",
           {{"connection", s.refbox},
@@ -325,7 +331,8 @@ std::string FormatStatus(const StationStatus& s) {
   o << std::fixed << std::setprecision(1);
   o << "t=" << s.time_s << " s  ticks " << s.ticks << " (+" << s.period_ticks << ")  tick "
     << s.tick_mean_us << " us mean / " << s.tick_max_us << " max  loop " << s.loop_mean_us << " / "
-    << s.loop_max_us << " us  late " << s.late_ticks << "  refbox " << s.refbox;
+    << s.loop_max_us << " us  late " << s.late_ticks << "  start lag " << s.start_lag_max_us
+    << " us max  refbox " << s.refbox;
   if (!s.refbox_last_command.empty()) o << " (" << s.refbox_last_command << ")";
   if (s.refbox_rejected > 0) o << " " << s.refbox_rejected << " rejected";
   o << "  leaf " << (s.game_leaf.empty() ? "-" : s.game_leaf);

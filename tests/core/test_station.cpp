@@ -546,7 +546,41 @@ TEST(Station, RefusesABadRate) {
                    "the station's rate must be in \\(0, 1000\\] Hz, got 0.0+");
 }
 
-// The command: SIGTERM stops it cleanly with a whole log; --json prints a status object a line.
+// How late a tick started is measured: a step held up by 60 ms (here by the stop check, on the
+// station's thread) shows as a start lag of about that, in its period and in the run's maximum,
+// and a period that followed without delay shows its own small lag.
+TEST(Station, StartLagSaysHowLateATickStarted) {
+  PluginHost host;
+  host.AddStaticPlugins();
+  Strategy strategy(ShippedConfig(), host);
+  link::MemoryNetwork net;
+  StationOptions options;
+  options.rate_hz = 25;
+  options.record = false;
+  options.use_refbox = false;
+  Station station(options, link::NetworkConfig{}, strategy, net);
+  bool held = false;
+  std::vector<StationStatus> statuses;
+  station.Run(
+      [&] {
+        if (!held && station.Now() >= 0.3) {
+          held = true;
+          std::this_thread::sleep_for(std::chrono::milliseconds(60));
+        }
+        return true;
+      },
+      2.1, [&](const StationStatus& s) { statuses.push_back(s); });
+  ASSERT_TRUE(held);
+  ASSERT_GE(statuses.size(), 3u);
+  EXPECT_GE(statuses[0].start_lag_max_us, 20000);  // 60 ms less the rest of its period
+  EXPECT_GE(statuses[0].late_ticks, 1u);
+  EXPECT_EQ(statuses.back().start_lag_run_max_us, statuses[0].start_lag_max_us);
+  EXPECT_LT(statuses[1].start_lag_max_us, statuses[0].start_lag_max_us);
+  EXPECT_EQ(StatusToJson(statuses[0])["start_lag_us"]["max"], statuses[0].start_lag_max_us);
+}
+
+// The command: SIGTERM stops it cleanly with a whole log; --json prints a status object a line;
+// --realtime is granted or refused with the reason.
 TEST(PbsStation, StopsOnSigtermWithAWholeLogAndPrintsJsonStatus) {
   link::NetworkConfig c;
   c.codec = "native";
@@ -571,7 +605,8 @@ TEST(PbsStation, StopsOnSigtermWithAWholeLogAndPrintsJsonStatus) {
   if (pid == 0) {
     if (!std::freopen(out.c_str(), "w", stdout)) std::_Exit(127);
     ::execl(bin.c_str(), bin.c_str(), "station", "--network", net.c_str(), "--no-refbox",
-            "--loopback-only", "--json", "--log", log.c_str(), static_cast<char*>(nullptr));
+            "--loopback-only", "--json", "--log", log.c_str(), "--realtime",
+            static_cast<char*>(nullptr));
     std::_Exit(127);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(2600));
@@ -595,6 +630,13 @@ TEST(PbsStation, StopsOnSigtermWithAWholeLogAndPrintsJsonStatus) {
   ASSERT_TRUE(lines.back().contains("summary"));
   EXPECT_EQ(lines.back()["summary"]["ticks"], lines.back()["ticks"]);
   EXPECT_EQ(lines.back()["summary"]["log"], log);
+  // --realtime: root gets it (the tests run as root in CI); anyone else is told why not.
+  const std::string rt = lines.back()["summary"]["realtime"].get<std::string>();
+  if (::geteuid() == 0)
+    EXPECT_EQ(rt, "SCHED_FIFO 20, memory locked");
+  else
+    EXPECT_NE(rt.find("refused"), std::string::npos) << rt;
+  EXPECT_GE(lines.back()["summary"]["start_lag_max_us"].get<double>(), 0);
   LogReader reader(log);
   std::uint64_t decisions = 0;
   for (LogRecord r; reader.Next(&r);) decisions += r.type == LogRecordType::kDecision;

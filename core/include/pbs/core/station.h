@@ -64,6 +64,10 @@ struct StationStatus {
   double loop_mean_us = 0;  ///< a whole step: poll, tick, send, world state, record
   double loop_max_us = 0;
   std::uint64_t late_ticks = 0;  ///< since the start: steps that started a whole period late
+  /// How long after its due time a step started: the largest this period, and since the start
+  /// (what a busy machine or an ordinary priority costs the period; `--realtime` is the cure).
+  double start_lag_max_us = 0;
+  double start_lag_run_max_us = 0;
   std::vector<link::RobotLinkStats> robots;
   std::string refbox;               ///< "off", "disconnected", "connecting", "connected", "silent"
   std::string refbox_last_command;  ///< "" before the first
@@ -154,6 +158,7 @@ class Station {
   std::uint64_t ticks_ = 0, late_ticks_ = 0, refbox_events_ = 0;
   int period_ticks_ = 0;
   double tick_sum_us_ = 0, tick_max_us_ = 0, loop_sum_us_ = 0, loop_max_us_ = 0;
+  double start_lag_max_us_ = 0, start_lag_run_max_us_ = 0;
   std::string tree_reload_error_;
   // Datagrams the link dropped since the last Step, by robot and log channel: they are logged
   // as counts (LogRecordType::kDrops), not copies, so a flood cannot fill the disk.
