@@ -1,5 +1,6 @@
 // The robot link over real UDP sockets on loopback (free ports; nothing leaves the machine: the
 // network refuses any destination outside 127.0.0.0/8).
+#include <algorithm>
 #include <chrono>
 
 #include "core/link_rig.h"
@@ -147,6 +148,23 @@ TEST(LinkUdp, LoopbackOnlyRefusesOtherDestinations) {
   EXPECT_THROW_MSG(
       a->SendTo(std::vector<std::uint8_t>{1}, Endpoint{*ParseIpv4("172.16.49.11"), 20110}), Error,
       "refusing to send to 172.16.49.11:20110: this network is loopback only");
+}
+
+// A station sleeps in Wait until its next tick is due: to the microsecond, not in whole
+// milliseconds rounded up (poll's), which started every tick up to 1 ms late. The least of a few
+// waits, so that a preempted one does not decide.
+TEST(LinkUdp, WaitWithNothingToReadReturnsAtItsTimeoutToTheMicrosecond) {
+  UdpNetwork udp(/*loopback_only=*/true);
+  auto a = udp.Open(Endpoint{kLocalhost, 0});
+  double least_s = 1;
+  for (int i = 0; i < 8; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_FALSE(udp.Wait(0.0002));
+    least_s = std::min(
+        least_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  EXPECT_GE(least_s, 0.0002);
+  EXPECT_LT(least_s, 0.0008);  // poll(2) waited at least 1 ms
 }
 
 }  // namespace

@@ -105,8 +105,13 @@ bool UdpNetwork::Wait(double timeout_s) {
   std::vector<pollfd> fds;
   fds.reserve(impl_->handles.size());
   for (int h : impl_->handles) fds.push_back(pollfd{h, POLLIN, 0});
-  const int ms = static_cast<int>(std::ceil(std::max(0.0, timeout_s) * 1000));
-  return ::poll(fds.data(), fds.size(), ms) > 0;
+  // ppoll: to the microsecond. poll's whole milliseconds, rounded up, started every station
+  // tick up to 1 ms late.
+  const double t = std::max(0.0, timeout_s);
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(t);
+  ts.tv_nsec = static_cast<long>((t - static_cast<double>(ts.tv_sec)) * 1e9);
+  return ::ppoll(fds.data(), fds.size(), &ts, nullptr) > 0;
 }
 
 }  // namespace pbs::link
