@@ -4,7 +4,11 @@
 // strategy's tree live; Save writes the weights to the user's copy of the tree (never the shipped
 // file: TreeWeightEditor::save_path), Save As to a file the user picks. Every TreeWeightEditor
 // call runs on the runner's worker (as a posted action), because the strategy uses the tree
-// there; what the tab shows of the editor comes back in the Frame (Frame::Tuning).
+// there; what the tab shows of the editor comes back in the Frame (Frame::Tuning). Below the
+// weights, one trackbar per parameter of a chosen base map (the opponents' cone's angle, a
+// stamp's radius): the engine precomputes the change on its own thread and swaps it in at a
+// later tick (HeatMapEngine::SetParamsInBackground), so the tick never waits for it; the values
+// are live only, and the tab shows them as a config's "plugins" entry to keep them.
 #include <QCheckBox>
 #include <QComboBox>
 #include <QElapsedTimer>
@@ -29,6 +33,8 @@
 #include <mutex>
 
 #include "pbs/core/error.h"
+#include "pbs/core/heat_map.h"
+#include "pbs/core/strategy.h"
 #include "pbs/core/tree_edit.h"
 #include "pbs/gui/field_widget.h"
 #include "pbs/gui/tabs.h"
@@ -161,6 +167,34 @@ class HeatMapTab final : public Tab {
     wb->addWidget(scroll);
     side->addWidget(weights_box_, 1);
 
+    params_box_ = new QGroupBox(tr("Map parameters (live)"), panel);
+    auto* pb = new QVBoxLayout(params_box_);
+    pb->setContentsMargins(2, 2, 2, 2);
+    param_maps_ = new QComboBox(params_box_);
+    param_maps_->setObjectName("heat-param-map");
+    param_maps_->setToolTip(tr("The base map whose parameters the trackbars below change"));
+    pb->addWidget(param_maps_);
+    param_grid_ = new QGridLayout;
+    param_grid_->setContentsMargins(2, 2, 2, 2);
+    param_grid_->setColumnStretch(1, 1);
+    pb->addLayout(param_grid_);
+    param_config_ = new QLabel(params_box_);
+    param_config_->setObjectName("heat-param-config");
+    param_config_->setWordWrap(true);
+    param_config_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    param_config_->setToolTip(
+        tr("To keep these values: this entry in a config given to --config "
+           "(docs/formats.md)"));
+    QFont mono = param_config_->font();
+    mono.setFamily("monospace");
+    mono.setPointSizeF(mono.pointSizeF() * 0.85);
+    param_config_->setFont(mono);
+    pb->addWidget(param_config_);
+    side->addWidget(params_box_);
+    connect(param_maps_, &QComboBox::currentTextChanged, this, [this] {
+      if (frame_) UpdateParams(*frame_);
+    });
+
     auto* save_row = new QHBoxLayout;
     save_ = new QPushButton(tr("Save"), panel);
     save_->setObjectName("heat-save");
@@ -209,6 +243,7 @@ class HeatMapTab final : public Tab {
     const Frame::Tuning& t = f.tuning;
     UpdateStates(t.player_states);
     UpdateWeights(t);
+    UpdateParams(f);
     // The file changed on disk while edits were unsaved: the editor dropped them.
     if (last_dirty_ && t.available && !t.dirty && !saved_now && saves_pending_ == 0)
       SetResult(false, tr("The tree file changed on disk: reloaded it, unsaved edits dropped."));
@@ -267,6 +302,25 @@ class HeatMapTab final : public Tab {
     QLabel* value = nullptr;
     qint64 held_until_ms = 0;  ///< the user's value wins over older frames until then
   };
+  // One parameter of the chosen map: a trackbar over [min, max] (whole steps, or 1000 of them).
+  struct ParamRow {
+    Frame::MapParameter spec;
+    QLabel* name = nullptr;
+    QSlider* slider = nullptr;
+    QLabel* value = nullptr;
+    qint64 held_until_ms = 0;
+    double current = 0;  ///< the engine's value, or the user's since it moved the trackbar
+    double ValueOf(int v) const {
+      return spec.whole ? v : spec.min + (spec.max - spec.min) * v / kParamSteps;
+    }
+    int PositionOf(double x) const {
+      if (spec.whole) return static_cast<int>(std::lround(x));
+      return spec.max > spec.min ? static_cast<int>(std::lround(
+                                       (x - spec.min) / (spec.max - spec.min) * kParamSteps))
+                                 : 0;
+    }
+  };
+  static constexpr int kParamSteps = 1000;
 
   // Tells the runner what to compute now (the window only asks on tab or robot changes), and
   // wakes a paused runner so the new map shows without a tick.
@@ -446,6 +500,135 @@ class HeatMapTab final : public Tab {
     });
   }
 
+  static QString ParamText(const Frame::MapParameter& p, double v) {
+    return p.whole ? QString::number(std::lround(v)) : QString::number(v, 'g', 4);
+  }
+
+  // The chosen map's trackbars: rebuilt when the map or its parameters change, else moved to the
+  // engine's values (except one the user holds); refusals and the config entry below them.
+  void UpdateParams(const Frame& f) {
+    std::vector<std::string> maps;
+    for (const Frame::MapParams& m : f.map_params) maps.push_back(m.map);
+    if (maps != param_maps_shown_) {
+      const QString current = param_maps_->currentText();
+      const QSignalBlocker block(param_maps_);
+      param_maps_->clear();
+      for (const std::string& m : maps) param_maps_->addItem(QString::fromStdString(m));
+      const int i = param_maps_->findText(current);
+      param_maps_->setCurrentIndex(i >= 0 ? i : 0);
+      param_maps_shown_ = maps;
+    }
+    params_box_->setVisible(!maps.empty());
+    const std::string map = param_maps_->currentText().toStdString();
+    const Frame::MapParams* shown = nullptr;
+    for (const Frame::MapParams& m : f.map_params)
+      if (m.map == map) shown = &m;
+    std::vector<std::string> names;
+    if (shown)
+      for (const Frame::MapParameter& p : shown->parameters) names.push_back(p.name);
+    if (map != param_map_ || names != param_names_) RebuildParamRows(map, shown);
+    if (!shown) return;
+    const qint64 now = clock_.isValid() ? clock_.elapsed() : 0;
+    for (std::size_t k = 0; k < param_rows_.size(); ++k) {
+      ParamRow& r = param_rows_[k];
+      const double v = shown->parameters[k].value;
+      if (r.PositionOf(v) == r.slider->value()) r.held_until_ms = 0;  // in use now
+      if (r.slider->isSliderDown() || now < r.held_until_ms) continue;
+      r.current = v;
+      const QSignalBlocker block(r.slider);
+      r.slider->setValue(r.PositionOf(v));
+      r.value->setText(ParamText(r.spec, v));
+    }
+    // What a config needs to start with these values.
+    QString entry;
+    for (const ParamRow& r : param_rows_)
+      entry += QString("%1\"%2\": %3")
+                   .arg(entry.isEmpty() ? "" : ", ")
+                   .arg(QString::fromStdString(r.spec.name))
+                   .arg(ParamText(r.spec, r.current));
+    param_config_->setText(QString("{\"plugins\": {\"%1\": {%2}}}%3")
+                               .arg(QString::fromStdString(map), entry,
+                                    f.map_params_pending ? tr("  (precomputing…)") : QString()));
+    for (const std::string& e : f.map_param_errors) {
+      for (ParamRow& r : param_rows_) r.held_until_ms = 0;  // back to the values in use
+      SetResult(false, tr("parameter refused: %1").arg(QString::fromStdString(e)));
+    }
+  }
+
+  void RebuildParamRows(const std::string& map, const Frame::MapParams* shown) {
+    for (ParamRow& r : param_rows_) {
+      delete r.name;
+      delete r.slider;
+      delete r.value;
+    }
+    param_rows_.clear();
+    param_map_ = map;
+    param_names_.clear();
+    if (!shown) return;
+    int line = 0;
+    for (const Frame::MapParameter& p : shown->parameters) {
+      ParamRow r;
+      r.spec = p;
+      r.current = p.value;
+      param_names_.push_back(p.name);
+      r.name = new QLabel(QString::fromStdString(p.name), params_box_);
+      r.name->setToolTip(QString::fromStdString(
+          p.description + (p.unit.empty() || p.unit == "1" ? "" : " (" + p.unit + ")")));
+      r.slider = new QSlider(Qt::Horizontal, params_box_);
+      r.slider->setObjectName(QString::fromStdString("heat-param-" + map + "-" + p.name));
+      if (p.whole)
+        r.slider->setRange(static_cast<int>(std::ceil(p.min)), static_cast<int>(std::floor(p.max)));
+      else
+        r.slider->setRange(0, kParamSteps);
+      r.value = new QLabel(params_box_);
+      r.value->setObjectName(QString::fromStdString("heat-param-value-" + map + "-" + p.name));
+      r.value->setMinimumWidth(r.value->fontMetrics().horizontalAdvance("0.0000") + 4);
+      r.value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      param_grid_->addWidget(r.name, line, 0);
+      param_grid_->addWidget(r.slider, line, 1);
+      param_grid_->addWidget(r.value, line, 2);
+      r.name->show();
+      r.slider->show();
+      r.value->show();
+      const std::size_t index = param_rows_.size();
+      connect(r.slider, &QSlider::valueChanged, this,
+              [this, index](int v) { ParamEdited(index, v); });
+      param_rows_.push_back(r);
+      ++line;
+    }
+  }
+
+  // A parameter trackbar moved: the map's values as the trackbars show them go to the engine,
+  // which precomputes them off the tick's thread.
+  void ParamEdited(std::size_t index, int v) {
+    if (index >= param_rows_.size()) return;
+    ParamRow& r = param_rows_[index];
+    if (!clock_.isValid()) clock_.start();
+    r.held_until_ms = clock_.elapsed() + kHoldMs;
+    r.current = r.ValueOf(v);
+    r.value->setText(ParamText(r.spec, r.current));
+    // The others as they are, not as their trackbars round them.
+    std::vector<double> values;
+    for (const ParamRow& row : param_rows_) values.push_back(row.current);
+    controller_.Post([mail = mail_, map = param_map_, values](Source& s) {
+      try {
+        Strategy* strategy = s.strategy();
+        if (!strategy) throw Error("this source has no strategy to tune");
+        HeatMapEngine& engine = strategy->heat_maps();
+        const int i = engine.IndexOf(map);
+        if (i < 0) throw Error("the strategy has no base map '" + map + "'");
+        sdk::Params params = engine.params(i);
+        if (params.size() != values.size())
+          throw Error("base map '" + map + "' has other parameters now");
+        for (std::size_t k = 0; k < values.size(); ++k) params.Set(k, values[k]);
+        engine.SetParamsInBackground(i, std::move(params));
+      } catch (const std::exception& e) {
+        mail->Add({false, false, std::string("parameter refused: ") + e.what()});
+        throw;  // the runner shows it in the status bar
+      }
+    });
+  }
+
   // Shows what the worker's actions said; true when a save succeeded among them.
   bool TakeNotes() {
     bool saved = false;
@@ -512,6 +695,13 @@ class HeatMapTab final : public Tab {
   QLabel* result_ = nullptr;
   QLabel* file_ = nullptr;
   std::vector<Row> rows_;
+  QGroupBox* params_box_ = nullptr;
+  QComboBox* param_maps_ = nullptr;
+  QGridLayout* param_grid_ = nullptr;
+  QLabel* param_config_ = nullptr;
+  std::vector<ParamRow> param_rows_;
+  std::vector<std::string> param_maps_shown_, param_names_;
+  std::string param_map_;
   std::vector<std::string> states_shown_, maps_shown_;
   std::string shown_state_;
   QElapsedTimer clock_;

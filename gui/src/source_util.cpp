@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <exception>
 
+#include "pbs/core/heat_map.h"
 #include "pbs/core/strategy.h"
 #include "pbs/core/tree_edit.h"
 #include "pbs/gui/source.h"
@@ -48,6 +49,20 @@ void FillHeatMap(Frame& f, const ViewRequest& view, bool has_decision, Strategy&
       f.map_error = e.what();
     }
   }
+  const HeatMapEngine& engine = strategy.heat_maps();
+  for (int i = 0; i < engine.map_count(); ++i) {
+    const sdk::Params& params = engine.params(i);
+    if (params.size() == 0) continue;
+    Frame::MapParams& m = f.map_params.emplace_back();
+    m.map = engine.name(i);
+    for (std::size_t k = 0; k < params.size(); ++k) {
+      const sdk::ParamDecl& d = params.decls()[k];
+      m.parameters.push_back({d.name, d.unit, d.description, d.type != sdk::ParamType::kNumber,
+                              d.min, d.max, params.values()[k]});
+    }
+  }
+  f.map_params_pending = engine.params_pending();
+  f.map_param_errors = strategy.heat_maps().TakeParamErrors();
   Frame::Tuning& t = f.tuning;
   try {
     TreeWeightEditor* editor = source.weights();

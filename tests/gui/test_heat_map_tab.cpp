@@ -25,6 +25,8 @@
 #include <thread>
 
 #include "gui_test_util.h"
+#include "pbs/core/heat_map.h"
+#include "pbs/core/strategy.h"
 #include "pbs/gui/field_widget.h"
 #include "pbs/gui/json_view.h"
 #include "pbs/gui/widgets.h"
@@ -194,6 +196,60 @@ TEST(HeatMapTab, RendersTheSelectedRobotsMapAtGridResolution) {
     // The field takes most of the tab at either size.
     EXPECT_GT(w.field()->width(), width / 2);
   }
+}
+
+// A map parameter's trackbar: the opponents' circles' radius doubled reaches the strategy's engine
+// through its background precomputation, reshapes the map (warmer or colder cells farther from
+// the opponents) and shows as a config entry; a second trackbar of the same map keeps the first
+// one's value (the map's values go as the trackbars show them).
+TEST(HeatMapTab, ParameterTrackbarReshapesTheMapThroughTheBackgroundPrecomputation) {
+  TreeCopy trees;
+  HeatWindow w(trees);
+  w.Tick(250);
+  ASSERT_GT(w.OpenWithMap(), 0);
+  const std::string map = "opponents_circle";
+  const std::string state = StateWithPartialWeight(w.frame(), w, map);
+  ASSERT_FALSE(state.empty());
+  QComboBox* maps = w.Find<QComboBox>("heat-param-map");
+  ASSERT_NE(maps, nullptr);
+  EXPECT_TRUE(maps->isVisible());
+  maps->setCurrentIndex(maps->findText(QString::fromStdString(map)));
+  ASSERT_EQ(maps->currentText().toStdString(), map);
+  QSlider* radius = w.Find<QSlider>(QString::fromStdString("heat-param-" + map + "-radius_m"));
+  QSlider* beta = w.Find<QSlider>(QString::fromStdString("heat-param-" + map + "-beta"));
+  ASSERT_TRUE(radius && beta);
+  EXPECT_EQ(w.text(QString::fromStdString("heat-param-value-" + map + "-radius_m")), "3");
+  EXPECT_TRUE(w.text("heat-param-config").contains("\"beta\": 1}"))  // as in use, not rounded
+      << w.text("heat-param-config").toStdString();
+  const QImage before = w.field()->heat_map_image().copy();
+  HeatMapEngine& engine = w.runner->source().strategy()->heat_maps();
+  const int index = engine.IndexOf(map);
+  ASSERT_GE(index, 0);
+
+  radius->setValue(596);  // [0.1, 10] m in 1000 steps: 6.0004 m
+  w.Refresh();            // the worker takes the edit: precomputed on the engine's thread
+  engine.WaitForParams();
+  w.Refresh();  // the map again, with the new stamps in use
+  const double r = 0.1 + 9.9 * 0.596;
+  EXPECT_NEAR(engine.params(index).Get("radius_m"), r, 1e-9);
+  EXPECT_EQ(engine.params(index).Get("beta"), 1.0);  // untouched: not its trackbar's rounding
+  EXPECT_FALSE(w.frame().map_params_pending);
+  const QImage after = w.field()->heat_map_image().copy();
+  ASSERT_EQ(after.size(), before.size());
+  EXPECT_NE(after, before);
+  EXPECT_EQ(w.text(QString::fromStdString("heat-param-value-" + map + "-radius_m")), "6");
+  EXPECT_TRUE(w.text("heat-param-config").startsWith("{\"plugins\": {\"opponents_circle\": {"))
+      << w.text("heat-param-config").toStdString();
+  EXPECT_TRUE(w.text("heat-param-config").contains("\"radius_m\": 6"))
+      << w.text("heat-param-config").toStdString();
+
+  beta->setValue(beta->maximum());  // beta 10; the radius stays at 6 m
+  w.Refresh();
+  engine.WaitForParams();
+  w.Refresh();
+  EXPECT_NEAR(engine.params(index).Get("beta"), 10, 1e-9);
+  EXPECT_NEAR(engine.params(index).Get("radius_m"), r, 1e-9);
+  EXPECT_EQ(radius->value(), 596);
 }
 
 TEST(HeatMapTab, GoalkeeperHasNoMapAndSaysSo) {

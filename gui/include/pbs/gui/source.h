@@ -112,6 +112,22 @@ struct Frame {
     std::vector<std::pair<std::string, double>> shown_weights;
     bool dirty = false;  ///< edits not saved yet
   } tuning;
+  /// The base maps' parameters as the strategy's heat-map engine uses them (with
+  /// ViewRequest::want_map): the Heat Maps tab's parameter trackbars. A change is precomputed on
+  /// the engine's worker thread and swapped in at a later tick (HeatMapEngine::
+  /// SetParamsInBackground), so the tick never waits for it.
+  struct MapParameter {
+    std::string name, unit, description;
+    bool whole = false;  ///< an integer or a boolean (0 or 1): whole steps only
+    double min = 0, max = 0, value = 0;
+  };
+  struct MapParams {
+    std::string map;
+    std::vector<MapParameter> parameters;
+  };
+  std::vector<MapParams> map_params;  ///< the maps that have parameters, in the engine's order
+  bool map_params_pending = false;    ///< a change is being precomputed, not in use yet
+  std::vector<std::string> map_param_errors;  ///< changes refused since the last frame
   /// Manual commands in force (Skills tab, Control), by robot id - 1.
   std::array<std::optional<sdk::SkillCommand>, 5> manual{};
   /// The opponent robots as the simulator knows them (the embedded match only, empty
