@@ -148,8 +148,10 @@ TEST(SimCliFlags, PortOffsetsLetTwoSimulatorsAndStationsShareAMachine) {
         << sim;
     EXPECT_THAT(sim, ::testing::Not(::testing::HasSubstr("cannot bind"))) << sim;
     EXPECT_THAT(station, ::testing::HasSubstr(i == 0 ? "(ports +4000)" : "(ports +4500)"));
-    EXPECT_THAT(station, ::testing::ContainsRegex("pbs station: stopped after [0-9.]+ s, [0-9]+ "
-                                                  "ticks \\([0-9]+ late\\); score 0 : 0"))
+    EXPECT_THAT(station,
+                ::testing::ContainsRegex("pbs station: stopped after [0-9.]+ s, [0-9]+ "
+                                         "ticks \\([0-9]+ late, started at most [0-9.]+ ms "
+                                         "after their time\\); score 0 : 0"))
         << station;
     EXPECT_THAT(station, ::testing::HasSubstr("  robot 1: connected, ")) << station;
     EXPECT_THAT(station, ::testing::HasSubstr("  log: none\n")) << station;
