@@ -2,6 +2,9 @@
 // with the built-in base maps and the seed team's weights). Figures: docs/benchmarks.md.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -131,6 +134,54 @@ void BM_ParamChange(benchmark::State& state, const char* map) {
 BENCHMARK_CAPTURE(BM_ParamChange, opponents_cone, "opponents_cone")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ParamChange, ideal_pass, "ideal_pass")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ParamChange, forward_field, "forward_field")->Unit(benchmark::kMillisecond);
+
+// The same change as the GUI's parameter trackbars make it (SetParamsInBackground): the ticks go
+// on, back to back, while the engine's worker precomputes. Time: the slowest tick from the
+// request until the new stamps are in use; `ticks`: how many ticks that took; `swap_tick_us`: the
+// tick that swapped them in.
+void BM_ParamChangeInBackground(benchmark::State& state, const char* map) {
+  pbs::PluginHost host;
+  host.AddStaticPlugins();
+  pbs::StrategyConfig config;
+  pbs::HeatMapEngine engine(config.field, 0.1, config.target_tolerance);
+  pbs::LoadBaseMaps(host, config, engine);
+  const auto table =
+      pbs::LoadWeightsFile(std::string(PBS_SOURCE_DIR) + "/config/weights-default.json", engine);
+  const pbs::sdk::World world = Situation(5, true);
+  const auto states = FixedStates(world);
+  std::vector<pbs::RobotMapInput> inputs;
+  for (const auto& s : states)
+    inputs.push_back({s.robot_index, pbs::FindWeights(table, s.player_state), &s.anchors});
+  engine.Compute(world, inputs);
+  const int index = engine.IndexOf(map);
+  pbs::sdk::Params a = engine.params(index), b = a;
+  b.Set(0, a.values()[0] * 0.99);
+  bool flip = false;
+  double ticks = 0, swap_s = 0;
+  for (auto _ : state) {
+    engine.SetParamsInBackground(index, (flip = !flip) ? b : a);
+    double slowest = 0, last = 0;
+    do {
+      const auto t0 = std::chrono::steady_clock::now();
+      engine.Compute(world, inputs);
+      last = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      slowest = std::max(slowest, last);
+      benchmark::DoNotOptimize(engine.target(0));
+      ++ticks;
+    } while (engine.params_pending());
+    swap_s += last;
+    state.SetIterationTime(slowest);
+  }
+  state.counters["ticks"] = benchmark::Counter(ticks, benchmark::Counter::kAvgIterations);
+  state.counters["swap_tick_us"] =
+      benchmark::Counter(swap_s * 1e6, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK_CAPTURE(BM_ParamChangeInBackground, opponents_cone, "opponents_cone")
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ParamChangeInBackground, ideal_pass, "ideal_pass")
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

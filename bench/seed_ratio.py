@@ -6,17 +6,25 @@
                                            by one of ours, by an opponent or by nobody (a third
                                            each), our goalkeeper on its line
   seed_ratio.py ratio --seed-reference PY --pbs BIN FILE.jsonl [--repeat N] [--rounds R]
-                                           times the seed's method (PY, seed_reference.py) and
+                    [--cpu N|all]          times the seed's method (PY, seed_reference.py) and
                                            `pbs eval FILE --repeat N` on the same situations,
-                                           alternately, R rounds, and prints the means and ratios
+                                           alternately, R rounds, and prints the means and ratios;
+                                           both on the same CPU: N, or each CPU of the machine in
+                                           turn (all, the default)
 
 The seed's method always computes a play from its holder, so a situation whose ball is the
 opponent's or nobody's is given to it with our first field robot as the holder (its cost does not
 depend on who holds the ball); PBS decides each situation as it is. For 5 v 5 the brief's own
 figure is `seed_reference.py bench N` (its own random situations): `ratio` prints that too when
 TEAM is 5. Times are per tick, in microseconds, wall clock on both sides (run on a quiet machine).
+
+Both sides of a round run pinned to one CPU: the CPUs of a virtual machine need not be equally
+fast (on the development machine one of the two ran PBS 1.55x and the seed's method 1.3x slower
+than the other, for hours), and a ratio of two programs on two different CPUs measures the CPUs.
 """
+import os
 import importlib.util
+import itertools
 import json
 import statistics
 import subprocess
@@ -91,7 +99,7 @@ def seed_bench(seed_path, n):
 
 def ratio(args):
     seed_path = pbs = None
-    repeat, rounds, files = 200, 2, []
+    repeat, rounds, files, cpu = 200, 2, [], "all"
     it = iter(args)
     for a in it:
         if a == "--seed-reference":
@@ -102,20 +110,24 @@ def ratio(args):
             repeat = int(next(it))
         elif a == "--rounds":
             rounds = int(next(it))
+        elif a == "--cpu":
+            cpu = next(it)
         else:
             files.append(a)
     if not seed_path or not pbs or len(files) != 1:
         sys.exit("usage: seed_ratio.py ratio --seed-reference PY --pbs BIN FILE.jsonl "
-                 "[--repeat N] [--rounds R]")
+                 "[--repeat N] [--rounds R] [--cpu N|all]")
+    cpus = sorted(os.sched_getaffinity(0)) if cpu == "all" else [int(cpu)]
     with open(files[0]) as f:
         sits = [json.loads(line) for line in f if line.strip()]
     team = len(sits[0]["team"])
     seed = load_seed(seed_path)
     seed_sits = [for_seed(s) for s in sits]
-    for r in range(rounds):
+    for r, c in itertools.product(range(rounds), cpus):
+        os.sched_setaffinity(0, {c})  # this process (the seed's method) and its children (PBS)
         seed_us = time_seed(seed, seed_sits)
         pbs_us, maps_us = time_pbs(pbs, files[0], repeat)
-        line = (f"round {r + 1}: {team} v {team}, {len(sits)} situations: seed's method "
+        line = (f"round {r + 1}, cpu {c}: {team} v {team}, {len(sits)} situations: seed's method "
                 f"{seed_us:.0f} us, PBS {pbs_us:.1f} us (maps {maps_us:.1f} us): "
                 f"1/{seed_us / pbs_us:.0f}")
         if team == 5:
