@@ -13,6 +13,7 @@
 #include "pbs/core/heat_map.h"
 #include "pbs/core/map_weights.h"
 #include "pbs/core/plugin_host.h"
+#include "pbs/core/strategy.h"
 
 namespace {
 
@@ -142,9 +143,10 @@ BENCHMARK_CAPTURE(BM_ParamChange, forward_field, "forward_field")->Unit(benchmar
 void BM_ParamChangeInBackground(benchmark::State& state, const char* map) {
   pbs::PluginHost host;
   host.AddStaticPlugins();
-  pbs::StrategyConfig config;
-  pbs::HeatMapEngine engine(config.field, 0.1, config.target_tolerance);
-  pbs::LoadBaseMaps(host, config, engine);
+  // The shipped strategy's engine: its player tree's leaves have their static sums prepared,
+  // which a static map's change makes again.
+  pbs::Strategy strategy(pbs::LoadStrategyConfigOrDefault(""), host);
+  pbs::HeatMapEngine& engine = strategy.heat_maps();
   const auto table =
       pbs::LoadWeightsFile(std::string(PBS_SOURCE_DIR) + "/config/weights-default.json", engine);
   const pbs::sdk::World world = Situation(5, true);
@@ -155,7 +157,11 @@ void BM_ParamChangeInBackground(benchmark::State& state, const char* map) {
   engine.Compute(world, inputs);
   const int index = engine.IndexOf(map);
   pbs::sdk::Params a = engine.params(index), b = a;
-  b.Set(0, a.values()[0] * 0.99);
+  // Alternate two values of its first parameter that is not 0 (0.99 of 0 would be no change).
+  std::size_t k = 0;
+  while (k + 1 < a.size() && a.values()[k] == 0) ++k;
+  const pbs::sdk::ParamDecl& d = a.decls()[k];
+  b.Set(k, a.values()[k] != 0 ? a.values()[k] * 0.99 : a.values()[k] + 0.01 * (d.max - d.min));
   bool flip = false;
   double ticks = 0, swap_s = 0;
   for (auto _ : state) {
@@ -180,6 +186,9 @@ BENCHMARK_CAPTURE(BM_ParamChangeInBackground, opponents_cone, "opponents_cone")
     ->UseManualTime()
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ParamChangeInBackground, ideal_pass, "ideal_pass")
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ParamChangeInBackground, forward_field, "forward_field")
     ->UseManualTime()
     ->Unit(benchmark::kMicrosecond);
 

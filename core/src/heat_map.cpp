@@ -9,6 +9,7 @@
 #include <limits>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 #include "heat_map_internal.h"
 #include "map_calls.h"
@@ -227,6 +228,9 @@ struct HeatMapEngine::Background {
   std::condition_variable wake, idle;
   std::vector<Job> queue;
   std::vector<Done> done;
+  /// Precomputations a swap-in replaced, freed here rather than in the tick: the opponents'
+  /// cone's 360 stamps are 5 MB, whose release cost the swapping tick about 1 ms.
+  std::vector<std::shared_ptr<const Prepared>> retired;
   bool running = false;
   bool stop = false;
   std::thread thread;
@@ -234,8 +238,16 @@ struct HeatMapEngine::Background {
   void Run(const sdk::GridSpec& grid, const sdk::Field& field, std::atomic<int>& count) {
     std::unique_lock lock(mutex);
     for (;;) {
-      wake.wait(lock, [&] { return stop || !queue.empty(); });
+      wake.wait(lock, [&] { return stop || !queue.empty() || !retired.empty(); });
       if (stop) return;
+      if (!retired.empty()) {
+        std::vector<std::shared_ptr<const Prepared>> old;
+        old.swap(retired);
+        lock.unlock();
+        old.clear();
+        lock.lock();
+        continue;
+      }
       Job job = std::move(queue.front());
       queue.erase(queue.begin());
       running = true;
@@ -316,7 +328,8 @@ struct HeatMapEngine::Impl {
     ctx.grid = &grid;
     return ctx;
   }
-  void Install(int index, std::shared_ptr<const Prepared> prep);
+  /// Puts `prep` in use for map `index`; returns the one it replaced.
+  std::shared_ptr<const Prepared> Install(int index, std::shared_ptr<const Prepared> prep);
   void SwapInFinished();
   void ReportPending();
   Cached& CachedStatic(bool rule, const MapWeights& w);
@@ -333,10 +346,11 @@ struct HeatMapEngine::Impl {
   void ComposeWhole(std::size_t k, bool plan_built = false);
 };
 
-void HeatMapEngine::Impl::Install(int index, std::shared_ptr<const Prepared> prep) {
+std::shared_ptr<const Prepared> HeatMapEngine::Impl::Install(int index,
+                                                             std::shared_ptr<const Prepared> prep) {
   Slot& s = *slots[static_cast<std::size_t>(index)];
   const bool was_static = s.prep && s.prep->is_static;
-  s.prep = std::move(prep);
+  std::shared_ptr<const Prepared> old = std::exchange(s.prep, std::move(prep));
   if (was_static != s.prep->is_static) {
     auto& list = s.rule() ? static_rules : static_influences;
     if (s.prep->is_static) {
@@ -351,6 +365,7 @@ void HeatMapEngine::Impl::Install(int index, std::shared_ptr<const Prepared> pre
     rule_cache.clear();
     MakePrepared();
   }
+  return old;
 }
 
 // Scratch as large as a tick may need, made (and its pages touched) when a map is added, not
@@ -418,6 +433,7 @@ void HeatMapEngine::Impl::SwapInFinished() {
     if (background.done.empty()) return;
     done.swap(background.done);
   }
+  std::vector<std::shared_ptr<const Prepared>> old;
   for (Background::Done& d : done) {
     Slot& s = *slots[static_cast<std::size_t>(d.index)];
     if (!d.error.empty()) {
@@ -425,8 +441,15 @@ void HeatMapEngine::Impl::SwapInFinished() {
       if (d.serial == s.serial) s.requested = s.prep->params.values();
       continue;
     }
-    if (d.serial == s.serial) Install(d.index, std::move(d.prep));  // else superseded
+    // A superseded one is freed with the replaced ones, on the worker too.
+    old.push_back(d.serial == s.serial ? Install(d.index, std::move(d.prep)) : std::move(d.prep));
   }
+  if (old.empty()) return;
+  {
+    std::lock_guard lock(background.mutex);
+    for (auto& p : old) background.retired.push_back(std::move(p));
+  }
+  background.wake.notify_all();
 }
 
 // The faults of precomputes that failed when their maps were added, in the tick's list.
