@@ -172,6 +172,9 @@ struct Match::Impl {
     }
     steps_per_tick = std::max<int>(
         1, static_cast<int>(std::lround(1.0 / options.tick_hz / world.config().step_s)));
+    // Every tick's time is kept: room for all of them now, not a reallocation between ticks.
+    for (auto& v : tick_us)
+      v.reserve(static_cast<std::size_t>(options.duration_s * options.tick_hz) + 64);
     if (TeamsOnTwoThreads(options)) team_thread = std::make_unique<TeamThread>();
   }
 
@@ -302,9 +305,12 @@ struct Match::Impl {
     const auto a = std::chrono::steady_clock::now();
     const double cpu0 = ThreadCpuSeconds();
     const Decision& d = strategies[static_cast<std::size_t>(team)]->Tick(in);
+    // Both clocks read before the times are stored: a growing vector's copy is not the tick's.
+    const double wall_us = Seconds(a, std::chrono::steady_clock::now()) * 1e6;
+    const double cpu_us = (ThreadCpuSeconds() - cpu0) * 1e6;
     const auto i = static_cast<std::size_t>(team);
-    tick_us[i].push_back(static_cast<float>(Seconds(a, std::chrono::steady_clock::now()) * 1e6));
-    tick_max_cpu_us[i] = std::max(tick_max_cpu_us[i], (ThreadCpuSeconds() - cpu0) * 1e6);
+    tick_us[i].push_back(static_cast<float>(wall_us));
+    tick_max_cpu_us[i] = std::max(tick_max_cpu_us[i], cpu_us);
     return d;
   }
 
