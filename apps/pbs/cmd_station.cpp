@@ -112,8 +112,8 @@ int RunStation(const Args& args) {
               << (station.recorder() ? ", log " + station.recorder()->path() : ", no log")
               << std::endl;
 
-  // The tick runs on this thread: real-time scheduling, when asked, from here on. The log's
-  // writer keeps its ordinary priority.
+  // The tick runs on this thread (and writes the log's records): real-time scheduling, when
+  // asked, from here on. The RefBox client's thread, started above, keeps its ordinary one.
   std::optional<RealtimeResult> realtime;
   if (p.Has("--realtime")) {
     realtime = EnterRealtime(kRealtimePriority);

@@ -3,9 +3,11 @@
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 
 namespace pbs {
 
@@ -17,19 +19,39 @@ std::string Reason(int err) {
   return r;
 }
 
-// mlockall once per process; its outcome is kept for later callers.
+// True when the effective capability set holds capability `bit` (/proc/self/status, CapEff).
+bool HasCapability(int bit) {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("CapEff:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> bit) & 1;
+  return false;
+}
+
+// mlockall once per process; its outcome is kept for later callers. Future pages are locked
+// only where no limit can be reached (CAP_IPC_LOCK or an unlimited memlock limit): with a
+// limit, a later allocation past it would fail, and the station would stop rather than play on.
 struct MemoryLock {
   bool locked = false;
-  int error = 0;
+  std::string error;
 };
 
 const MemoryLock& LockMemoryOnce() {
   static const MemoryLock lock = [] {
     MemoryLock m;
+    constexpr int kCapIpcLock = 14;
+    rlimit limit{};
+    const bool unlimited =
+        getrlimit(RLIMIT_MEMLOCK, &limit) == 0 && limit.rlim_cur == RLIM_INFINITY;
+    if (!unlimited && !HasCapability(kCapIpcLock)) {
+      m.error = "memory lock skipped: the memlock limit is " +
+                std::to_string(limit.rlim_cur / 1024) +
+                " KiB (needs root with CAP_IPC_LOCK, or `memlock unlimited`)";
+      return m;
+    }
     if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0)
       m.locked = true;
     else
-      m.error = errno;
+      m.error = std::string("memory lock refused: ") + std::strerror(errno);
     return m;
   }();
   return lock;
@@ -64,19 +86,18 @@ std::string RealtimeResult::Describe(int priority) const {
 
 RealtimeResult EnterRealtime(int priority) {
   RealtimeResult r;
+  if (priority < sched_get_priority_min(SCHED_FIFO) ||
+      priority > sched_get_priority_max(SCHED_FIFO)) {
+    r.error.append("SCHED_FIFO ").append(std::to_string(priority)).append(" refused: ");
+    r.error += Reason(EINVAL);
+    return r;  // nothing changed, the memory not locked either
+  }
   const MemoryLock& lock = LockMemoryOnce();
   r.locked = lock.locked;
-  if (!lock.locked)
-    r.error = std::string("memory lock refused: ") + std::strerror(lock.error) +
-              (lock.error == ENOMEM || lock.error == EPERM
-                   ? " (needs root, CAP_IPC_LOCK or a memlock limit)"
-                   : "");
+  r.error = lock.error;
   sched_param p{};
   p.sched_priority = priority;
-  const int err = priority >= sched_get_priority_min(SCHED_FIFO) &&
-                          priority <= sched_get_priority_max(SCHED_FIFO)
-                      ? pthread_setschedparam(pthread_self(), SCHED_FIFO, &p)
-                      : EINVAL;
+  const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p);
   if (err == 0) {
     r.fifo = true;
   } else {

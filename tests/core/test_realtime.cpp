@@ -1,7 +1,6 @@
 // Real-time scheduling (pbs/core/realtime.h). Each case runs in a child process (a death test):
 // locking the memory lasts for the whole process, and the test binary's other cases should not
 // run with it.
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "pbs/core/realtime.h"
+#include "test_util.h"
 
 namespace pbs {
 namespace {
@@ -22,18 +22,22 @@ namespace {
 }
 
 TEST(RealtimeDeathTest, EnterRealtimeGivesTheThreadFifoOrSaysWhyNot) {
+  const test::RealtimeRights may = test::RealtimeRightsOf(kRealtimePriority);
   EXPECT_EXIT(
       {
         const RealtimeResult r = EnterRealtime(kRealtimePriority);
         const std::string policy = ThreadSchedulingName();
-        if (geteuid() == 0)  // root may: both must hold
-          Exit(r.ok() && r.error.empty() && policy == "SCHED_FIFO 20" &&
-                   r.Describe(kRealtimePriority) == "SCHED_FIFO 20, memory locked",
-               "as root: " + r.Describe(kRealtimePriority) + ", policy " + policy);
-        // Without privilege: what was refused, and the thread as it was.
-        Exit(!r.ok() && r.error.find("refused") != std::string::npos &&
-                 (r.fifo || policy == "SCHED_OTHER"),
-             "unprivileged: " + r.Describe(kRealtimePriority) + ", policy " + policy);
+        const std::string got = r.Describe(kRealtimePriority) + ", policy " + policy;
+        // What the process may have, it gets; what it may not, is said.
+        if (r.fifo != may.fifo || r.locked != may.lock) Exit(false, "rights differ: " + got);
+        if (r.fifo != (policy == "SCHED_FIFO 20")) Exit(false, "policy: " + got);
+        if (!r.fifo && r.error.find("SCHED_FIFO 20 refused: ") == std::string::npos)
+          Exit(false, "no reason: " + got);
+        if (!r.locked && r.error.find("memory lock") == std::string::npos)
+          Exit(false, "no reason: " + got);
+        Exit(!r.ok() || (r.error.empty() &&
+                         r.Describe(kRealtimePriority) == "SCHED_FIFO 20, memory locked"),
+             got);
       },
       testing::ExitedWithCode(0), "");
 }
@@ -42,8 +46,8 @@ TEST(RealtimeDeathTest, AnImpossiblePriorityIsRefusedWithTheReason) {
   EXPECT_EXIT(
       {
         const RealtimeResult r = EnterRealtime(100);
-        Exit(!r.fifo && !r.ok() &&
-                 r.error.find("SCHED_FIFO 100 refused: Invalid argument") != std::string::npos &&
+        // Refused before anything changed: the memory is not locked either.
+        Exit(!r.fifo && !r.locked && r.error == "SCHED_FIFO 100 refused: Invalid argument" &&
                  ThreadSchedulingName() == "SCHED_OTHER",
              r.Describe(100) + ", policy " + ThreadSchedulingName());
       },
@@ -59,7 +63,8 @@ TEST(RealtimeDeathTest, ScopedRealtimeGivesTheThreadItsPolicyBack) {
           inside = ThreadSchedulingName();
           if (scope.result().fifo != (inside == "SCHED_FIFO 20")) Exit(false, "inside: " + inside);
         }
-        if (geteuid() == 0 && inside != "SCHED_FIFO 20") Exit(false, "as root, inside: " + inside);
+        if (test::RealtimeRightsOf(kRealtimePriority).fifo && inside != "SCHED_FIFO 20")
+          Exit(false, "allowed, yet inside: " + inside);
         Exit(ThreadSchedulingName() == "SCHED_OTHER", "after: " + ThreadSchedulingName());
       },
       testing::ExitedWithCode(0), "");

@@ -630,12 +630,14 @@ TEST(PbsStation, StopsOnSigtermWithAWholeLogAndPrintsJsonStatus) {
   ASSERT_TRUE(lines.back().contains("summary"));
   EXPECT_EQ(lines.back()["summary"]["ticks"], lines.back()["ticks"]);
   EXPECT_EQ(lines.back()["summary"]["log"], log);
-  // --realtime: root gets it (the tests run as root in CI); anyone else is told why not.
+  // --realtime: granted where the process may have it (root with its capabilities, as in CI),
+  // else what was refused is said.
   const std::string rt = lines.back()["summary"]["realtime"].get<std::string>();
-  if (::geteuid() == 0)
+  const test::RealtimeRights may = test::RealtimeRightsOf(20);
+  if (may.fifo && may.lock)
     EXPECT_EQ(rt, "SCHED_FIFO 20, memory locked");
   else
-    EXPECT_NE(rt.find("refused"), std::string::npos) << rt;
+    EXPECT_THAT(rt, ::testing::ContainsRegex("refused|skipped")) << rt;
   EXPECT_GE(lines.back()["summary"]["start_lag_max_us"].get<double>(), 0);
   LogReader reader(log);
   std::uint64_t decisions = 0;

@@ -40,8 +40,10 @@ struct RealtimeResult {
   std::string Describe(int priority) const;
 };
 
-/// Locks the process's memory (once; current and future pages) and puts the calling thread
-/// under SCHED_FIFO at `priority` (1-99, else EINVAL is reported). Never throws.
+/// Locks the process's memory (once; current and future pages, where no memlock limit can be
+/// reached: CAP_IPC_LOCK or an unlimited limit, else it is skipped and said) and puts the calling
+/// thread under SCHED_FIFO at `priority` (1-99; another is refused with EINVAL, and then nothing
+/// changes). Threads the caller starts afterwards inherit its policy. Never throws.
 RealtimeResult EnterRealtime(int priority);
 
 /// The calling thread's policy as text: "SCHED_FIFO 20", "SCHED_OTHER", ...
