@@ -156,6 +156,10 @@ void BM_ParamChangeInBackground(benchmark::State& state, const char* map) {
     inputs.push_back({s.robot_index, pbs::FindWeights(table, s.player_state), &s.anchors});
   engine.Compute(world, inputs);
   const int index = engine.IndexOf(map);
+  if (index < 0 || engine.params(index).size() == 0) {
+    state.SkipWithError("no such base map, or it has no parameters");
+    return;
+  }
   pbs::sdk::Params a = engine.params(index), b = a;
   // Alternate two values of its first parameter that is not 0 (0.99 of 0 would be no change).
   std::size_t k = 0;

@@ -117,7 +117,10 @@ def ratio(args):
     if not seed_path or not pbs or len(files) != 1:
         sys.exit("usage: seed_ratio.py ratio --seed-reference PY --pbs BIN FILE.jsonl "
                  "[--repeat N] [--rounds R] [--cpu N|all]")
-    cpus = sorted(os.sched_getaffinity(0)) if cpu == "all" else [int(cpu)]
+    allowed = sorted(os.sched_getaffinity(0))
+    if cpu != "all" and (not cpu.isdigit() or int(cpu) not in allowed):
+        sys.exit(f"--cpu: expected all or one of {', '.join(map(str, allowed))}, not '{cpu}'")
+    cpus = allowed if cpu == "all" else [int(cpu)]
     with open(files[0]) as f:
         sits = [json.loads(line) for line in f if line.strip()]
     team = len(sits[0]["team"])

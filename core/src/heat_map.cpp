@@ -1,5 +1,8 @@
 #include "pbs/core/heat_map.h"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <atomic>
 #include <bit>
@@ -236,6 +239,10 @@ struct HeatMapEngine::Background {
   std::thread thread;
 
   void Run(const sdk::GridSpec& grid, const sdk::Field& field, std::atomic<int>& count) {
+    // A thread inherits its creator's policy: started by a real-time tick thread (a station's
+    // --realtime), the 37 ms of a cone's stamps would hold its core against everything else.
+    sched_param ordinary{};
+    pthread_setschedparam(pthread_self(), SCHED_OTHER, &ordinary);
     std::unique_lock lock(mutex);
     for (;;) {
       wake.wait(lock, [&] { return stop || !queue.empty() || !retired.empty(); });
@@ -302,6 +309,8 @@ struct HeatMapEngine::Impl {
   std::uint64_t serial = 0;
   Background background;
   std::vector<std::string> param_errors;
+  std::vector<std::string> recent_param_errors;  // the last few, kept for readers
+  std::uint64_t param_error_count = 0;
 
   sdk::World world;
   std::vector<Robot> robots;
@@ -437,6 +446,9 @@ void HeatMapEngine::Impl::SwapInFinished() {
   for (Background::Done& d : done) {
     Slot& s = *slots[static_cast<std::size_t>(d.index)];
     if (!d.error.empty()) {
+      ++param_error_count;
+      recent_param_errors.push_back(d.error);
+      if (recent_param_errors.size() > 8) recent_param_errors.erase(recent_param_errors.begin());
       param_errors.push_back(std::move(d.error));
       if (d.serial == s.serial) s.requested = s.prep->params.values();
       continue;
@@ -608,6 +620,22 @@ void HeatMapEngine::WaitForParams() {
     b.idle.wait(lock, [&] { return b.queue.empty() && !b.running; });
   }
   impl_->SwapInFinished();
+}
+
+void HeatMapEngine::SwapInParams() {
+  impl_->SwapInFinished();
+}
+
+const std::vector<double>& HeatMapEngine::requested_params(int index) const {
+  return impl_->slots.at(static_cast<std::size_t>(index))->requested;
+}
+
+std::uint64_t HeatMapEngine::param_error_count() const {
+  return impl_->param_error_count;
+}
+
+const std::vector<std::string>& HeatMapEngine::recent_param_errors() const {
+  return impl_->recent_param_errors;
 }
 
 std::vector<std::string> HeatMapEngine::TakeParamErrors() {

@@ -25,8 +25,10 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSlider>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <exception>
 #include <map>
@@ -310,15 +312,30 @@ class HeatMapTab final : public Tab {
     QLabel* value = nullptr;
     qint64 held_until_ms = 0;
     double current = 0;  ///< the engine's value, or the user's since it moved the trackbar
+    // The trackbar's whole range, or none (an empty one: the trackbar is disabled).
+    int Low() const { return spec.whole ? ToInt(std::ceil(spec.min)) : 0; }
+    int High() const {
+      return spec.whole ? std::max(Low(), ToInt(std::floor(spec.max))) : kParamSteps;
+    }
+    bool Movable() const { return spec.whole ? Low() < High() : spec.max > spec.min; }
+    // A step's value: whole, or rounded to a decimal one place finer than a step (so that a
+    // config gets 6.0004, not 6.000400000000001), the ends exactly min and max.
     double ValueOf(int v) const {
-      return spec.whole ? v : spec.min + (spec.max - spec.min) * v / kParamSteps;
+      if (spec.whole) return std::clamp(v, Low(), High());
+      if (v <= 0) return spec.min;
+      if (v >= kParamSteps) return spec.max;
+      const double step = (spec.max - spec.min) / kParamSteps;
+      const double scale = std::pow(10.0, std::clamp(std::ceil(-std::log10(step)) + 1, 0.0, 12.0));
+      const double x = std::round((spec.min + step * v) * scale) / scale;
+      return std::clamp(x, spec.min, spec.max);
     }
     int PositionOf(double x) const {
-      if (spec.whole) return static_cast<int>(std::lround(x));
-      return spec.max > spec.min ? static_cast<int>(std::lround(
-                                       (x - spec.min) / (spec.max - spec.min) * kParamSteps))
-                                 : 0;
+      if (spec.whole) return std::clamp(ToInt(std::round(x)), Low(), High());
+      if (!(spec.max > spec.min)) return 0;
+      return std::clamp(ToInt(std::round((x - spec.min) / (spec.max - spec.min) * kParamSteps)), 0,
+                        kParamSteps);
     }
+    static int ToInt(double x) { return static_cast<int>(std::clamp(x, -1e9, 1e9)); }
   };
   static constexpr int kParamSteps = 1000;
 
@@ -501,7 +518,13 @@ class HeatMapTab final : public Tab {
   }
 
   static QString ParamText(const Frame::MapParameter& p, double v) {
-    return p.whole ? QString::number(std::lround(v)) : QString::number(v, 'g', 4);
+    return p.whole ? QString::number(std::llround(v)) : QString::number(v, 'g', 4);
+  }
+  // As a config must have it: the shortest text that reads back as the same number.
+  static QString ConfigNumber(double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return QString::fromLatin1(buf, static_cast<int>(r.ptr - buf));
   }
 
   // The chosen map's trackbars: rebuilt when the map or its parameters change, else moved to the
@@ -545,13 +568,27 @@ class HeatMapTab final : public Tab {
       entry += QString("%1\"%2\": %3")
                    .arg(entry.isEmpty() ? "" : ", ")
                    .arg(QString::fromStdString(r.spec.name))
-                   .arg(ParamText(r.spec, r.current));
+                   .arg(ConfigNumber(r.current));
     param_config_->setText(QString("{\"plugins\": {\"%1\": {%2}}}%3")
                                .arg(QString::fromStdString(map), entry,
                                     f.map_params_pending ? tr("  (precomputing…)") : QString()));
-    for (const std::string& e : f.map_param_errors) {
+    // Each refusal once, by the count since the start (frames may be skipped or shown again).
+    if (f.map_param_error_count > param_errors_seen_) {
+      const auto fresh = std::min<std::uint64_t>(f.map_param_error_count - param_errors_seen_,
+                                                 f.map_param_errors.size());
+      for (std::size_t i = f.map_param_errors.size() - fresh; i < f.map_param_errors.size(); ++i)
+        SetResult(false,
+                  tr("parameter refused: %1").arg(QString::fromStdString(f.map_param_errors[i])));
       for (ParamRow& r : param_rows_) r.held_until_ms = 0;  // back to the values in use
-      SetResult(false, tr("parameter refused: %1").arg(QString::fromStdString(e)));
+    }
+    param_errors_seen_ = f.map_param_error_count;
+    // A paused runner makes no frame by itself: ask for one until the change is in use.
+    if (f.map_params_pending && !param_poll_) {
+      param_poll_ = true;
+      QTimer::singleShot(50, this, [this] {
+        param_poll_ = false;
+        controller_.Post([](Source&) {});
+      });
     }
   }
 
@@ -576,10 +613,8 @@ class HeatMapTab final : public Tab {
           p.description + (p.unit.empty() || p.unit == "1" ? "" : " (" + p.unit + ")")));
       r.slider = new QSlider(Qt::Horizontal, params_box_);
       r.slider->setObjectName(QString::fromStdString("heat-param-" + map + "-" + p.name));
-      if (p.whole)
-        r.slider->setRange(static_cast<int>(std::ceil(p.min)), static_cast<int>(std::floor(p.max)));
-      else
-        r.slider->setRange(0, kParamSteps);
+      r.slider->setRange(r.Low(), r.High());
+      r.slider->setEnabled(r.Movable());  // a range of one value has nothing to move
       r.value = new QLabel(params_box_);
       r.value->setObjectName(QString::fromStdString("heat-param-value-" + map + "-" + p.name));
       r.value->setMinimumWidth(r.value->fontMetrics().horizontalAdvance("0.0000") + 4);
@@ -702,6 +737,8 @@ class HeatMapTab final : public Tab {
   std::vector<ParamRow> param_rows_;
   std::vector<std::string> param_maps_shown_, param_names_;
   std::string param_map_;
+  std::uint64_t param_errors_seen_ = 0;
+  bool param_poll_ = false;
   std::vector<std::string> states_shown_, maps_shown_;
   std::string shown_state_;
   QElapsedTimer clock_;

@@ -41,6 +41,9 @@ std::string CheckTreeFiles(Strategy& strategy, TreeWeightEditor* editor) {
 void FillHeatMap(Frame& f, const ViewRequest& view, bool has_decision, Strategy& strategy,
                  Source& source) {
   f.map_robot = view.selected_robot;
+  // A finished parameter change first, so that this frame's map and values agree (and a paused
+  // window shows it without a tick).
+  strategy.heat_maps().SwapInParams();
   if (has_decision) {
     try {
       f.has_map = strategy.MapOf(view.selected_robot, view.map_state, f.map);
@@ -49,20 +52,22 @@ void FillHeatMap(Frame& f, const ViewRequest& view, bool has_decision, Strategy&
       f.map_error = e.what();
     }
   }
-  const HeatMapEngine& engine = strategy.heat_maps();
+  HeatMapEngine& engine = strategy.heat_maps();
   for (int i = 0; i < engine.map_count(); ++i) {
     const sdk::Params& params = engine.params(i);
     if (params.size() == 0) continue;
+    const std::vector<double>& asked = engine.requested_params(i);
     Frame::MapParams& m = f.map_params.emplace_back();
     m.map = engine.name(i);
     for (std::size_t k = 0; k < params.size(); ++k) {
       const sdk::ParamDecl& d = params.decls()[k];
       m.parameters.push_back({d.name, d.unit, d.description, d.type != sdk::ParamType::kNumber,
-                              d.min, d.max, params.values()[k]});
+                              d.min, d.max, k < asked.size() ? asked[k] : params.values()[k]});
     }
   }
   f.map_params_pending = engine.params_pending();
-  f.map_param_errors = strategy.heat_maps().TakeParamErrors();
+  f.map_param_error_count = engine.param_error_count();
+  f.map_param_errors = engine.recent_param_errors();
   Frame::Tuning& t = f.tuning;
   try {
     TreeWeightEditor* editor = source.weights();

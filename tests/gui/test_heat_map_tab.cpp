@@ -24,6 +24,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/faulty_config.h"
 #include "gui_test_util.h"
 #include "pbs/core/heat_map.h"
 #include "pbs/core/strategy.h"
@@ -227,11 +228,16 @@ TEST(HeatMapTab, ParameterTrackbarReshapesTheMapThroughTheBackgroundPrecomputati
   ASSERT_GE(index, 0);
 
   radius->setValue(596);  // [0.1, 10] m in 1000 steps: 6.0004 m
-  w.Refresh();            // the worker takes the edit: precomputed on the engine's thread
-  engine.WaitForParams();
-  w.Refresh();  // the map again, with the new stamps in use
-  const double r = 0.1 + 9.9 * 0.596;
-  EXPECT_NEAR(engine.params(index).Get("radius_m"), r, 1e-9);
+  // The worker takes the edit; the engine's own thread precomputes it, and the frames (no tick:
+  // as a paused window) swap it in once it is done.
+  w.Refresh();
+  for (int i = 0;
+       i < 300 && (w.frame().map_params_pending || engine.params(index).Get("radius_m") != 6.0004);
+       ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    w.Refresh();
+  }
+  EXPECT_EQ(engine.params(index).Get("radius_m"), 6.0004);  // a step, as a config writes it
   EXPECT_EQ(engine.params(index).Get("beta"), 1.0);  // untouched: not its trackbar's rounding
   EXPECT_FALSE(w.frame().map_params_pending);
   const QImage after = w.field()->heat_map_image().copy();
@@ -240,16 +246,49 @@ TEST(HeatMapTab, ParameterTrackbarReshapesTheMapThroughTheBackgroundPrecomputati
   EXPECT_EQ(w.text(QString::fromStdString("heat-param-value-" + map + "-radius_m")), "6");
   EXPECT_TRUE(w.text("heat-param-config").startsWith("{\"plugins\": {\"opponents_circle\": {"))
       << w.text("heat-param-config").toStdString();
-  EXPECT_TRUE(w.text("heat-param-config").contains("\"radius_m\": 6"))
+  EXPECT_TRUE(w.text("heat-param-config").contains("\"radius_m\": 6.0004,"))
       << w.text("heat-param-config").toStdString();
 
-  beta->setValue(beta->maximum());  // beta 10; the radius stays at 6 m
+  beta->setValue(beta->maximum());  // the top step is the maximum exactly; the radius stays
   w.Refresh();
   engine.WaitForParams();
   w.Refresh();
-  EXPECT_NEAR(engine.params(index).Get("beta"), 10, 1e-9);
-  EXPECT_NEAR(engine.params(index).Get("radius_m"), r, 1e-9);
+  EXPECT_EQ(engine.params(index).Get("beta"), 10.0);
+  EXPECT_EQ(engine.params(index).Get("radius_m"), 6.0004);
   EXPECT_EQ(radius->value(), 596);
+}
+
+// A value the map cannot be precomputed with (faulty_map's mode 4: its stamp is NaN) is refused:
+// the tab says why, once, and the trackbar goes back to the value in use, which the engine kept.
+TEST(HeatMapTab, ARefusedParameterSaysWhyAndTheTrackbarGoesBack) {
+  const std::string config =
+      test::WriteFaultyConfig(test::FreshDir("gui-param-refused", "config"), {});
+  HeatWindow w(config);
+  w.Tick(50);
+  ASSERT_GT(w.OpenWithMap(), 0);
+  QComboBox* maps = w.Find<QComboBox>("heat-param-map");
+  maps->setCurrentIndex(maps->findText("faulty_map"));
+  ASSERT_EQ(maps->currentText(), "faulty_map");
+  QSlider* mode = w.Find<QSlider>("heat-param-faulty_map-mode");
+  ASSERT_NE(mode, nullptr);
+  EXPECT_EQ(mode->minimum(), 0);  // an integer: whole steps over its range
+  EXPECT_EQ(mode->maximum(), 5);
+  HeatMapEngine& engine = w.runner->source().strategy()->heat_maps();
+  const int index = engine.IndexOf("faulty_map");
+
+  mode->setValue(4);
+  w.Refresh();
+  engine.WaitForParams();
+  w.Refresh();
+  EXPECT_EQ(engine.params(index).Get("mode"), 0);  // the old stamps are still in use
+  const QString result = w.text("heat-result");
+  EXPECT_TRUE(result.contains("parameter refused: ")) << result.toStdString();
+  EXPECT_TRUE(result.contains("faulty_map")) << result.toStdString();
+  EXPECT_EQ(result.count("parameter refused: "), 1) << result.toStdString();
+  w.Refresh();  // the same refusal is not shown again
+  EXPECT_EQ(w.text("heat-result").count("parameter refused: "), 1);
+  EXPECT_EQ(mode->value(), 0);
+  EXPECT_EQ(w.text("heat-param-value-faulty_map-mode"), "0");
 }
 
 TEST(HeatMapTab, GoalkeeperHasNoMapAndSaysSo) {

@@ -126,6 +126,15 @@ class HeatMapEngine {
   void WaitForParams();
   /// The messages of background precomputations that failed since the last call.
   std::vector<std::string> TakeParamErrors();
+  /// Swaps in the background precomputations that are done (Compute() does it first): for a
+  /// window that shows the maps without ticking.
+  void SwapInParams();
+  /// The values map `index` was last asked to have: in use, or being precomputed.
+  const std::vector<double>& requested_params(int index) const;
+  /// How many background precomputations failed since the engine was made, and the messages of
+  /// the last few (at most 8, oldest first): for readers that may miss a call in between.
+  std::uint64_t param_error_count() const;
+  const std::vector<std::string>& recent_param_errors() const;
 
   /// Dense weights from named entries; throws "FILE: POINTER: no base map 'x' (did you mean
   /// 'y'?)" for an unknown name and "FILE: POINTER: weight W is out of [0, 1]" for a bad value.

@@ -125,9 +125,14 @@ struct Frame {
     std::string map;
     std::vector<MapParameter> parameters;
   };
-  std::vector<MapParams> map_params;  ///< the maps that have parameters, in the engine's order
-  bool map_params_pending = false;    ///< a change is being precomputed, not in use yet
-  std::vector<std::string> map_param_errors;  ///< changes refused since the last frame
+  /// The maps that have parameters, in the engine's order; each value as last asked for (in use,
+  /// or being precomputed: map_params_pending).
+  std::vector<MapParams> map_params;
+  bool map_params_pending = false;
+  /// Refused changes since the start (HeatMapEngine::param_error_count) and the last few
+  /// messages: a window that skips frames still sees each refusal once.
+  std::uint64_t map_param_error_count = 0;
+  std::vector<std::string> map_param_errors;
   /// Manual commands in force (Skills tab, Control), by robot id - 1.
   std::array<std::optional<sdk::SkillCommand>, 5> manual{};
   /// The opponent robots as the simulator knows them (the embedded match only, empty
