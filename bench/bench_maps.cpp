@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pbs/core/config.h"
@@ -77,6 +78,37 @@ std::vector<BenchRobot> FixedStates(const pbs::sdk::World& world) {
   return out;
 }
 
+// A tick's inputs for `engine`: the default weights' table, a situation of `n` a side, and the
+// robots' states, weights and anchors in it (the inputs point into the others).
+struct BenchTick {
+  BenchTick(const pbs::HeatMapEngine& engine, int n, bool ours)
+      : table(pbs::LoadWeightsFile(std::string(PBS_SOURCE_DIR) + "/config/weights-default.json",
+                                   engine)),
+        world(Situation(n, ours)),
+        states(FixedStates(world)) {
+    for (const auto& s : states)
+      inputs.push_back({s.robot_index, pbs::FindWeights(table, s.player_state), &s.anchors});
+  }
+  BenchTick(const BenchTick&) = delete;
+  BenchTick& operator=(const BenchTick&) = delete;
+  std::vector<pbs::PlayerStateWeights> table;
+  pbs::sdk::World world;
+  std::vector<BenchRobot> states;
+  std::vector<pbs::RobotMapInput> inputs;
+};
+
+// Two values to alternate for map `index`: its parameters, and the same with the first one that
+// is not 0 moved by 1 % (0.99 of a 0 would be no change; a 0 moves by 1 % of its range).
+std::pair<pbs::sdk::Params, pbs::sdk::Params> TwoParams(const pbs::HeatMapEngine& engine,
+                                                        int index) {
+  pbs::sdk::Params a = engine.params(index), b = a;
+  std::size_t k = 0;
+  while (k + 1 < a.size() && a.values()[k] == 0) ++k;
+  const pbs::sdk::ParamDecl& d = a.decls()[k];
+  b.Set(k, a.values()[k] != 0 ? a.values()[k] * 0.99 : a.values()[k] + 0.01 * (d.max - d.min));
+  return {a, b};
+}
+
 void BM_Maps(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const double cell_m = state.range(1) / 100.0;
@@ -86,13 +118,9 @@ void BM_Maps(benchmark::State& state) {
   pbs::StrategyConfig config;
   pbs::HeatMapEngine engine(config.field, cell_m, config.target_tolerance);
   pbs::LoadBaseMaps(host, config, engine);
-  const auto table =
-      pbs::LoadWeightsFile(std::string(PBS_SOURCE_DIR) + "/config/weights-default.json", engine);
-  const pbs::sdk::World world = Situation(n, ours);
-  const auto states = FixedStates(world);
-  std::vector<pbs::RobotMapInput> inputs;
-  for (const auto& s : states)
-    inputs.push_back({s.robot_index, pbs::FindWeights(table, s.player_state), &s.anchors});
+  const BenchTick tick(engine, n, ours);
+  const auto& world = tick.world;
+  const auto& inputs = tick.inputs;
   engine.Compute(world, inputs);  // warm: precomputed stamps, cached static sums, buffers
   for (auto _ : state) {
     engine.Compute(world, inputs);
@@ -114,21 +142,14 @@ void BM_ParamChange(benchmark::State& state, const char* map) {
   pbs::StrategyConfig config;
   pbs::HeatMapEngine engine(config.field, 0.1, config.target_tolerance);
   pbs::LoadBaseMaps(host, config, engine);
-  const auto table =
-      pbs::LoadWeightsFile(std::string(PBS_SOURCE_DIR) + "/config/weights-default.json", engine);
-  const pbs::sdk::World world = Situation(5, true);
-  const auto states = FixedStates(world);
-  std::vector<pbs::RobotMapInput> inputs;
-  for (const auto& s : states)
-    inputs.push_back({s.robot_index, pbs::FindWeights(table, s.player_state), &s.anchors});
-  engine.Compute(world, inputs);
+  const BenchTick tick(engine, 5, true);
+  engine.Compute(tick.world, tick.inputs);
   const int index = engine.IndexOf(map);
-  pbs::sdk::Params a = engine.params(index), b = a;
-  b.Set(0, a.values()[0] * 0.99);  // alternate two values of the first parameter
+  const auto [a, b] = TwoParams(engine, index);
   bool flip = false;
   for (auto _ : state) {
     engine.SetParams(index, (flip = !flip) ? b : a);
-    engine.Compute(world, inputs);
+    engine.Compute(tick.world, tick.inputs);
     benchmark::DoNotOptimize(engine.target(0));
   }
 }
@@ -147,25 +168,10 @@ void BM_ParamChangeInBackground(benchmark::State& state, const char* map) {
   // which a static map's change makes again.
   pbs::Strategy strategy(pbs::LoadStrategyConfigOrDefault(""), host);
   pbs::HeatMapEngine& engine = strategy.heat_maps();
-  const auto table =
-      pbs::LoadWeightsFile(std::string(PBS_SOURCE_DIR) + "/config/weights-default.json", engine);
-  const pbs::sdk::World world = Situation(5, true);
-  const auto states = FixedStates(world);
-  std::vector<pbs::RobotMapInput> inputs;
-  for (const auto& s : states)
-    inputs.push_back({s.robot_index, pbs::FindWeights(table, s.player_state), &s.anchors});
-  engine.Compute(world, inputs);
+  const BenchTick tick(engine, 5, true);
+  engine.Compute(tick.world, tick.inputs);
   const int index = engine.IndexOf(map);
-  if (index < 0 || engine.params(index).size() == 0) {
-    state.SkipWithError("no such base map, or it has no parameters");
-    return;
-  }
-  pbs::sdk::Params a = engine.params(index), b = a;
-  // Alternate two values of its first parameter that is not 0 (0.99 of 0 would be no change).
-  std::size_t k = 0;
-  while (k + 1 < a.size() && a.values()[k] == 0) ++k;
-  const pbs::sdk::ParamDecl& d = a.decls()[k];
-  b.Set(k, a.values()[k] != 0 ? a.values()[k] * 0.99 : a.values()[k] + 0.01 * (d.max - d.min));
+  const auto [a, b] = TwoParams(engine, index);
   bool flip = false;
   double ticks = 0, swap_s = 0;
   for (auto _ : state) {
@@ -173,7 +179,7 @@ void BM_ParamChangeInBackground(benchmark::State& state, const char* map) {
     double slowest = 0, last = 0;
     do {
       const auto t0 = std::chrono::steady_clock::now();
-      engine.Compute(world, inputs);
+      engine.Compute(tick.world, tick.inputs);
       last = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       slowest = std::max(slowest, last);
       benchmark::DoNotOptimize(engine.target(0));

@@ -3,7 +3,6 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -98,26 +97,6 @@ inline int RunPbs(const std::string& args, std::string* out, std::string* err) {
   if (out) *out = std::move(r.out);
   if (err) *err = std::move(r.err);
   return r.status;
-}
-/// What this process may get of pbs/core/realtime.h: SCHED_FIFO `priority` (CAP_SYS_NICE, or an
-/// rtprio limit that high) and a memory lock (CAP_IPC_LOCK, or an unlimited memlock limit). Root
-/// in a container may have neither.
-struct RealtimeRights {
-  bool fifo = false, lock = false;
-};
-inline RealtimeRights RealtimeRightsOf(int priority) {
-  unsigned long long caps = 0;
-  std::ifstream in("/proc/self/status");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("CapEff:", 0) == 0) caps = std::stoull(line.substr(7), nullptr, 16);
-  rlimit rtprio{}, memlock{};
-  getrlimit(RLIMIT_RTPRIO, &rtprio);
-  getrlimit(RLIMIT_MEMLOCK, &memlock);
-  RealtimeRights r;
-  r.fifo = ((caps >> 23) & 1) || rtprio.rlim_cur == RLIM_INFINITY ||
-           rtprio.rlim_cur >= static_cast<rlim_t>(priority);
-  r.lock = ((caps >> 14) & 1) || memlock.rlim_cur == RLIM_INFINITY;
-  return r;
 }
 /// The whole content of a file ("" when it cannot be read).
 inline std::string ReadFile(const std::string& path) {

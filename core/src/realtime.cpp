@@ -19,14 +19,6 @@ std::string Reason(int err) {
   return r;
 }
 
-// True when the effective capability set holds capability `bit` (/proc/self/status, CapEff).
-bool HasCapability(int bit) {
-  std::ifstream in("/proc/self/status");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("CapEff:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> bit) & 1;
-  return false;
-}
-
 // mlockall once per process; its outcome is kept for later callers. Future pages are locked
 // only where no limit can be reached (CAP_IPC_LOCK or an unlimited memlock limit): with a
 // limit, a later allocation past it would fail, and the station would stop rather than play on.
@@ -108,6 +100,19 @@ RealtimeResult EnterRealtime(int priority) {
   return r;
 }
 
+bool HasCapability(int bit) {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("CapEff:", 0) == 0) {
+      try {
+        return (std::stoull(line.substr(7), nullptr, 16) >> bit) & 1;
+      } catch (const std::exception&) {
+        return false;
+      }
+    }
+  return false;
+}
+
 std::string ThreadSchedulingName() {
   int policy = 0;
   sched_param p{};
@@ -116,24 +121,6 @@ std::string ThreadSchedulingName() {
   if (policy == SCHED_FIFO || policy == SCHED_RR)
     out.append(" ").append(std::to_string(p.sched_priority));
   return out;
-}
-
-ScopedRealtime::ScopedRealtime(int priority) {
-  if (priority <= 0) return;
-  sched_param p{};
-  if (pthread_getschedparam(pthread_self(), &old_policy_, &p) == 0) {
-    old_priority_ = p.sched_priority;
-    restore_ = true;
-  }
-  result_ = EnterRealtime(priority);
-  restore_ = restore_ && result_.fifo;
-}
-
-ScopedRealtime::~ScopedRealtime() {
-  if (!restore_) return;
-  sched_param p{};
-  p.sched_priority = old_priority_;
-  pthread_setschedparam(pthread_self(), old_policy_, &p);
 }
 
 }  // namespace pbs

@@ -297,20 +297,34 @@ class HeatMapTab final : public Tab {
   }
 
  private:
-  struct Row {
-    std::string map;
+  // A name, a trackbar and its value on one line of a grid.
+  struct SliderRow {
     QLabel* name = nullptr;
     QSlider* slider = nullptr;
     QLabel* value = nullptr;
     qint64 held_until_ms = 0;  ///< the user's value wins over older frames until then
+    void Place(QGridLayout* grid, int line) const {
+      grid->addWidget(name, line, 0);
+      grid->addWidget(slider, line, 1);
+      grid->addWidget(value, line, 2);
+      // Children added to a visible widget show only once the event loop runs; a frame shown
+      // before that (or a screenshot) must have them.
+      name->show();
+      slider->show();
+      value->show();
+    }
+    void Destroy() const {
+      delete name;
+      delete slider;
+      delete value;
+    }
+  };
+  struct Row : SliderRow {
+    std::string map;
   };
   // One parameter of the chosen map: a trackbar over [min, max] (whole steps, or 1000 of them).
-  struct ParamRow {
+  struct ParamRow : SliderRow {
     Frame::MapParameter spec;
-    QLabel* name = nullptr;
-    QSlider* slider = nullptr;
-    QLabel* value = nullptr;
-    qint64 held_until_ms = 0;
     double current = 0;  ///< the engine's value, or the user's since it moved the trackbar
     // The trackbar's whole range, or none (an empty one: the trackbar is disabled).
     int Low() const { return spec.whole ? ToInt(std::ceil(spec.min)) : 0; }
@@ -391,11 +405,7 @@ class HeatMapTab final : public Tab {
   }
 
   void RebuildRows(const std::vector<std::string>& maps) {
-    for (Row& r : rows_) {
-      delete r.name;
-      delete r.slider;
-      delete r.value;
-    }
+    for (const Row& r : rows_) r.Destroy();
     rows_.clear();
     QWidget* inner = grid_->parentWidget();
     int line = 0;
@@ -412,14 +422,7 @@ class HeatMapTab final : public Tab {
       r.value->setObjectName(QString::fromStdString("heat-weight-value-" + map));
       r.value->setMinimumWidth(r.value->fontMetrics().horizontalAdvance("0.000") + 4);
       r.value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-      grid_->addWidget(r.name, line, 0);
-      grid_->addWidget(r.slider, line, 1);
-      grid_->addWidget(r.value, line, 2);
-      // Children added to a visible widget show only once the event loop runs; a frame shown
-      // before that (or a screenshot) must have them.
-      r.name->show();
-      r.slider->show();
-      r.value->show();
+      r.Place(grid_, line);
       const std::size_t index = rows_.size();
       connect(r.slider, &QSlider::valueChanged, this, [this, index](int v) { Edited(index, v); });
       rows_.push_back(r);
@@ -593,11 +596,7 @@ class HeatMapTab final : public Tab {
   }
 
   void RebuildParamRows(const std::string& map, const Frame::MapParams* shown) {
-    for (ParamRow& r : param_rows_) {
-      delete r.name;
-      delete r.slider;
-      delete r.value;
-    }
+    for (const ParamRow& r : param_rows_) r.Destroy();
     param_rows_.clear();
     param_map_ = map;
     param_names_.clear();
@@ -619,12 +618,7 @@ class HeatMapTab final : public Tab {
       r.value->setObjectName(QString::fromStdString("heat-param-value-" + map + "-" + p.name));
       r.value->setMinimumWidth(r.value->fontMetrics().horizontalAdvance("0.0000") + 4);
       r.value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-      param_grid_->addWidget(r.name, line, 0);
-      param_grid_->addWidget(r.slider, line, 1);
-      param_grid_->addWidget(r.value, line, 2);
-      r.name->show();
-      r.slider->show();
-      r.value->show();
+      r.Place(param_grid_, line);
       const std::size_t index = param_rows_.size();
       connect(r.slider, &QSlider::valueChanged, this,
               [this, index](int v) { ParamEdited(index, v); });

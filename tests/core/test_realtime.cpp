@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "pbs/core/realtime.h"
-#include "test_util.h"
+#include "realtime_rights.h"
 
 namespace pbs {
 namespace {
@@ -52,30 +52,6 @@ TEST(RealtimeDeathTest, AnImpossiblePriorityIsRefusedWithTheReason) {
              r.Describe(100) + ", policy " + ThreadSchedulingName());
       },
       testing::ExitedWithCode(0), "");
-}
-
-TEST(RealtimeDeathTest, ScopedRealtimeGivesTheThreadItsPolicyBack) {
-  EXPECT_EXIT(
-      {
-        std::string inside;
-        {
-          const ScopedRealtime scope(kRealtimePriority);
-          inside = ThreadSchedulingName();
-          if (scope.result().fifo != (inside == "SCHED_FIFO 20")) Exit(false, "inside: " + inside);
-        }
-        if (test::RealtimeRightsOf(kRealtimePriority).fifo && inside != "SCHED_FIFO 20")
-          Exit(false, "allowed, yet inside: " + inside);
-        Exit(ThreadSchedulingName() == "SCHED_OTHER", "after: " + ThreadSchedulingName());
-      },
-      testing::ExitedWithCode(0), "");
-}
-
-TEST(Realtime, PriorityZeroLeavesTheThreadAlone) {
-  const ScopedRealtime scope(0);
-  EXPECT_FALSE(scope.result().fifo);
-  EXPECT_FALSE(scope.result().locked);
-  EXPECT_EQ(scope.result().error, "");
-  EXPECT_EQ(ThreadSchedulingName(), "SCHED_OTHER");
 }
 
 }  // namespace

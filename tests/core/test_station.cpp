@@ -29,6 +29,7 @@
 #include "pbs/core/refbox/server.h"
 #include "pbs/core/station.h"
 #include "pbs/core/station_rerun.h"
+#include "realtime_rights.h"
 #include "station_test_util.h"
 #include "test_util.h"
 #include "wave_skill_util.h"

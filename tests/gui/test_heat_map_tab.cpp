@@ -99,6 +99,25 @@ struct HeatWindow : test::SimWindow {
     return Find<QSlider>(QString::fromStdString("heat-weight-" + map));
   }
   QString text(const QString& name) const { return Find<QLabel>(name)->text(); }
+  /// Chooses `map` in the map-parameter dropdown; its trackbar for parameter `name`.
+  QSlider* ParamSlider(const std::string& map, const std::string& name) {
+    QComboBox* maps = Find<QComboBox>("heat-param-map");
+    EXPECT_TRUE(maps && maps->isVisible());
+    if (!maps) return nullptr;
+    maps->setCurrentIndex(maps->findText(QString::fromStdString(map)));
+    EXPECT_EQ(maps->currentText().toStdString(), map);
+    return Find<QSlider>(QString::fromStdString("heat-param-" + map + "-" + name));
+  }
+  QString ParamValue(const std::string& map, const std::string& name) const {
+    return text(QString::fromStdString("heat-param-value-" + map + "-" + name));
+  }
+  HeatMapEngine& engine() { return runner->source().strategy()->heat_maps(); }
+  /// The edit reaches the worker, its precomputation ends, the next frame has it in use.
+  void ApplyParams() {
+    Refresh();
+    engine().WaitForParams();
+    Refresh();
+  }
   /// Shows player state `state` through the checkbox and the dropdown.
   void ChooseState(const std::string& state) {
     Find<QCheckBox>("heat-other-state")->setChecked(true);
@@ -211,19 +230,14 @@ TEST(HeatMapTab, ParameterTrackbarReshapesTheMapThroughTheBackgroundPrecomputati
   const std::string map = "opponents_circle";
   const std::string state = StateWithPartialWeight(w.frame(), w, map);
   ASSERT_FALSE(state.empty());
-  QComboBox* maps = w.Find<QComboBox>("heat-param-map");
-  ASSERT_NE(maps, nullptr);
-  EXPECT_TRUE(maps->isVisible());
-  maps->setCurrentIndex(maps->findText(QString::fromStdString(map)));
-  ASSERT_EQ(maps->currentText().toStdString(), map);
-  QSlider* radius = w.Find<QSlider>(QString::fromStdString("heat-param-" + map + "-radius_m"));
-  QSlider* beta = w.Find<QSlider>(QString::fromStdString("heat-param-" + map + "-beta"));
+  QSlider* radius = w.ParamSlider(map, "radius_m");
+  QSlider* beta = w.ParamSlider(map, "beta");
   ASSERT_TRUE(radius && beta);
-  EXPECT_EQ(w.text(QString::fromStdString("heat-param-value-" + map + "-radius_m")), "3");
+  EXPECT_EQ(w.ParamValue(map, "radius_m"), "3");
   EXPECT_TRUE(w.text("heat-param-config").contains("\"beta\": 1}"))  // as in use, not rounded
       << w.text("heat-param-config").toStdString();
   const QImage before = w.field()->heat_map_image().copy();
-  HeatMapEngine& engine = w.runner->source().strategy()->heat_maps();
+  HeatMapEngine& engine = w.engine();
   const int index = engine.IndexOf(map);
   ASSERT_GE(index, 0);
 
@@ -243,16 +257,14 @@ TEST(HeatMapTab, ParameterTrackbarReshapesTheMapThroughTheBackgroundPrecomputati
   const QImage after = w.field()->heat_map_image().copy();
   ASSERT_EQ(after.size(), before.size());
   EXPECT_NE(after, before);
-  EXPECT_EQ(w.text(QString::fromStdString("heat-param-value-" + map + "-radius_m")), "6");
+  EXPECT_EQ(w.ParamValue(map, "radius_m"), "6");
   EXPECT_TRUE(w.text("heat-param-config").startsWith("{\"plugins\": {\"opponents_circle\": {"))
       << w.text("heat-param-config").toStdString();
   EXPECT_TRUE(w.text("heat-param-config").contains("\"radius_m\": 6.0004,"))
       << w.text("heat-param-config").toStdString();
 
   beta->setValue(beta->maximum());  // the top step is the maximum exactly; the radius stays
-  w.Refresh();
-  engine.WaitForParams();
-  w.Refresh();
+  w.ApplyParams();
   EXPECT_EQ(engine.params(index).Get("beta"), 10.0);
   EXPECT_EQ(engine.params(index).Get("radius_m"), 6.0004);
   EXPECT_EQ(radius->value(), 596);
@@ -266,20 +278,15 @@ TEST(HeatMapTab, ARefusedParameterSaysWhyAndTheTrackbarGoesBack) {
   HeatWindow w(config);
   w.Tick(50);
   ASSERT_GT(w.OpenWithMap(), 0);
-  QComboBox* maps = w.Find<QComboBox>("heat-param-map");
-  maps->setCurrentIndex(maps->findText("faulty_map"));
-  ASSERT_EQ(maps->currentText(), "faulty_map");
-  QSlider* mode = w.Find<QSlider>("heat-param-faulty_map-mode");
+  QSlider* mode = w.ParamSlider("faulty_map", "mode");
   ASSERT_NE(mode, nullptr);
   EXPECT_EQ(mode->minimum(), 0);  // an integer: whole steps over its range
   EXPECT_EQ(mode->maximum(), 5);
-  HeatMapEngine& engine = w.runner->source().strategy()->heat_maps();
+  HeatMapEngine& engine = w.engine();
   const int index = engine.IndexOf("faulty_map");
 
   mode->setValue(4);
-  w.Refresh();
-  engine.WaitForParams();
-  w.Refresh();
+  w.ApplyParams();
   EXPECT_EQ(engine.params(index).Get("mode"), 0);  // the old stamps are still in use
   const QString result = w.text("heat-result");
   EXPECT_TRUE(result.contains("parameter refused: ")) << result.toStdString();
@@ -288,7 +295,7 @@ TEST(HeatMapTab, ARefusedParameterSaysWhyAndTheTrackbarGoesBack) {
   w.Refresh();  // the same refusal is not shown again
   EXPECT_EQ(w.text("heat-result").count("parameter refused: "), 1);
   EXPECT_EQ(mode->value(), 0);
-  EXPECT_EQ(w.text("heat-param-value-faulty_map-mode"), "0");
+  EXPECT_EQ(w.ParamValue("faulty_map", "mode"), "0");
 }
 
 TEST(HeatMapTab, GoalkeeperHasNoMapAndSaysSo) {

@@ -8,7 +8,7 @@
 // CAP_SYS_NICE and CAP_IPC_LOCK, or an rtprio and memlock limit (/etc/security/limits.conf,
 // e.g. `@robots - rtprio 20` and `@robots - memlock unlimited`). What was refused is said, with
 // the reason, and the thread goes on as it was: a station that cannot have real time still
-// plays. ScopedRealtime gives the thread its old policy back when it ends.
+// plays.
 //
 // The priority (1-99) is kept below the kernel's interrupt threads (50): the station's own
 // datagrams must still be received. A SCHED_FIFO thread that never sleeps (a match played as
@@ -49,22 +49,8 @@ RealtimeResult EnterRealtime(int priority);
 /// The calling thread's policy as text: "SCHED_FIFO 20", "SCHED_OTHER", ...
 std::string ThreadSchedulingName();
 
-/// EnterRealtime() for as long as it lives, when `priority` > 0; the thread's previous policy
-/// and priority back at the end (the memory stays locked: other threads may rely on it).
-class ScopedRealtime {
- public:
-  explicit ScopedRealtime(int priority);
-  ~ScopedRealtime();
-  ScopedRealtime(const ScopedRealtime&) = delete;
-  ScopedRealtime& operator=(const ScopedRealtime&) = delete;
-  /// What entering did; default (nothing held, no error) when `priority` was 0.
-  const RealtimeResult& result() const { return result_; }
-
- private:
-  RealtimeResult result_;
-  int old_policy_ = 0;
-  int old_priority_ = 0;
-  bool restore_ = false;
-};
+/// True when the process's effective capabilities hold capability `bit` (linux/capability.h:
+/// CAP_IPC_LOCK 14, CAP_SYS_NICE 23), from /proc/self/status.
+bool HasCapability(int bit);
 
 }  // namespace pbs
