@@ -2,8 +2,15 @@
 // raw datagrams, free loopback ports, network configs as files.
 #pragma once
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <cstdint>
 #include <memory>
+#include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,6 +36,28 @@ inline std::vector<std::uint16_t> FreeUdpPorts(
   }
   if (keep) *keep = std::move(held);
   return ports;
+}
+
+/// A loopback port that a TCP listener can bind now. Drawn from 11000-19999, below the
+/// kernel's ephemeral range (32768-60999 here) and away from the fixed ports the tests use, so
+/// that no connection opened meanwhile by a test running beside this one can be given it (a UDP
+/// port number from FreeUdpPorts can be in use by TCP: the two are allocated apart).
+inline std::uint16_t FreeTcpPort() {
+  static std::mt19937 rng(std::random_device{}() ^ static_cast<unsigned>(::getpid()));
+  std::uniform_int_distribution<int> pick(11000, 19999);
+  for (int attempt = 0; attempt < 500; ++attempt) {
+    const auto port = static_cast<std::uint16_t>(pick(rng));
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    if (fd < 0) break;
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(port);
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const bool free = ::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0;
+    ::close(fd);  // never connected: nothing is left in TIME_WAIT
+    if (free) return port;
+  }
+  throw std::runtime_error("no loopback TCP port in 11000-19999 could be bound");
 }
 
 /// A network config as the JSON text of a config file (the RefBox on loopback).

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "link_test_util.h"
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"
 #include "pbs/core/refbox/client.h"
@@ -359,6 +360,21 @@ TEST(RefboxServer, PortInUseIsAClearError) {
   // SO_REUSEADDR does not let two listeners share a port on Linux.
   EXPECT_THROW_MSG(second.Start(), pbs::Error,
                    "^RefBox emulator: cannot listen on 127.0.0.1:" + std::to_string(port) + ": ");
+}
+
+// The tests' RefBox ports come from below the kernel's ephemeral range, where no connection of
+// a test running beside them can take them, and an emulator can listen on each.
+TEST(RefboxServer, TheTestsFreeTcpPortsAreBelowTheEphemeralRangeAndListenable) {
+  for (int i = 0; i < 10; ++i) {
+    const std::uint16_t port = test::FreeTcpPort();
+    EXPECT_GE(port, 11000);
+    EXPECT_LE(port, 19999);
+    ServerOptions o;
+    o.port = port;
+    o.bind_address = "127.0.0.1";
+    Server server(o);
+    EXPECT_EQ(server.Start(), port);
+  }
 }
 
 }  // namespace

@@ -124,7 +124,7 @@ struct UdpRobots {
   explicit UdpRobots(int n) : udp(/*loopback_only=*/true) {
     config.codec = "native";
     std::vector<std::unique_ptr<link::DatagramSocket>> held;
-    const auto ports = FreeUdpPorts(static_cast<std::size_t>(2 * n + 1), &held);
+    const auto ports = FreeUdpPorts(static_cast<std::size_t>(2 * n), &held);
     for (int id = 1; id <= n; ++id) {
       link::RobotAddress a;
       a.id = id;
@@ -133,8 +133,7 @@ struct UdpRobots {
       a.debug_port = ports[static_cast<std::size_t>(2 * (id - 1) + 1)];
       config.robots.push_back(a);
     }
-    // A TCP port for the emulator: any free UDP number is very likely free for TCP too.
-    config.refbox_port = ports.back();
+    config.refbox_port = FreeTcpPort();  // the window's RefBox emulator listens there
     for (auto& a : config.robots) {
       robots.push_back(std::make_unique<link::RobotSide>(config, a.id, udp));
       a.command_port = robots.back()->command_endpoint().port;
