@@ -19,13 +19,14 @@ target_compile_definitions(pbs_gui_tests PRIVATE
   PBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pbs_gui_tests pbs_all_plugins pbs_test_plugins pbs pbs-gui)
 gtest_discover_tests(pbs_gui_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen;TEST_TMPDIR=${PBS_TEST_TMPDIR}")
 
 find_program(PBS_XVFB_RUN xvfb-run)
 if(PBS_XVFB_RUN)
   add_test(NAME gui_under_xvfb
     COMMAND ${PBS_XVFB_RUN} -a -s "-screen 0 1920x1080x24"
-      ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=xcb $<TARGET_FILE:pbs_gui_tests>
+      ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=xcb TEST_TMPDIR=${PBS_TEST_TMPDIR}
+        $<TARGET_FILE:pbs_gui_tests>
       --gtest_filter=GuiWindow.*)
   set_tests_properties(gui_under_xvfb PROPERTIES TIMEOUT 300)
 endif()

@@ -4,7 +4,8 @@ add_executable(pbs_sim_tests ${sim_test_sources})
 target_link_libraries(pbs_sim_tests PRIVATE pbs::sim pbs::core pbs::plugins pbs::maps pbs::trees
   GTest::gtest GTest::gmock GTest::gtest_main)
 target_include_directories(pbs_sim_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-gtest_discover_tests(pbs_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(pbs_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
+  ENVIRONMENT "TEST_TMPDIR=${PBS_TEST_TMPDIR}")
 target_compile_definitions(pbs_sim_tests PRIVATE
   PBS_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
   PBS_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"

@@ -10,7 +10,8 @@ target_compile_definitions(pbs_tune_tests PRIVATE
   PBS_BUILD_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   PBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pbs_tune_tests pbs_all_plugins pbs)
-gtest_discover_tests(pbs_tune_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(pbs_tune_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+  ENVIRONMENT "TEST_TMPDIR=${PBS_TEST_TMPDIR}")
 
 # A real mpirun on localhost (3 ranks on 2 cores: --oversubscribe; as root: --allow-run-as-root).
 if(PBS_TUNE_MPI AND PBS_MPIEXEC)

@@ -11,4 +11,5 @@ target_compile_definitions(pbs_vision_tests PRIVATE
   PBS_BUILD_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   PBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pbs_vision_tests pbs_all_plugins pbs)
-gtest_discover_tests(pbs_vision_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(pbs_vision_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
+  ENVIRONMENT "TEST_TMPDIR=${PBS_TEST_TMPDIR}")
