@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -610,7 +611,16 @@ TEST(PbsStation, StopsOnSigtermWithAWholeLogAndPrintsJsonStatus) {
             static_cast<char*>(nullptr));
     std::_Exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(2600));
+  // Two 1 s status lines, then the signal. Waited for rather than slept for: on a loaded machine
+  // the station's start (plugins, trees) can take longer than the 0.6 s a fixed sleep would allow.
+  auto complete_lines = [&] {
+    std::ifstream in(out);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return std::count(text.begin(), text.end(), '\n');
+  };
+  for (int i = 0; i < 600 && complete_lines() < 2; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_GE(complete_lines(), 2) << "no two status lines in 30 s";
   ASSERT_EQ(::kill(pid, SIGTERM), 0);
   int status = -1;
   for (int i = 0; i < 200 && ::waitpid(pid, &status, WNOHANG) == 0; ++i)

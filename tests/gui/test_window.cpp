@@ -205,18 +205,33 @@ TEST(GuiWindow, AlertsAreSpokenUnlessMuted) {
   wo.speech = true;
   MainWindow window(runner, wo);
   EXPECT_FALSE(window.speech_engine().isEmpty());
+  // The robots' alerts only: a first tick slowed by a loaded machine may add the base
+  // station's own "slow" alert, which this test is not about.
+  auto robots_alerts = [](const MainWindow& w) {
+    std::vector<std::string> out;
+    for (const Alert& a : w.alerts())
+      if (a.robot_id != 0) out.push_back(a.sentence);
+    return out;
+  };
+  auto robots_spoken = [](const MainWindow& w) {
+    std::vector<std::string> out;
+    for (const std::string& s : w.spoken())
+      if (s.rfind("Robot number ", 0) == 0) out.push_back(s);
+    return out;
+  };
   window.SetMuted(true);
   runner.Step();
   window.Pump();  // the five robots connect: shown, not said
-  EXPECT_EQ(window.alerts().size(), 5u);
+  EXPECT_EQ(robots_alerts(window).size(), 5u);
   EXPECT_TRUE(window.spoken().empty());
   // Not muted, the same moments are said.
   MainWindow loud(runner, wo);
   runner.Step();
   loud.Pump();
-  ASSERT_EQ(loud.spoken().size(), 5u);
-  EXPECT_EQ(loud.spoken().front(), "Robot number one connected");
-  EXPECT_EQ(loud.spoken().back(), "Robot number five connected");
+  const std::vector<std::string> said = robots_spoken(loud);
+  ASSERT_EQ(said.size(), 5u);
+  EXPECT_EQ(said.front(), "Robot number one connected");
+  EXPECT_EQ(said.back(), "Robot number five connected");
 }
 
 TEST(GuiWindow, F6ClosesTheWindowAndSavesTheLog) {
