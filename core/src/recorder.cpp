@@ -15,6 +15,7 @@
 #include <ctime>
 #include <filesystem>
 #include <limits>
+#include <mutex>
 
 #include "pbs/core/error.h"
 #include "pbs/core/json.h"

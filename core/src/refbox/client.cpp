@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "pbs/core/error.h"
+#include "pbs/core/pi_mutex.h"
 
 namespace pbs::refbox {
 
@@ -94,8 +95,9 @@ struct Client::Impl {
   std::string write_buffer;
   std::uint64_t generation = 0;  // one per connection attempt: stale handlers see another value
 
-  mutable std::mutex mu;
-  std::condition_variable cv;
+  // The station's tick (real-time with --realtime) takes it to read events and state.
+  mutable PiMutex mu;
+  std::condition_variable_any cv;
   std::deque<RefboxEvent> events;
   RefboxState state;
   ClientStats stats;

@@ -12,12 +12,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "pbs/core/crc32.h"
+#include "pbs/core/pi_mutex.h"
 
 namespace pbs {
 
@@ -151,7 +151,7 @@ class Recorder {
   std::string path_;
   LogHeader header_;
   int flush_every_ = 64;
-  mutable std::mutex mu_;
+  mutable PiMutex mu_;  // the tick (real-time with --realtime) shares it with ordinary threads
   std::FILE* file_ = nullptr;
   double start_monotonic_s_ = 0;
   std::uint64_t records_ = 0, bytes_ = 0, not_written_ = 0;
