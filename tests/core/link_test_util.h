@@ -7,6 +7,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -58,6 +59,16 @@ inline std::uint16_t FreeTcpPort() {
     if (free) return port;
   }
   throw std::runtime_error("no loopback TCP port in 11000-19999 could be bound");
+}
+
+/// `n` different ports of FreeTcpPort's.
+inline std::vector<int> FreeTcpPorts(std::size_t n) {
+  std::vector<int> ports;
+  while (ports.size() < n) {
+    const int port = FreeTcpPort();
+    if (std::find(ports.begin(), ports.end(), port) == ports.end()) ports.push_back(port);
+  }
+  return ports;
 }
 
 /// A network config as the JSON text of a config file (the RefBox on loopback).

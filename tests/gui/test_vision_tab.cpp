@@ -129,16 +129,9 @@ TEST(VisionTab, F7ShowsEveryRobotsCamerasOfTheEmbeddedMatchAtOnce) {
 // runs, robots 3-5 with no vision_port at all.
 struct StationWithCameras {
   StationWithCameras() : robots(5) {
-    // Two free TCP ports: bound by a server, then let go.
-    std::vector<int> ports;
-    for (int i = 0; i < 2; ++i) {
-      sim::CameraFeed f;
-      sim::SimCameras c(f);
-      vision::ServerOptions so;
-      so.listen = {"127.0.0.1:0"};
-      vision::Server probe(c, so);
-      ports.push_back(probe.ports()[0]);
-    }
+    // Two free TCP ports below the ephemeral range: robot 1's, which the tab keeps trying, can
+    // be neither another test's connection nor a connection of the tab's own to itself.
+    const std::vector<int> ports = test::FreeTcpPorts(2);
     down_port = ports[0];
     robots.config.robots[0].vision_port = static_cast<std::uint16_t>(ports[0]);
     robots.config.robots[1].vision_port = static_cast<std::uint16_t>(ports[1]);
@@ -233,18 +226,8 @@ TEST(VisionTab, WorksWithPbsSimOverUdp) {
   test::UdpRobots probe(5);
   link::NetworkConfig net = probe.config;
   probe.robots.clear();  // their ports become the simulator's
-  std::vector<int> vision_ports;
-  {
-    sim::CameraFeed f;
-    sim::SimCameras c(f);
-    std::vector<std::unique_ptr<vision::Server>> held;
-    for (int i = 0; i < 5; ++i) {
-      vision::ServerOptions so;
-      so.listen = {"127.0.0.1:0"};
-      held.push_back(std::make_unique<vision::Server>(c, so));
-      vision_ports.push_back(held.back()->ports()[0]);
-    }
-  }
+  // The simulator's cameras: ports no connection of a test beside this one can take meanwhile.
+  const std::vector<int> vision_ports = test::FreeTcpPorts(5);
   for (std::size_t i = 0; i < 5; ++i)
     net.robots[i].vision_port = static_cast<std::uint16_t>(vision_ports[i]);
   const std::string path = test::FreshPath("gui", "sim-network.json");

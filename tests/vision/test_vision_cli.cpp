@@ -21,21 +21,6 @@ std::string ReadFile(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// Free TCP ports: bound by a server, then let go.
-std::vector<int> FreeTcpPorts(int n) {
-  sim::CameraFeed feed;
-  sim::SimCameras cameras(feed);
-  std::vector<std::unique_ptr<vision::Server>> held;
-  std::vector<int> ports;
-  for (int i = 0; i < n; ++i) {
-    vision::ServerOptions so;
-    so.listen = {"127.0.0.1:0"};
-    held.push_back(std::make_unique<vision::Server>(cameras, so));
-    ports.push_back(held.back()->ports()[0]);
-  }
-  return ports;
-}
-
 // A network config on free ports of its own, the robots' cameras on free TCP ports.
 std::string Network(std::vector<int>* vision_ports = nullptr) {
   const auto udp = FreeUdpPorts(20);
