@@ -7,8 +7,10 @@
 // there; what the tab shows of the editor comes back in the Frame (Frame::Tuning). Below the
 // weights, one trackbar per parameter of a chosen base map (the opponents' cone's angle, a
 // stamp's radius): the engine precomputes the change on its own thread and swaps it in at a
-// later tick (HeatMapEngine::SetParamsInBackground), so the tick never waits for it; the values
-// are live only, and the tab shows them as a config's "plugins" entry to keep them.
+// later tick (HeatMapEngine::SetParamsInBackground), so the tick never waits for it; the tab
+// shows them as a config's "plugins" entry, and "Save parameters" writes that entry into the
+// strategy's config when it is the user's own, else into the user's layer over the shipped one
+// (DefaultParamsSavePath).
 #include <QCheckBox>
 #include <QComboBox>
 #include <QElapsedTimer>
@@ -36,6 +38,7 @@
 
 #include "pbs/core/error.h"
 #include "pbs/core/heat_map.h"
+#include "pbs/core/param_save.h"
 #include "pbs/core/strategy.h"
 #include "pbs/core/tree_edit.h"
 #include "pbs/gui/field_widget.h"
@@ -186,12 +189,16 @@ class HeatMapTab final : public Tab {
     param_config_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     param_config_->setToolTip(
         tr("To keep these values: this entry in a config given to --config "
-           "(docs/formats.md)"));
+           "(docs/formats.md), which Save parameters writes"));
     QFont mono = param_config_->font();
     mono.setFamily("monospace");
     mono.setPointSizeF(mono.pointSizeF() * 0.85);
     param_config_->setFont(mono);
     pb->addWidget(param_config_);
+    param_save_ = new QPushButton(tr("Save parameters"), params_box_);
+    param_save_->setObjectName("heat-param-save");
+    connect(param_save_, &QPushButton::clicked, this, [this] { SaveParams(); });
+    pb->addWidget(param_save_, 0, Qt::AlignLeft);
     side->addWidget(params_box_);
     connect(param_maps_, &QComboBox::currentTextChanged, this, [this] {
       if (frame_) UpdateParams(*frame_);
@@ -571,7 +578,14 @@ class HeatMapTab final : public Tab {
       entry += QString("%1\"%2\": %3")
                    .arg(entry.isEmpty() ? "" : ", ")
                    .arg(QString::fromStdString(r.spec.name))
-                   .arg(ConfigNumber(r.current));
+                   .arg(r.spec.boolean ? QString(r.current != 0 ? "true" : "false")
+                                       : ConfigNumber(r.current));
+    param_save_->setEnabled(!f.map_params_save_path.empty());
+    param_save_->setToolTip(
+        f.map_params_save_path.empty()
+            ? QString::fromStdString("cannot save: " + f.map_params_save_error)
+            : tr("Writes this map's values in use into %1 (the old file kept as .bak)")
+                  .arg(QString::fromStdString(f.map_params_save_path)));
     param_config_->setText(QString("{\"plugins\": {\"%1\": {%2}}}%3")
                                .arg(QString::fromStdString(map), entry,
                                     f.map_params_pending ? tr("  (precomputing…)") : QString()));
@@ -658,6 +672,39 @@ class HeatMapTab final : public Tab {
     });
   }
 
+  // "Save parameters": on the worker, once a change under way is in use (or refused), the
+  // chosen map's values in use go into the config file the frame names.
+  void SaveParams() {
+    controller_.Post([mail = mail_, map = param_map_](Source& s) {
+      try {
+        Strategy* strategy = s.strategy();
+        if (!strategy) throw Error("this source has no strategy to tune");
+        HeatMapEngine& engine = strategy->heat_maps();
+        engine.WaitForParams();
+        const int i = engine.IndexOf(map);
+        if (i < 0) throw Error("the strategy has no base map '" + map + "'");
+        const sdk::Params& params = engine.params(i);
+        std::vector<SavedParam> values;
+        for (std::size_t k = 0; k < params.size(); ++k) {
+          const sdk::ParamDecl& d = params.decls()[k];
+          values.push_back({d.name, params.values()[k],
+                            d.type == sdk::ParamType::kBoolean   ? SavedParam::Kind::kBoolean
+                            : d.type == sdk::ParamType::kInteger ? SavedParam::Kind::kInteger
+                                                                 : SavedParam::Kind::kNumber});
+        }
+        const std::string config = strategy->config().file;
+        const ParamsSaveResult r =
+            SaveMapParams(DefaultParamsSavePath(config), map, std::move(values));
+        std::string text = "saved the parameters of " + map + " to " + r.path;
+        if (!r.backup.empty()) text += " (the old file kept as " + r.backup + ")";
+        if (r.path != config) text += "; to play them: --config " + r.path;
+        mail->Add({true, false, text});
+      } catch (const std::exception& e) {
+        mail->Add({false, false, std::string("saving the parameters failed: ") + e.what()});
+      }
+    });
+  }
+
   // Shows what the worker's actions said; true when a save succeeded among them.
   bool TakeNotes() {
     bool saved = false;
@@ -728,6 +775,7 @@ class HeatMapTab final : public Tab {
   QComboBox* param_maps_ = nullptr;
   QGridLayout* param_grid_ = nullptr;
   QLabel* param_config_ = nullptr;
+  QPushButton* param_save_ = nullptr;
   std::vector<ParamRow> param_rows_;
   std::vector<std::string> param_maps_shown_, param_names_;
   std::string param_map_;

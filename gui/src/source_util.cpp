@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "pbs/core/heat_map.h"
+#include "pbs/core/param_save.h"
 #include "pbs/core/strategy.h"
 #include "pbs/core/tree_edit.h"
 #include "pbs/gui/source.h"
@@ -62,10 +63,18 @@ void FillHeatMap(Frame& f, const ViewRequest& view, bool has_decision, Strategy&
     for (std::size_t k = 0; k < params.size(); ++k) {
       const sdk::ParamDecl& d = params.decls()[k];
       m.parameters.push_back({d.name, d.unit, d.description, d.type != sdk::ParamType::kNumber,
-                              d.min, d.max, k < asked.size() ? asked[k] : params.values()[k]});
+                              d.type == sdk::ParamType::kBoolean, d.min, d.max,
+                              k < asked.size() ? asked[k] : params.values()[k]});
     }
   }
   f.map_params_pending = engine.params_pending();
+  if (!f.map_params.empty()) {
+    try {
+      f.map_params_save_path = DefaultParamsSavePath(strategy.config().file);
+    } catch (const std::exception& e) {  // no user folder
+      f.map_params_save_error = e.what();
+    }
+  }
   f.map_param_error_count = engine.param_error_count();
   f.map_param_errors = engine.recent_param_errors();
   Frame::Tuning& t = f.tuning;

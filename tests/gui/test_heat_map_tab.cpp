@@ -270,6 +270,69 @@ TEST(HeatMapTab, ParameterTrackbarReshapesTheMapThroughTheBackgroundPrecomputati
   EXPECT_EQ(radius->value(), 596);
 }
 
+// "Save parameters" until the tab says how it went.
+QString SaveParams(HeatWindow& w) {
+  QTest::mouseClick(w.Find<QPushButton>("heat-param-save"), Qt::LeftButton);
+  for (int i = 0; i < 100 && !w.text("heat-result").contains("parameters"); ++i) w.Refresh();
+  return w.text("heat-result");
+}
+
+// On a config of the user's own, Save parameters writes the chosen map's values in use into it
+// (the rest kept, the old file as .bak); a new window on that config starts with them.
+TEST(HeatMapTab, SaveParametersWritesTheValuesInUseIntoTheUsersConfig) {
+  TreeCopy trees;
+  const Json before = LoadJsonFile(trees.config_path);
+  {
+    HeatWindow w(trees);
+    w.Tick(50);
+    ASSERT_GT(w.OpenWithMap(), 0);
+    const std::string map = "opponents_circle";
+    QSlider* radius = w.ParamSlider(map, "radius_m");
+    ASSERT_NE(radius, nullptr);
+    EXPECT_EQ(w.frame().map_params_save_path, trees.config_path);
+    EXPECT_TRUE(w.Find<QPushButton>("heat-param-save")->isEnabled());
+    radius->setValue(596);  // 6.0004 m, saved once it is in use
+    w.Refresh();
+    EXPECT_EQ(SaveParams(w).toStdString(), "saved the parameters of opponents_circle to " +
+                                               trees.config_path + " (the old file kept as " +
+                                               trees.config_path + ".bak)");
+  }
+  EXPECT_EQ(LoadJsonFile(trees.config_path + ".bak"), before);
+  Json after = LoadJsonFile(trees.config_path);
+  const Json entry = after["plugins"]["opponents_circle"];
+  EXPECT_EQ(entry["radius_m"], 6.0004);
+  EXPECT_EQ(entry["beta"], 1.0);  // the map's every parameter, as in use
+  after["plugins"].erase("opponents_circle");
+  EXPECT_EQ(after, before);  // nothing else changed
+  HeatWindow again(trees);
+  const int i = again.engine().IndexOf("opponents_circle");
+  EXPECT_EQ(again.engine().params(i).Get("radius_m"), 6.0004);
+}
+
+// On the shipped config, Save parameters never writes it: the values go to the user's layer
+// over it, and the tab says how to play them.
+TEST(HeatMapTab, SaveParametersOfTheShippedConfigGoesToTheUsersLayer) {
+  UserFolder user;
+  const std::string shipped = std::string(PBS_SOURCE_DIR) + "/config/strategy.json";
+  const std::string shipped_text = ReadText(shipped);
+  const std::string layer = (user.dir / "pbs/config/strategy.json").string();
+  HeatWindow w("");
+  w.Tick(50);
+  ASSERT_GT(w.OpenWithMap(), 0);
+  ASSERT_NE(w.ParamSlider("opponents_circle", "beta"), nullptr);
+  EXPECT_EQ(w.frame().map_params_save_path, layer);
+  EXPECT_TRUE(
+      w.Find<QPushButton>("heat-param-save")->toolTip().contains(QString::fromStdString(layer)));
+  w.ParamSlider("opponents_circle", "beta")->setValue(1000);  // its maximum, 10
+  w.Refresh();
+  EXPECT_EQ(SaveParams(w).toStdString(), "saved the parameters of opponents_circle to " + layer +
+                                             "; to play them: --config " + layer);
+  EXPECT_EQ(ReadText(shipped), shipped_text);
+  EXPECT_EQ(LoadJsonFile(layer),
+            Json::parse(R"({"plugins": {"opponents_circle": {"radius_m": 3.0, "beta": 10.0}}})"));
+  EXPECT_EQ(LoadStrategyConfigOrDefault(layer).OverridesFor("opponents_circle").size(), 2u);
+}
+
 // A value the map cannot be precomputed with (faulty_map's mode 4: its stamp is NaN) is refused:
 // the tab says why, once, and the trackbar goes back to the value in use, which the engine kept.
 TEST(HeatMapTab, ARefusedParameterSaysWhyAndTheTrackbarGoesBack) {

@@ -118,7 +118,8 @@ struct Frame {
   /// SetParamsInBackground), so the tick never waits for it.
   struct MapParameter {
     std::string name, unit, description;
-    bool whole = false;  ///< an integer or a boolean (0 or 1): whole steps only
+    bool whole = false;    ///< an integer or a boolean (0 or 1): whole steps only
+    bool boolean = false;  ///< a boolean: a config writes it true or false
     double min = 0, max = 0, value = 0;
   };
   struct MapParams {
@@ -129,6 +130,10 @@ struct Frame {
   /// or being precomputed: map_params_pending).
   std::vector<MapParams> map_params;
   bool map_params_pending = false;
+  /// Where "Save parameters" writes (DefaultParamsSavePath of the strategy's top config layer);
+  /// "" when there is no user folder, and `map_params_save_error` says why.
+  std::string map_params_save_path;
+  std::string map_params_save_error;
   /// Refused changes since the start (HeatMapEngine::param_error_count) and the last few
   /// messages: a window that skips frames still sees each refusal once.
   std::uint64_t map_param_error_count = 0;
