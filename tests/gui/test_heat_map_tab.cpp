@@ -309,6 +309,38 @@ TEST(HeatMapTab, SaveParametersWritesTheValuesInUseIntoTheUsersConfig) {
   EXPECT_EQ(again.engine().params(i).Get("radius_m"), 6.0004);
 }
 
+// A plugin's boolean and integer parameters read as a config has them, in the line and the file
+// (a config refuses 1 or 0 for a boolean), and the saved file loads.
+TEST(HeatMapTab, SaveParametersWritesBooleansAsTrueOrFalseAndIntegersWhole) {
+  TreeCopy trees;
+  Json config = LoadJsonFile(trees.config_path);
+  config["plugin_paths"] = {test::TestPluginDir("good")};  // disc_map: radius_m, rings, invert
+  std::ofstream(trees.config_path) << config.dump(2);
+  {
+    HeatWindow w(trees);
+    w.Tick(50);
+    ASSERT_GT(w.OpenWithMap(), 0);
+    QSlider* invert = w.ParamSlider("disc_map", "invert");
+    ASSERT_NE(invert, nullptr);
+    EXPECT_TRUE(w.text("heat-param-config").contains("\"rings\": 2, \"invert\": true}"))
+        << w.text("heat-param-config").toStdString();
+    invert->setValue(0);
+    w.ApplyParams();
+    EXPECT_TRUE(w.text("heat-param-config").contains("\"invert\": false}"))
+        << w.text("heat-param-config").toStdString();
+    EXPECT_TRUE(SaveParams(w).startsWith("saved the parameters of disc_map to "));
+  }
+  const Json entry = LoadJsonFile(trees.config_path)["plugins"]["disc_map"];
+  EXPECT_TRUE(entry["invert"].is_boolean());
+  EXPECT_EQ(entry["invert"], false);
+  EXPECT_TRUE(entry["rings"].is_number_integer());
+  EXPECT_EQ(entry["rings"], 2);
+  HeatWindow again(trees);  // the plugin host takes the file's values
+  const int i = again.engine().IndexOf("disc_map");
+  ASSERT_GE(i, 0);
+  EXPECT_EQ(again.engine().params(i).Get("invert"), 0.0);
+}
+
 // On the shipped config, Save parameters never writes it: the values go to the user's layer
 // over it, and the tab says how to play them.
 TEST(HeatMapTab, SaveParametersOfTheShippedConfigGoesToTheUsersLayer) {
