@@ -10,6 +10,7 @@
 #include <chrono>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -45,9 +46,10 @@ int EffectivePriority(pid_t tid) {
 }
 
 // A thread of ordinary scheduling holds `M`; a SCHED_FIFO thread of priority 20 then waits for
-// it. Returns the holder's priority while the real-time thread waits.
+// it. Returns the holder's priority while the real-time thread waits, or nullopt when the system
+// refused the waiter SCHED_FIFO (a control group without real-time time, say).
 template <class M>
-int HolderPriorityWhileARealtimeThreadWaits() {
+std::optional<int> HolderPriorityWhileARealtimeThreadWaits() {
   M m;
   std::atomic<pid_t> holder_tid{0};
   std::atomic<bool> release{false};
@@ -57,14 +59,22 @@ int HolderPriorityWhileARealtimeThreadWaits() {
     while (!release) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   });
   while (holder_tid == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  std::atomic<bool> waiting{false};
+  std::atomic<bool> started{false}, fifo{false};
   std::thread waiter([&] {
     const sched_param p{20};
-    if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) != 0) return;
-    waiting = true;
-    std::lock_guard lock(m);
+    fifo = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
+    started = true;
+    if (fifo) {
+      std::lock_guard lock(m);  // blocks until the holder lets go
+    }
   });
-  while (!waiting) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (!started) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  if (!fifo) {
+    release = true;
+    holder.join();
+    waiter.join();
+    return std::nullopt;
+  }
   int seen = EffectivePriority(holder_tid);
   for (int i = 0; i < 200 && seen >= 0; ++i) {  // the waiter may not have blocked yet
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -80,8 +90,10 @@ int HolderPriorityWhileARealtimeThreadWaits() {
 // at the tick's priority while the tick waits for it. A plain mutex leaves it where it was.
 TEST(PiMutex, AHolderRunsAtThePriorityOfARealtimeWaiter) {
   if (!test::RealtimeRightsOf(20).fifo) GTEST_SKIP() << "no right to SCHED_FIFO here";
-  EXPECT_EQ(HolderPriorityWhileARealtimeThreadWaits<PiMutex>(), -1 - 20);
-  EXPECT_GE(HolderPriorityWhileARealtimeThreadWaits<std::mutex>(), 0);
+  const std::optional<int> inherited = HolderPriorityWhileARealtimeThreadWaits<PiMutex>();
+  if (!inherited) GTEST_SKIP() << "SCHED_FIFO refused by the system";
+  EXPECT_EQ(*inherited, -1 - 20);
+  EXPECT_GE(HolderPriorityWhileARealtimeThreadWaits<std::mutex>().value_or(0), 0);
 }
 
 }  // namespace
