@@ -35,6 +35,7 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <utility>
 
 #include "pbs/core/error.h"
 #include "pbs/core/heat_map.h"
@@ -88,11 +89,34 @@ struct Mailbox {
     bool save = false;
     std::string text;
   };
+  /// A map's values in use, collected on the worker for "Save parameters" (the file is written
+  /// on the window's thread, so the ticks never wait for a disk).
+  struct ParamsToSave {
+    std::string map, config_file;
+    std::vector<SavedParam> values;
+  };
   std::mutex mu;
   std::vector<Note> notes;
+  std::vector<ParamsToSave> params_to_save;
+  bool save_params_again = false;  // a change was still being precomputed: save after it
   void Add(Note n) {
     std::lock_guard lock(mu);
     notes.push_back(std::move(n));
+  }
+  void Add(ParamsToSave p) {
+    std::lock_guard lock(mu);
+    params_to_save.push_back(std::move(p));
+  }
+  void SaveParamsAgain() {
+    std::lock_guard lock(mu);
+    save_params_again = true;
+  }
+  std::vector<ParamsToSave> TakeParams(bool* again) {
+    std::lock_guard lock(mu);
+    std::vector<ParamsToSave> out;
+    out.swap(params_to_save);
+    *again = std::exchange(save_params_again, false);
+    return out;
   }
   std::vector<Note> Take() {
     std::lock_guard lock(mu);
@@ -197,7 +221,10 @@ class HeatMapTab final : public Tab {
     pb->addWidget(param_config_);
     param_save_ = new QPushButton(tr("Save parameters"), params_box_);
     param_save_->setObjectName("heat-param-save");
-    connect(param_save_, &QPushButton::clicked, this, [this] { SaveParams(); });
+    connect(param_save_, &QPushButton::clicked, this, [this] {
+      param_save_wanted_ = true;
+      if (frame_) UpdateParams(*frame_);
+    });
     pb->addWidget(param_save_, 0, Qt::AlignLeft);
     side->addWidget(params_box_);
     connect(param_maps_, &QComboBox::currentTextChanged, this, [this] {
@@ -248,6 +275,7 @@ class HeatMapTab final : public Tab {
     field_->SetSelectedRobot(controller_.selected_robot());
     field_->SetFrame(frame);
     const bool saved_now = TakeNotes();
+    WriteParams();
     ShowNotice(f);
     const Frame::Tuning& t = f.tuning;
     UpdateStates(t.player_states);
@@ -580,12 +608,30 @@ class HeatMapTab final : public Tab {
                    .arg(QString::fromStdString(r.spec.name))
                    .arg(r.spec.boolean ? QString(r.current != 0 ? "true" : "false")
                                        : ConfigNumber(r.current));
-    param_save_->setEnabled(!f.map_params_save_path.empty());
-    param_save_->setToolTip(
-        f.map_params_save_path.empty()
-            ? QString::fromStdString("cannot save: " + f.map_params_save_error)
-            : tr("Writes this map's values in use into %1 (the old file kept as .bak)")
-                  .arg(QString::fromStdString(f.map_params_save_path)));
+    // Where Save parameters writes: worked out once per config (it reads the disk).
+    if (!params_target_known_ || f.strategy_config_file != params_config_file_) {
+      params_target_known_ = true;
+      params_config_file_ = f.strategy_config_file;
+      params_error_.clear();
+      try {
+        params_target_ = DefaultParamsSavePath(params_config_file_);
+      } catch (const std::exception& e) {  // no user folder
+        params_target_.clear();
+        params_error_ = e.what();
+      }
+      param_save_->setToolTip(
+          params_target_.empty()
+              ? QString::fromStdString("cannot save: " + params_error_)
+              : tr("Writes this map's values in use into %1 (a file there before is kept as "
+                   "%1.bak)")
+                    .arg(QString::fromStdString(params_target_)));
+    }
+    param_save_->setEnabled(!params_target_.empty());
+    // A save asked for during a precomputation waits for its end: it saves the values in use.
+    if (param_save_wanted_ && !f.map_params_pending) {
+      param_save_wanted_ = false;
+      SaveParams();
+    }
     param_config_->setText(QString("{\"plugins\": {\"%1\": {%2}}}%3")
                                .arg(QString::fromStdString(map), entry,
                                     f.map_params_pending ? tr("  (precomputing…)") : QString()));
@@ -672,37 +718,55 @@ class HeatMapTab final : public Tab {
     });
   }
 
-  // "Save parameters": on the worker, once a change under way is in use (or refused), the
-  // chosen map's values in use go into the config file the frame names.
+  // "Save parameters": the worker collects the chosen map's values in use (a change that has
+  // finished is swapped in first); TakeNotes writes them.
   void SaveParams() {
     controller_.Post([mail = mail_, map = param_map_](Source& s) {
       try {
         Strategy* strategy = s.strategy();
         if (!strategy) throw Error("this source has no strategy to tune");
         HeatMapEngine& engine = strategy->heat_maps();
-        engine.WaitForParams();
+        engine.SwapInParams();
+        if (engine.params_pending()) {  // an edit posted just before the click: after it
+          mail->SaveParamsAgain();
+          return;
+        }
         const int i = engine.IndexOf(map);
         if (i < 0) throw Error("the strategy has no base map '" + map + "'");
         const sdk::Params& params = engine.params(i);
-        std::vector<SavedParam> values;
+        Mailbox::ParamsToSave p{map, strategy->config().file, {}};
         for (std::size_t k = 0; k < params.size(); ++k) {
           const sdk::ParamDecl& d = params.decls()[k];
-          values.push_back({d.name, params.values()[k],
-                            d.type == sdk::ParamType::kBoolean   ? SavedParam::Kind::kBoolean
-                            : d.type == sdk::ParamType::kInteger ? SavedParam::Kind::kInteger
-                                                                 : SavedParam::Kind::kNumber});
+          p.values.push_back({d.name, params.values()[k],
+                              d.type == sdk::ParamType::kBoolean   ? SavedParam::Kind::kBoolean
+                              : d.type == sdk::ParamType::kInteger ? SavedParam::Kind::kInteger
+                                                                   : SavedParam::Kind::kNumber});
         }
-        const std::string config = strategy->config().file;
-        const ParamsSaveResult r =
-            SaveMapParams(DefaultParamsSavePath(config), map, std::move(values));
-        std::string text = "saved the parameters of " + map + " to " + r.path;
-        if (!r.backup.empty()) text += " (the old file kept as " + r.backup + ")";
-        if (r.path != config) text += "; to play them: --config " + r.path;
-        mail->Add({true, false, text});
+        mail->Add(std::move(p));
       } catch (const std::exception& e) {
         mail->Add({false, false, std::string("saving the parameters failed: ") + e.what()});
       }
     });
+  }
+
+  // Writes what SaveParams collected, on this thread.
+  void WriteParams() {
+    bool again = false;
+    const std::vector<Mailbox::ParamsToSave> todo = mail_->TakeParams(&again);
+    if (again) param_save_wanted_ = true;  // UpdateParams posts it once nothing is pending
+    for (const Mailbox::ParamsToSave& p : todo) {
+      try {
+        const ParamsSaveResult r =
+            SaveMapParams(DefaultParamsSavePath(p.config_file), p.map, p.values);
+        std::string text = "saved the parameters of " + p.map + " to " + r.path;
+        if (!r.backup.empty()) text += " (the old file kept as " + r.backup + ")";
+        if (r.path != p.config_file) text += "; to play them: --config " + r.path;
+        SetResult(true, QString::fromStdString(text));
+      } catch (const std::exception& e) {
+        SetResult(false,
+                  QString::fromStdString(std::string("saving the parameters failed: ") + e.what()));
+      }
+    }
   }
 
   // Shows what the worker's actions said; true when a save succeeded among them.
@@ -776,6 +840,9 @@ class HeatMapTab final : public Tab {
   QGridLayout* param_grid_ = nullptr;
   QLabel* param_config_ = nullptr;
   QPushButton* param_save_ = nullptr;
+  bool param_save_wanted_ = false;  // clicked; saved once no change is being precomputed
+  bool params_target_known_ = false;
+  std::string params_config_file_, params_target_, params_error_;
   std::vector<ParamRow> param_rows_;
   std::vector<std::string> param_maps_shown_, param_names_;
   std::string param_map_;

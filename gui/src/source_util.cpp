@@ -4,7 +4,6 @@
 #include <exception>
 
 #include "pbs/core/heat_map.h"
-#include "pbs/core/param_save.h"
 #include "pbs/core/strategy.h"
 #include "pbs/core/tree_edit.h"
 #include "pbs/gui/source.h"
@@ -68,13 +67,7 @@ void FillHeatMap(Frame& f, const ViewRequest& view, bool has_decision, Strategy&
     }
   }
   f.map_params_pending = engine.params_pending();
-  if (!f.map_params.empty()) {
-    try {
-      f.map_params_save_path = DefaultParamsSavePath(strategy.config().file);
-    } catch (const std::exception& e) {  // no user folder
-      f.map_params_save_error = e.what();
-    }
-  }
+  f.strategy_config_file = strategy.config().file;
   f.map_param_error_count = engine.param_error_count();
   f.map_param_errors = engine.recent_param_errors();
   Frame::Tuning& t = f.tuning;

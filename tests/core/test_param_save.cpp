@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -124,6 +125,50 @@ TEST(ParamSave, AFileThatCannotTakeTheEntryIsRefusedAndLeftAsItWas) {
   EXPECT_THROW_MSG(
       SaveMapParams(under, "opponents_circle", values), Error,
       "^" + under + ": cannot save the parameters: " + file + ": cannot create the folder: ");
+}
+
+// A new file in the shipped folder is refused too; a value that is not a number is refused
+// with its pointer (a map's name escaped in it); nothing is written for either.
+TEST(ParamSave, ShippedFoldersAndValuesThatAreNotNumbersAreRefused) {
+  const std::string in_share = ShareDir() + "/config/params-of-a-test.json";
+  EXPECT_THROW_MSG(SaveMapParams(in_share, "opponents_circle", {{"radius_m", 4}}), Error,
+                   ": cannot save the parameters: it is a shipped file");
+  EXPECT_FALSE(fs::exists(in_share));
+  const std::string target = test::FreshPath("param_save", "nan.json");
+  EXPECT_THROW_MSG(SaveMapParams(target, "a/b~c", {{"radius_m", std::nan("")}}), Error,
+                   "^" + target +
+                       ": /plugins/a~1b~0c/radius_m: cannot save the parameters: nan is not a "
+                       "finite number$");
+  EXPECT_FALSE(fs::exists(target));
+}
+
+// A link to the user's config is followed: the file it names takes the entry, the link stays.
+TEST(ParamSave, ALinkIsFollowedAndStaysALink) {
+  const fs::path dir = test::FreshDir("param_save", "link");
+  const fs::path real = dir / "real.json", link = dir / "strategy.json";
+  WriteText(real.string(), R"({"name": "linked"})");
+  fs::create_symlink(real, link);
+  SaveMapParams(link.string(), "opponents_circle", {{"radius_m", 4}});
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(LoadJsonFile(real.string())["plugins"]["opponents_circle"]["radius_m"], 4.0);
+  EXPECT_EQ(LoadJsonFile(real.string())["name"], "linked");
+}
+
+// A save whose write fails keeps the file and the .bak it had, and leaves nothing beside them.
+TEST(ParamSave, AFailedWriteKeepsTheFileAndItsOldBak) {
+  const std::string target = test::FreshPath("param_save", "kept.json");
+  WriteText(target, R"({"name": "now"})");
+  WriteText(target + ".bak", R"({"name": "before"})");
+  fs::remove_all(target + ".pbs-save.tmp");
+  fs::create_directory(target + ".pbs-save.tmp");  // where the file's new text would go
+  EXPECT_THROW_MSG(SaveMapParams(target, "opponents_circle", {{"radius_m", 4}}), Error,
+                   "^" + target + ": cannot save the parameters: ");
+  EXPECT_EQ(ReadTextFile(target), R"({"name": "now"})");
+  EXPECT_EQ(ReadTextFile(target + ".bak"), R"({"name": "before"})");
+  EXPECT_FALSE(fs::exists(target + ".bak.new"));
+  fs::remove_all(target + ".pbs-save.tmp");
+  EXPECT_EQ(SaveMapParams(target, "opponents_circle", {{"radius_m", 4}}).backup, target + ".bak");
+  EXPECT_EQ(ReadTextFile(target + ".bak"), R"({"name": "now"})");
 }
 
 }  // namespace

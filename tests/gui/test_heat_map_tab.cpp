@@ -289,10 +289,13 @@ TEST(HeatMapTab, SaveParametersWritesTheValuesInUseIntoTheUsersConfig) {
     const std::string map = "opponents_circle";
     QSlider* radius = w.ParamSlider(map, "radius_m");
     ASSERT_NE(radius, nullptr);
-    EXPECT_EQ(w.frame().map_params_save_path, trees.config_path);
+    EXPECT_EQ(w.frame().strategy_config_file, trees.config_path);
+    EXPECT_TRUE(w.Find<QPushButton>("heat-param-save")
+                    ->toolTip()
+                    .contains("into " + QString::fromStdString(trees.config_path) + " "));
     EXPECT_TRUE(w.Find<QPushButton>("heat-param-save")->isEnabled());
-    radius->setValue(596);  // 6.0004 m, saved once it is in use
-    w.Refresh();
+    // Clicked at once: the edit reaches the worker first, and the save waits for it.
+    radius->setValue(596);  // 6.0004 m
     EXPECT_EQ(SaveParams(w).toStdString(), "saved the parameters of opponents_circle to " +
                                                trees.config_path + " (the old file kept as " +
                                                trees.config_path + ".bak)");
@@ -352,9 +355,9 @@ TEST(HeatMapTab, SaveParametersOfTheShippedConfigGoesToTheUsersLayer) {
   w.Tick(50);
   ASSERT_GT(w.OpenWithMap(), 0);
   ASSERT_NE(w.ParamSlider("opponents_circle", "beta"), nullptr);
-  EXPECT_EQ(w.frame().map_params_save_path, layer);
-  EXPECT_TRUE(
-      w.Find<QPushButton>("heat-param-save")->toolTip().contains(QString::fromStdString(layer)));
+  EXPECT_TRUE(w.Find<QPushButton>("heat-param-save")
+                  ->toolTip()
+                  .contains("into " + QString::fromStdString(layer) + " "));
   w.ParamSlider("opponents_circle", "beta")->setValue(1000);  // its maximum, 10
   w.Refresh();
   EXPECT_EQ(SaveParams(w).toStdString(), "saved the parameters of opponents_circle to " + layer +

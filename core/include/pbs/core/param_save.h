@@ -38,11 +38,13 @@ std::string DefaultParamsSavePath(const std::string& config_file);
 
 /// Sets "plugins"/`map`/NAME to each value in the config file `target`, keeping every other key
 /// (their order too; written with a 2-space indent) and the map's other parameters. An absent
-/// file (and its folder) is made with that entry only: a layer over the shipped config. The file
-/// it replaces is kept as TARGET.bak; both are written through a temporary file and a rename.
-/// Throws pbs::Error, nothing written, naming the file and what was wrong: a shipped file, a file
-/// that is not JSON (line and column), a top level or /plugins or /plugins/MAP that is not an
-/// object (its JSON pointer), a file that cannot be written.
+/// file (and its folder) is made with that entry only: a layer over the shipped config. A
+/// symbolic link is followed (the file it names is written). The file it replaces is kept as
+/// TARGET.bak, which is replaced only once the file is written; both are written through a
+/// temporary file and a rename. Throws pbs::Error, nothing written, naming the file and what was
+/// wrong: a shipped file (there or not), a file that is not JSON (line and column), a top level
+/// or /plugins or /plugins/MAP that is not an object, a value that is not finite (their JSON
+/// pointers), a file that cannot be written.
 ParamsSaveResult SaveMapParams(const std::string& target, const std::string& map,
                                const std::vector<SavedParam>& values);
 

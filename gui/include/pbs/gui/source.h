@@ -130,10 +130,9 @@ struct Frame {
   /// or being precomputed: map_params_pending).
   std::vector<MapParams> map_params;
   bool map_params_pending = false;
-  /// Where "Save parameters" writes (DefaultParamsSavePath of the strategy's top config layer);
-  /// "" when there is no user folder, and `map_params_save_error` says why.
-  std::string map_params_save_path;
-  std::string map_params_save_error;
+  /// The strategy's top config layer (StrategyConfig::file): "Save parameters" writes to
+  /// DefaultParamsSavePath of it.
+  std::string strategy_config_file;
   /// Refused changes since the start (HeatMapEngine::param_error_count) and the last few
   /// messages: a window that skips frames still sees each refusal once.
   std::uint64_t map_param_error_count = 0;
