@@ -7,8 +7,11 @@ include(GoogleTest)
 # Every test's scratch files (gtest's TempDir(), which FreshPath and FreshDir use) go under this
 # build's folder, not under a /tmp shared by every checkout: two test runs at once, in two clones,
 # would otherwise overwrite each other's files of the same test's name.
+# A fixture makes the folder again before the tests that use it, should it have been deleted.
 set(PBS_TEST_TMPDIR "${CMAKE_BINARY_DIR}/test-tmp")
 file(MAKE_DIRECTORY "${PBS_TEST_TMPDIR}")
+add_test(NAME test_tmpdir COMMAND ${CMAKE_COMMAND} -E make_directory "${PBS_TEST_TMPDIR}")
+set_tests_properties(test_tmpdir PROPERTIES FIXTURES_SETUP pbs_test_tmpdir)
 
 add_subdirectory(plugins)
 if(TARGET pbs_sim)
@@ -44,7 +47,8 @@ if(TARGET pbs-gui)
   target_compile_definitions(pbs_unit_tests PRIVATE PBS_TEST_HAS_GUI=1)
 endif()
 gtest_discover_tests(pbs_unit_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 120 ENVIRONMENT "TEST_TMPDIR=${PBS_TEST_TMPDIR}")
+  PROPERTIES TIMEOUT 120 ENVIRONMENT "TEST_TMPDIR=${PBS_TEST_TMPDIR}"
+    FIXTURES_REQUIRED pbs_test_tmpdir)
 
 # The SDK as a plugin author gets it: install PBS into a scratch prefix, build the tutorial base
 # map in examples/ as a separate CMake project against it, and have the installed pbs list it.

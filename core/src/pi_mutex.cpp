@@ -33,7 +33,10 @@ void PiMutex::unlock() {
 }
 
 bool PiMutex::try_lock() {
-  return pthread_mutex_trylock(&m_) == 0;
+  const int e = pthread_mutex_trylock(&m_);
+  if (e == 0) return true;
+  if (e == EBUSY) return false;
+  throw std::system_error(e, std::generic_category(), "pthread_mutex_trylock");
 }
 
 }  // namespace pbs

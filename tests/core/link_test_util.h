@@ -9,10 +9,12 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <fstream>
 #include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pbs/core/json.h"
@@ -39,15 +41,27 @@ inline std::vector<std::uint16_t> FreeUdpPorts(
   return ports;
 }
 
-/// A loopback port that a TCP listener can bind now. Drawn from 11000-19999, below the
-/// kernel's ephemeral range (32768-60999 here) and away from the fixed ports the tests use, so
-/// that no connection opened meanwhile by a test running beside this one can be given it (a UDP
-/// port number from FreeUdpPorts can be in use by TCP: the two are allocated apart).
+/// The kernel's range of ports for connections' own ends (ip_local_port_range; Linux's default
+/// when it cannot be read).
+inline std::pair<int, int> EphemeralPorts() {
+  std::ifstream in("/proc/sys/net/ipv4/ip_local_port_range");
+  int lo = 32768, hi = 60999;
+  if (!(in >> lo >> hi)) return {32768, 60999};
+  return {lo, hi};
+}
+
+/// A loopback port that a TCP listener can bind now. Drawn from 11000-19999 outside the kernel's
+/// ephemeral range (32768-60999 by default) and away from the fixed ports the tests use, so that
+/// no connection opened meanwhile by a test running beside this one can be given it (a UDP port
+/// number from FreeUdpPorts can be in use by TCP: the two are allocated apart).
 inline std::uint16_t FreeTcpPort() {
   static std::mt19937 rng(std::random_device{}() ^ static_cast<unsigned>(::getpid()));
   std::uniform_int_distribution<int> pick(11000, 19999);
+  const auto [lo, hi] = EphemeralPorts();
   for (int attempt = 0; attempt < 500; ++attempt) {
-    const auto port = static_cast<std::uint16_t>(pick(rng));
+    const int candidate = pick(rng);
+    if (candidate >= lo && candidate <= hi) continue;
+    const auto port = static_cast<std::uint16_t>(candidate);
     const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
     if (fd < 0) break;
     sockaddr_in a{};
@@ -58,8 +72,33 @@ inline std::uint16_t FreeTcpPort() {
     ::close(fd);  // never connected: nothing is left in TIME_WAIT
     if (free) return port;
   }
-  throw std::runtime_error("no loopback TCP port in 11000-19999 could be bound");
+  throw std::runtime_error("no loopback TCP port in 11000-19999 outside the ephemeral range " +
+                           std::to_string(lo) + "-" + std::to_string(hi) + " could be bound");
 }
+
+/// A loopback TCP port bound but not listening, until released: a connection to it is refused,
+/// as to a robot that is down, and nobody else can bind it meanwhile.
+class HeldTcpPort {
+ public:
+  explicit HeldTcpPort(std::uint16_t port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(port);
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    if (fd_ < 0 || ::bind(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0)
+      throw std::runtime_error("cannot hold loopback TCP port " + std::to_string(port));
+  }
+  ~HeldTcpPort() { Release(); }
+  HeldTcpPort(const HeldTcpPort&) = delete;
+  HeldTcpPort& operator=(const HeldTcpPort&) = delete;
+  void Release() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+
+ private:
+  int fd_;
+};
 
 /// `n` different ports of FreeTcpPort's.
 inline std::vector<int> FreeTcpPorts(std::size_t n) {

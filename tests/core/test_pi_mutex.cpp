@@ -90,6 +90,7 @@ std::optional<int> HolderPriorityWhileARealtimeThreadWaits() {
 // at the tick's priority while the tick waits for it. A plain mutex leaves it where it was.
 TEST(PiMutex, AHolderRunsAtThePriorityOfARealtimeWaiter) {
   if (!test::RealtimeRightsOf(20).fifo) GTEST_SKIP() << "no right to SCHED_FIFO here";
+  if (!PiMutex().inherits_priority()) GTEST_SKIP() << "the C library refused PTHREAD_PRIO_INHERIT";
   const std::optional<int> inherited = HolderPriorityWhileARealtimeThreadWaits<PiMutex>();
   if (!inherited) GTEST_SKIP() << "SCHED_FIFO refused by the system";
   EXPECT_EQ(*inherited, -1 - 20);

@@ -369,6 +369,8 @@ TEST(RefboxServer, TheTestsFreeTcpPortsAreBelowTheEphemeralRangeAndListenable) {
     const std::uint16_t port = test::FreeTcpPort();
     EXPECT_GE(port, 11000);
     EXPECT_LE(port, 19999);
+    const auto [lo, hi] = test::EphemeralPorts();
+    EXPECT_TRUE(port < lo || port > hi) << port << " in " << lo << "-" << hi;
     ServerOptions o;
     o.port = port;
     o.bind_address = "127.0.0.1";

@@ -611,20 +611,27 @@ TEST(PbsStation, StopsOnSigtermWithAWholeLogAndPrintsJsonStatus) {
             static_cast<char*>(nullptr));
     std::_Exit(127);
   }
-  // Two 1 s status lines, then the signal. Waited for rather than slept for: on a loaded machine
-  // the station's start (plugins, trees) can take longer than the 0.6 s a fixed sleep would allow.
+  // Status lines every second, then the signal. Waited for rather than slept for: on a loaded
+  // machine the station's start (plugins, trees) can take longer than a fixed sleep allows.
   auto complete_lines = [&] {
     std::ifstream in(out);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     return std::count(text.begin(), text.end(), '\n');
   };
-  for (int i = 0; i < 600 && complete_lines() < 2; ++i)
+  // Three lines: over 2 s of ticks for the check of their count below, however late they began.
+  for (int i = 0; i < 600 && complete_lines() < 3; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  EXPECT_GE(complete_lines(), 2) << "no two status lines in 30 s";
+  EXPECT_GE(complete_lines(), 3) << "no three status lines in 30 s";
   ASSERT_EQ(::kill(pid, SIGTERM), 0);
   int status = -1;
-  for (int i = 0; i < 200 && ::waitpid(pid, &status, WNOHANG) == 0; ++i)
+  pid_t done = 0;
+  for (int i = 0; i < 200 && (done = ::waitpid(pid, &status, WNOHANG)) == 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (done == 0) {  // not stopped in 2 s: not left running after the test
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+    FAIL() << "pbs station did not stop within 2 s of SIGTERM";
+  }
   ASSERT_TRUE(WIFEXITED(status)) << "not stopped cleanly by SIGTERM";
   EXPECT_EQ(WEXITSTATUS(status), 0);
 

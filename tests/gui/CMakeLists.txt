@@ -19,7 +19,8 @@ target_compile_definitions(pbs_gui_tests PRIVATE
   PBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pbs_gui_tests pbs_all_plugins pbs_test_plugins pbs pbs-gui)
 gtest_discover_tests(pbs_gui_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen;TEST_TMPDIR=${PBS_TEST_TMPDIR}")
+  PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen;TEST_TMPDIR=${PBS_TEST_TMPDIR}"
+    FIXTURES_REQUIRED pbs_test_tmpdir)
 
 find_program(PBS_XVFB_RUN xvfb-run)
 if(PBS_XVFB_RUN)
@@ -28,5 +29,5 @@ if(PBS_XVFB_RUN)
       ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=xcb TEST_TMPDIR=${PBS_TEST_TMPDIR}
         $<TARGET_FILE:pbs_gui_tests>
       --gtest_filter=GuiWindow.*)
-  set_tests_properties(gui_under_xvfb PROPERTIES TIMEOUT 300)
+  set_tests_properties(gui_under_xvfb PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED pbs_test_tmpdir)
 endif()

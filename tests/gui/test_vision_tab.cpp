@@ -130,9 +130,11 @@ TEST(VisionTab, F7ShowsEveryRobotsCamerasOfTheEmbeddedMatchAtOnce) {
 struct StationWithCameras {
   StationWithCameras() : robots(5) {
     // Two free TCP ports below the ephemeral range: robot 1's, which the tab keeps trying, can
-    // be neither another test's connection nor a connection of the tab's own to itself.
+    // be neither another test's connection nor a connection of the tab's own to itself; it is
+    // held (bound, not listening) until its server comes up, so no other test can take it.
     const std::vector<int> ports = test::FreeTcpPorts(2);
     down_port = ports[0];
+    down_hold = std::make_unique<test::HeldTcpPort>(static_cast<std::uint16_t>(down_port));
     robots.config.robots[0].vision_port = static_cast<std::uint16_t>(ports[0]);
     robots.config.robots[1].vision_port = static_cast<std::uint16_t>(ports[1]);
     std::ofstream(robots.path) << test::NetworkConfigText(robots.config);
@@ -163,6 +165,7 @@ struct StationWithCameras {
   }
   test::UdpRobots robots;
   int down_port = 0;
+  std::unique_ptr<test::HeldTcpPort> down_hold;
   sim::SimWorld world{sim::SimConfig{}, 2};
   sim::Perception eyes{sim::PerceptionConfig{}, world.config(), 2};
   sim::CameraFeed feed;
@@ -200,6 +203,7 @@ TEST(VisionTab, AFailingStreamSaysWhyAndReconnectsWhenTheRobotComesUp) {
   sim::SimCameras cameras1(feed1);
   vision::ServerOptions so;
   so.listen = {down};
+  s.down_hold->Release();
   vision::Server up(cameras1, so);
   ASSERT_TRUE(Until([&] { return t->view(1).streaming && !t->view(1).image.isNull(); },
                     [&] {

@@ -5,7 +5,7 @@ target_link_libraries(pbs_sim_tests PRIVATE pbs::sim pbs::core pbs::plugins pbs:
   GTest::gtest GTest::gmock GTest::gtest_main)
 target_include_directories(pbs_sim_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 gtest_discover_tests(pbs_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
-  ENVIRONMENT "TEST_TMPDIR=${PBS_TEST_TMPDIR}")
+  ENVIRONMENT "TEST_TMPDIR=${PBS_TEST_TMPDIR}" FIXTURES_REQUIRED pbs_test_tmpdir)
 target_compile_definitions(pbs_sim_tests PRIVATE
   PBS_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
   PBS_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"

@@ -11,7 +11,7 @@ target_compile_definitions(pbs_tune_tests PRIVATE
   PBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pbs_tune_tests pbs_all_plugins pbs)
 gtest_discover_tests(pbs_tune_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
-  ENVIRONMENT "TEST_TMPDIR=${PBS_TEST_TMPDIR}")
+  ENVIRONMENT "TEST_TMPDIR=${PBS_TEST_TMPDIR}" FIXTURES_REQUIRED pbs_test_tmpdir)
 
 # A real mpirun on localhost (3 ranks on 2 cores: --oversubscribe; as root: --allow-run-as-root).
 if(PBS_TUNE_MPI AND PBS_MPIEXEC)

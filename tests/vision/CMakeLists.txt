@@ -12,4 +12,4 @@ target_compile_definitions(pbs_vision_tests PRIVATE
   PBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pbs_vision_tests pbs_all_plugins pbs)
 gtest_discover_tests(pbs_vision_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
-  ENVIRONMENT "TEST_TMPDIR=${PBS_TEST_TMPDIR}")
+  ENVIRONMENT "TEST_TMPDIR=${PBS_TEST_TMPDIR}" FIXTURES_REQUIRED pbs_test_tmpdir)
