@@ -719,7 +719,7 @@ class HeatMapTab final : public Tab {
   }
 
   // "Save parameters": the worker collects the chosen map's values in use (a change that has
-  // finished is swapped in first); TakeNotes writes them.
+  // finished is swapped in first); WriteParams writes them.
   void SaveParams() {
     controller_.Post([mail = mail_, map = param_map_](Source& s) {
       try {
