@@ -49,6 +49,11 @@ inline std::filesystem::path FreshDir(const std::string& folder, const std::stri
   return dir;
 }
 
+/// Writes `text` to `path` as it is (replacing the file).
+inline void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+}
+
 /// Sets an environment variable (or unsets it, nullopt) for one test and puts it back after.
 class ScopedEnv {
  public:

@@ -288,6 +288,8 @@ struct HeatMapEngine::Impl {
     sdk::RobotAnchors anchors;
   };
   static constexpr std::size_t kCacheEntries = 32;
+  // Refused background precomputations whose messages are kept (recent_param_errors()).
+  static constexpr std::size_t kMaxRecentErrors = 8;
   // Robots whose whole-map buffers are made with the maps: an MSL team's five (a sixth or more,
   // as in 11 v 11, on the first tick that has them).
   static constexpr std::size_t kReservedRobots = 5;
@@ -308,9 +310,9 @@ struct HeatMapEngine::Impl {
   PluginFaults* faults = nullptr;  // where the tick's base-map faults go (SetFaults)
   std::uint64_t serial = 0;
   Background background;
-  std::vector<std::string> param_errors;
-  std::vector<std::string> recent_param_errors;  // the last few, kept for readers
+  std::vector<std::string> recent_param_errors;  // the last kMaxRecentErrors, oldest first
   std::uint64_t param_error_count = 0;
+  std::uint64_t param_errors_taken = 0;  // param_error_count at the last TakeParamErrors()
 
   sdk::World world;
   std::vector<Robot> robots;
@@ -447,9 +449,9 @@ void HeatMapEngine::Impl::SwapInFinished() {
     Slot& s = *slots[static_cast<std::size_t>(d.index)];
     if (!d.error.empty()) {
       ++param_error_count;
-      recent_param_errors.push_back(d.error);
-      if (recent_param_errors.size() > 8) recent_param_errors.erase(recent_param_errors.begin());
-      param_errors.push_back(std::move(d.error));
+      recent_param_errors.push_back(std::move(d.error));
+      if (recent_param_errors.size() > kMaxRecentErrors)
+        recent_param_errors.erase(recent_param_errors.begin());
       if (d.serial == s.serial) s.requested = s.prep->params.values();
       continue;
     }
@@ -639,10 +641,13 @@ const std::vector<std::string>& HeatMapEngine::recent_param_errors() const {
 }
 
 std::vector<std::string> HeatMapEngine::TakeParamErrors() {
-  impl_->SwapInFinished();
-  std::vector<std::string> out;
-  out.swap(impl_->param_errors);
-  return out;
+  Impl& m = *impl_;
+  m.SwapInFinished();
+  const auto& recent = m.recent_param_errors;
+  const auto fresh = static_cast<std::ptrdiff_t>(
+      std::min<std::uint64_t>(m.param_error_count - m.param_errors_taken, recent.size()));
+  m.param_errors_taken = m.param_error_count;
+  return {recent.end() - fresh, recent.end()};
 }
 
 MapWeights HeatMapEngine::MakeWeights(const std::vector<WeightEntry>& entries,

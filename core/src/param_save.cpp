@@ -16,19 +16,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* KindOf(const Json& j) {
-  if (j.is_array()) return "an array";
-  if (j.is_string()) return "a string";
-  if (j.is_number()) return "a number";
-  if (j.is_boolean()) return "a boolean";
-  if (j.is_null()) return "null";
-  return "an object";
-}
-
-// "TARGET: POINTER: cannot save the parameters: expected an object, got an array".
-void NotAnObject(const std::string& target, const std::string& pointer, const Json& j) {
-  throw Error(target + ": " + (pointer.empty() ? "the top level" : pointer) +
-              ": cannot save the parameters: expected an object, got " + KindOf(j));
+// "TARGET: POINTER: cannot save the parameters: expected an object, got array".
+[[noreturn]] void NotAnObject(const std::string& target, const std::string& pointer,
+                              const Json& j) {
+  JsonFail(target, pointer,
+           "cannot save the parameters: expected an object, got " + JsonTypeName(j));
 }
 
 }  // namespace
@@ -74,9 +66,9 @@ ParamsSaveResult SaveMapParams(const std::string& target, const std::string& map
   for (const SavedParam& p : values) {
     const bool whole = p.kind != SavedParam::Kind::kNumber;
     if (!std::isfinite(p.value) || (whole && std::abs(p.value) > 9.0e15))
-      throw Error(target + ": " + JoinPointer(pointer, p.name) +
-                  ": cannot save the parameters: " + FormatNumber(p.value) + " is not " +
-                  (whole ? "a whole number a config can hold" : "a finite number"));
+      JsonFail(target, JoinPointer(pointer, p.name),
+               "cannot save the parameters: " + FormatNumber(p.value) + " is not " +
+                   (whole ? "a whole number a config can hold" : "a finite number"));
     switch (p.kind) {
       case SavedParam::Kind::kBoolean:
         entry[p.name] = p.value != 0;

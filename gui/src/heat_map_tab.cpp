@@ -35,6 +35,7 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <utility>
 
 #include "pbs/core/error.h"
@@ -608,30 +609,7 @@ class HeatMapTab final : public Tab {
                    .arg(QString::fromStdString(r.spec.name))
                    .arg(r.spec.boolean ? QString(r.current != 0 ? "true" : "false")
                                        : ConfigNumber(r.current));
-    // Where Save parameters writes: worked out once per config (it reads the disk).
-    if (!params_target_known_ || f.strategy_config_file != params_config_file_) {
-      params_target_known_ = true;
-      params_config_file_ = f.strategy_config_file;
-      params_error_.clear();
-      try {
-        params_target_ = DefaultParamsSavePath(params_config_file_);
-      } catch (const std::exception& e) {  // no user folder
-        params_target_.clear();
-        params_error_ = e.what();
-      }
-      param_save_->setToolTip(
-          params_target_.empty()
-              ? QString::fromStdString("cannot save: " + params_error_)
-              : tr("Writes this map's values in use into %1 (a file there before is kept as "
-                   "%1.bak)")
-                    .arg(QString::fromStdString(params_target_)));
-    }
-    param_save_->setEnabled(!params_target_.empty());
-    // A save asked for during a precomputation waits for its end: it saves the values in use.
-    if (param_save_wanted_ && !f.map_params_pending) {
-      param_save_wanted_ = false;
-      SaveParams();
-    }
+    UpdateParamSave(f);
     param_config_->setText(QString("{\"plugins\": {\"%1\": {%2}}}%3")
                                .arg(QString::fromStdString(map), entry,
                                     f.map_params_pending ? tr("  (precomputing…)") : QString()));
@@ -716,6 +694,30 @@ class HeatMapTab final : public Tab {
         throw;  // the runner shows it in the status bar
       }
     });
+  }
+
+  // The Save parameters button: where it writes (worked out once per config, as it reads the
+  // disk), and a save asked for during a precomputation posted once that has ended, so that it
+  // saves the values in use.
+  void UpdateParamSave(const Frame& f) {
+    if (params_config_file_ != f.strategy_config_file) {
+      params_config_file_ = f.strategy_config_file;
+      QString tip;
+      try {
+        const std::string target = DefaultParamsSavePath(f.strategy_config_file);
+        tip = tr("Writes this map's values in use into %1 (a file there before is kept as %1.bak)")
+                  .arg(QString::fromStdString(target));
+        param_save_->setEnabled(true);
+      } catch (const std::exception& e) {  // no user folder
+        tip = QString::fromStdString(std::string("cannot save: ") + e.what());
+        param_save_->setEnabled(false);
+      }
+      param_save_->setToolTip(tip);
+    }
+    if (param_save_wanted_ && !f.map_params_pending) {
+      param_save_wanted_ = false;
+      SaveParams();
+    }
   }
 
   // "Save parameters": the worker collects the chosen map's values in use (a change that has
@@ -841,8 +843,7 @@ class HeatMapTab final : public Tab {
   QLabel* param_config_ = nullptr;
   QPushButton* param_save_ = nullptr;
   bool param_save_wanted_ = false;  // clicked; saved once no change is being precomputed
-  bool params_target_known_ = false;
-  std::string params_config_file_, params_target_, params_error_;
+  std::optional<std::string> params_config_file_;  // the config UpdateParamSave last saw
   std::vector<ParamRow> param_rows_;
   std::vector<std::string> param_maps_shown_, param_names_;
   std::string param_map_;

@@ -50,6 +50,19 @@ inline std::pair<int, int> EphemeralPorts() {
   return {lo, hi};
 }
 
+/// A TCP socket bound to 127.0.0.1:`port` (not listening), or -1 when the port is taken.
+inline int BindLoopbackTcp(std::uint16_t port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) return -1;
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(port);
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0) return fd;
+  ::close(fd);
+  return -1;
+}
+
 /// A loopback port that a TCP listener can bind now. Drawn from 11000-19999 outside the kernel's
 /// ephemeral range (32768-60999 by default) and away from the fixed ports the tests use, so that
 /// no connection opened meanwhile by a test running beside this one can be given it (a UDP port
@@ -62,15 +75,10 @@ inline std::uint16_t FreeTcpPort() {
     const int candidate = pick(rng);
     if (candidate >= lo && candidate <= hi) continue;
     const auto port = static_cast<std::uint16_t>(candidate);
-    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    if (fd < 0) break;
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_port = htons(port);
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    const bool free = ::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0;
+    const int fd = BindLoopbackTcp(port);
+    if (fd < 0) continue;
     ::close(fd);  // never connected: nothing is left in TIME_WAIT
-    if (free) return port;
+    return port;
   }
   throw std::runtime_error("no loopback TCP port in 11000-19999 outside the ephemeral range " +
                            std::to_string(lo) + "-" + std::to_string(hi) + " could be bound");
@@ -80,13 +88,8 @@ inline std::uint16_t FreeTcpPort() {
 /// as to a robot that is down, and nobody else can bind it meanwhile.
 class HeldTcpPort {
  public:
-  explicit HeldTcpPort(std::uint16_t port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_port = htons(port);
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    if (fd_ < 0 || ::bind(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0)
-      throw std::runtime_error("cannot hold loopback TCP port " + std::to_string(port));
+  explicit HeldTcpPort(std::uint16_t port) : fd_(BindLoopbackTcp(port)) {
+    if (fd_ < 0) throw std::runtime_error("cannot hold loopback TCP port " + std::to_string(port));
   }
   ~HeldTcpPort() { Release(); }
   HeldTcpPort(const HeldTcpPort&) = delete;

@@ -22,9 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using Kind = SavedParam::Kind;
 
-void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
-}
+using test::WriteText;
 
 TEST(ParamSave, AUsersConfigIsSavedBackAShippedOneToTheUsersLayer) {
   const std::string own = test::FreshPath("param_save", "mine.json");
@@ -96,14 +94,12 @@ TEST(ParamSave, AFileThatCannotTakeTheEntryIsRefusedAndLeftAsItWas) {
   const std::vector<SavedParam> values = {{"radius_m", 4}};
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"{\"plugins\": ", "^" + target + ":"},  // not JSON: the reader's line and column
-      {"[1, 2]", "^" + target +
-                     ": the top level: cannot save the parameters: expected an object, got an "
-                     "array$"},
+      {"[1, 2]", "^" + target + ": /: cannot save the parameters: expected an object, got array$"},
       {R"({"plugins": [1]})",
-       "^" + target + ": /plugins: cannot save the parameters: expected an object, got an array$"},
+       "^" + target + ": /plugins: cannot save the parameters: expected an object, got array$"},
       {R"({"plugins": {"opponents_circle": 3}})",
        "^" + target +
-           ": /plugins/opponents_circle: cannot save the parameters: expected an object, got a "
+           ": /plugins/opponents_circle: cannot save the parameters: expected an object, got "
            "number$"},
   };
   for (const auto& [text, error] : cases) {

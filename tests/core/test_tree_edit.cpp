@@ -39,9 +39,7 @@ void Touch(const std::string& path) {
   fs::last_write_time(path, fs::last_write_time(path) + std::chrono::seconds(2));
 }
 
-void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
-}
+using test::WriteText;
 
 using test::ScopedEnv;
 

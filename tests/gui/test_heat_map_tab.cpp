@@ -49,24 +49,11 @@ using TreeCopy = test::TreeCopy;
 /// XDG_CONFIG_HOME pointed at a fresh folder for one test (put back after): the user's folder
 /// Save writes a shipped tree to.
 struct UserFolder {
-  UserFolder() : dir(test::FreshDir("gui-user", "config")) {
-    if (const char* old = std::getenv("XDG_CONFIG_HOME")) old_ = old;
-    ::setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
-  }
-  ~UserFolder() {
-    if (old_)
-      ::setenv("XDG_CONFIG_HOME", old_->c_str(), 1);
-    else
-      ::unsetenv("XDG_CONFIG_HOME");
-  }
-  UserFolder(const UserFolder&) = delete;
-  UserFolder& operator=(const UserFolder&) = delete;
+  UserFolder() : dir(test::FreshDir("gui-user", "config")), xdg("XDG_CONFIG_HOME", dir.string()) {}
   std::string player() const { return (dir / "pbs/trees/player.json").string(); }
   std::string config() const { return (dir / "pbs/trees/player.config.json").string(); }
   fs::path dir;
-
- private:
-  std::optional<std::string> old_;
+  test::ScopedEnv xdg;
 };
 
 // The embedded match (seeded, stepped by the test) on a TreeCopy, showing the Heat Maps tab.

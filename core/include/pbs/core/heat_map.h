@@ -124,7 +124,8 @@ class HeatMapEngine {
   bool params_pending() const;
   /// Waits for the background precomputations and swaps them in (tests, shutdown).
   void WaitForParams();
-  /// The messages of background precomputations that failed since the last call.
+  /// The messages of background precomputations that failed since the last call (the last 8 at
+  /// most, as recent_param_errors() keeps them).
   std::vector<std::string> TakeParamErrors();
   /// Swaps in the background precomputations that are done (Compute() does it first): for a
   /// window that shows the maps without ticking.
